@@ -1,0 +1,84 @@
+"""The exception tree: every error powergraph raises on purpose derives from :class:`PowergraphError`.
+
+Errors about user input carry :class:`Problem` records: what is wrong, where (file, line, column and
+the dotted path inside the architecture) and, where possible, how to fix it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+Loc = tuple[str | int, ...]
+
+
+def dotted(loc: Sequence[str | int]) -> str:
+    """``("nodes", "gen", "efficiency")`` → ``"nodes.gen.efficiency"``; list indices as ``[3]``."""
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out or "<root>"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One located problem in an input file."""
+
+    message: str
+    loc: Loc = ()
+    file: str | None = None
+    line: int | None = None  # 1-based
+    column: int | None = None  # 1-based
+
+    def format(self) -> str:
+        """``FILE:LINE:COL: error: dotted.path: message`` (the CLI's one line per problem)."""
+        where = self.file or "<input>"
+        where += f":{self.line or 1}:{self.column or 1}"
+        return f"{where}: error: {dotted(self.loc)}: {self.message}"
+
+
+class PowergraphError(Exception):
+    """Root of every error powergraph raises deliberately."""
+
+
+class InputError(PowergraphError):
+    """Bad user input: one or more located :class:`Problem` records."""
+
+    def __init__(self, problems: Iterable[Problem]):
+        self.problems: list[Problem] = list(problems)
+        super().__init__("\n".join(p.format() for p in self.problems))
+
+
+class YamlError(InputError):
+    """The file is not valid YAML (syntax, duplicate keys, too large or too deep)."""
+
+
+class SchemaError(InputError):
+    """The file does not match the architecture schema."""
+
+
+class GraphError(InputError):
+    """The node graph is inconsistent (cycles, unknown feeders, mismatched domains, bad shares)."""
+
+
+class SignalError(InputError):
+    """A signal cannot be evaluated (missing CSV, bad column, grid outside the data...)."""
+
+
+class ModelError(PowergraphError):
+    """A located problem found while solving; the caller attaches the file position.
+
+    ``loc`` is the dotted path inside the architecture, e.g. ``("nodes", "bat", "capacity_As")``.
+    """
+
+    def __init__(self, message: str, loc: Loc = ()):
+        self.message = message
+        self.loc: Loc = tuple(loc)
+        super().__init__(f"{dotted(self.loc)}: {message}" if loc else message)
+
+
+class SolverError(PowergraphError):
+    """The numerical solution failed (an integrator did not converge...)."""
