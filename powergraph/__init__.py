@@ -1,0 +1,1 @@
+"""powergraph: a virtual iron bird."""
