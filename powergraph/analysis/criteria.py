@@ -1,0 +1,529 @@
+"""Sizing criteria of power time series: energy, average, moving-average peak and extremes.
+
+Every function takes a time grid ``time_s`` (1-D, strictly increasing, uniform or not, n ≥ 2
+points) and powers ``power_W`` of shape ``(..., n)``: time on the LAST axis, any leading axes
+(Monte Carlo samples, nodes...) broadcast, and reductions return shape ``power_W.shape[:-1]``.
+Between grid points the power is the piecewise-linear interpolant of the samples, so every
+integral below is exact for that interpolant (the trapezoid rule is exact for it).
+
+The peak power of the paper is the largest moving average over a window ``T``,
+
+.. math:: \\hat P_T = \\max_{t \\in [t_0 + T,\\, t_e]} \\bar P_T(t), \\qquad
+          \\bar P_T(t) = \\frac{E(t) - E(t - T)}{T},
+
+evaluated at ``t = t_0 + T`` and at every grid point after it. A spike shorter than ``T`` therefore
+adds its energy divided by ``T``, not its height. ``T`` equal to the flight duration gives the
+average power exactly.
+
+No function loops in Python over time steps or over leading axes; the work is one cumulative sum
+of the trapezoids plus a few vectorised passes.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from powergraph.errors import ModelError
+
+__all__ = [
+    "average",
+    "cumulative_energy",
+    "energy",
+    "energy_at",
+    "filtered_power",
+    "moving_average",
+    "node_criteria",
+    "peak",
+]
+
+FloatArray = NDArray[np.float64]
+
+#: A time within ``_SNAP_RTOL * (smallest step) + _SNAP_ULPS * eps * max|t|`` of a grid point is
+#: treated as that grid point (exact lookup instead of interpolation). Moving a window end by that
+#: much changes the window energy by at most ``|P| * tolerance``: below the round-off of the grid.
+_SNAP_RTOL = 1e-9
+_SNAP_ULPS = 16.0
+
+#: Peak computation works on blocks of rows of about this many bytes (cache-sized).
+_BLOCK_BYTES = 4 * 1024 * 1024
+
+
+# ----------------------------------------------------------------------------- input checks
+
+
+def _grid(time_s: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """The validated time grid and its steps ``h_k = t_{k+1} - t_k``."""
+    t = np.asarray(time_s, dtype=np.float64)
+    if t.ndim != 1 or t.size < 2:
+        raise ModelError(
+            f"the time grid must be 1-D with at least 2 points, got shape {t.shape}",
+            loc=("time_s",),
+        )
+    if not np.all(np.isfinite(t)):
+        raise ModelError("the time grid contains non-finite values", loc=("time_s",))
+    h = np.diff(t)
+    if not np.all(h > 0):
+        raise ModelError("the time grid must be strictly increasing", loc=("time_s",))
+    return t, h
+
+
+def _series(time_s: ArrayLike, power_W: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Validated ``(t, h, p)`` with ``p.shape[-1] == t.size``."""
+    t, h = _grid(time_s)
+    p = np.asarray(power_W, dtype=np.float64)
+    if p.ndim == 0 or p.shape[-1] != t.size:
+        raise ModelError(
+            f"power_W must have the time on its last axis ({t.size} points), got shape {p.shape}",
+            loc=("power_W",),
+        )
+    return t, h, p
+
+
+def _tolerance(t: FloatArray, h: FloatArray) -> float:
+    """Round-off tolerance on times [s]: relative to the step, plus a few ulps of ``t``."""
+    tmax = max(abs(float(t[0])), abs(float(t[-1])))
+    tol = _SNAP_RTOL * float(h.min()) + _SNAP_ULPS * float(np.finfo(np.float64).eps) * tmax
+    return min(tol, 0.25 * float(h.min()))
+
+
+def _window(window_s: float, t: FloatArray, tol: float) -> float:
+    """The checked window [s]; a window within round-off of the duration becomes the duration."""
+    duration = float(t[-1] - t[0])
+    try:
+        T = float(window_s)
+    except (TypeError, ValueError):
+        raise ModelError(
+            f"the averaging window must be a number of seconds, got {window_s!r} "
+            f"(the flight lasts {duration:.6g} s)",
+            loc=("window_s",),
+        ) from None
+    if not np.isfinite(T) or T <= 0.0:
+        raise ModelError(
+            f"the averaging window must be > 0 s, got {T:.6g} s (the flight lasts {duration:.6g} s)",
+            loc=("window_s",),
+        )
+    if T > duration + tol:
+        raise ModelError(
+            f"the averaging window {T:.6g} s is longer than the flight duration {duration:.6g} s",
+            loc=("window_s",),
+        )
+    return duration if T >= duration - tol else T
+
+
+# ----------------------------------------------------------------------------- kernels
+
+
+def _weights(h: FloatArray) -> FloatArray:
+    """Trapezoid weights ``w`` with ``∫ P dt = Σ_k w_k P_k`` [s]."""
+    w = np.zeros(h.size + 1)
+    w[:-1] += 0.5 * h
+    w[1:] += 0.5 * h
+    return w
+
+
+def _energy(h: FloatArray, p: FloatArray) -> FloatArray:
+    """Total trapezoid energy [J] as one matrix-vector product (fast and accurate)."""
+    return np.asarray(np.matmul(p, _weights(h)))
+
+
+def _cumulative(h: FloatArray, p: FloatArray, out: FloatArray | None = None) -> FloatArray:
+    """Cumulative trapezoid energy [J], computed in one output buffer (no temporaries)."""
+    E = np.empty(p.shape, dtype=np.float64) if out is None else out
+    E[..., 0] = 0.0
+    inc = E[..., 1:]
+    np.add(p[..., 1:], p[..., :-1], out=inc)
+    np.multiply(inc, 0.5 * h, out=inc)
+    np.cumsum(E, axis=-1, out=E)
+    return E
+
+
+def _take(x: FloatArray, k: NDArray[np.intp]) -> FloatArray:
+    """``x[..., k]``, as a slice view when the indices are consecutive (no gather)."""
+    if k.size and int(k[-1]) - int(k[0]) == k.size - 1 and np.all(np.diff(k) == 1):
+        return x[..., int(k[0]) : int(k[0]) + k.size]
+    return np.take(x, k, axis=-1)
+
+
+_Located = tuple[NDArray[np.intp], NDArray[np.intp], FloatArray, FloatArray, bool]
+
+
+def _locate(t: FloatArray, h: FloatArray, tau: FloatArray, tol: float) -> _Located:
+    """Interval and interpolation weights of times ``tau`` (1-D, within ``[t0, te]``).
+
+    Returns ``(k, k1, a, b, on_grid)`` with ``E(τ) = E_k + a·P_k + b·P_{k1}``: ``s = τ - t_k``,
+    ``b = s²/(2h_k)``, ``a = s - b``; a τ within ``tol`` of a grid point gets that point as ``k``
+    and ``a = b = 0`` (exact lookup). ``on_grid`` tells whether that holds for every τ.
+    """
+    n = t.size
+    hi = np.clip(np.searchsorted(t, tau, side="left"), 1, n - 1)  # t[hi-1] < τ <= t[hi]
+    lo = hi - 1
+    near = np.where(tau - t[lo] <= t[hi] - tau, lo, hi)
+    snap = np.abs(t[near] - tau) <= tol
+    k = np.where(snap, near, lo)
+    s = np.where(snap, 0.0, np.clip(tau - t[lo], 0.0, h[lo]))
+    b = s * s / (2.0 * h[np.minimum(k, n - 2)])
+    a = s - b
+    return k, np.minimum(k + 1, n - 1), a, b, bool(np.all(snap))
+
+
+def _energy_from(E: FloatArray, p: FloatArray, located: _Located) -> FloatArray:
+    """``E(τ)`` [J] from :func:`_locate`'s output; may be a view of ``E`` when all τ are grid points."""
+    k, k1, a, b, on_grid = located
+    if on_grid:
+        return _take(E, k)
+    out = np.multiply(_take(p, k), a)
+    out += _take(E, k)
+    out += np.multiply(_take(p, k1), b)
+    return out
+
+
+class _Plan(NamedTuple):
+    """Where the moving-average windows start and end on the grid (shared by every row).
+
+    The evaluation times are ``t[m:]``, preceded by ``t0 + T`` when that is not a grid point
+    (``first`` then locates it); ``lower`` locates the window starts ``t[m:] - T``.
+    """
+
+    m: int
+    first: _Located | None
+    lower: _Located
+
+
+def _plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:
+    """The :class:`_Plan` of a checked window ``T`` (1-D work only)."""
+    n = t.size
+    tol = min(tol, 0.25 * T)
+    t_first = t[0] + T
+    m = min(int(np.searchsorted(t, t_first - tol, side="left")), n - 1)
+    first = None
+    if abs(t[m] - t_first) > tol:  # t0 + T falls strictly inside (t[m-1], t[m])
+        first = _locate(t, h, np.array([t_first]), tol)
+    return _Plan(m, first, _locate(t, h, t[m:] - T, tol))
+
+
+def _windows(
+    plan: _Plan, p: FloatArray, E: FloatArray
+) -> tuple[FloatArray | None, FloatArray]:
+    """Window energies ``E(t) - E(t - T)`` [J] at the evaluation times of ``plan``.
+
+    Returns ``(first, grid)``: ``first`` (shape ``(..., 1)``, or None) for ``t0 + T`` when that
+    is not a grid point (its window starts at ``t0`` where ``E = 0``), ``grid`` of shape
+    ``(..., n - m)`` for the grid points ``t[m:]``.
+    """
+    first = None if plan.first is None else _energy_from(E, p, plan.first)
+    lower = _energy_from(E, p, plan.lower)
+    upper = E[..., plan.m :]
+    if np.may_share_memory(lower, E):
+        return first, np.subtract(upper, lower)
+    return first, np.subtract(upper, lower, out=lower)
+
+
+def _peak(t: FloatArray, h: FloatArray, p: FloatArray, T: float, tol: float) -> FloatArray:
+    """:func:`peak` on checked inputs.
+
+    The rows (all leading axes flattened) are processed in memory blocks of about
+    ``_BLOCK_BYTES`` so that the cumulative energy and the window differences stay in cache and
+    the extra memory is bounded (a Monte Carlo batch needs no full-size temporaries). Every
+    operation is vectorised over the block and the time axis, and a row's result does not depend
+    on the blocking (identical operations, bitwise).
+    """
+    if T == t[-1] - t[0]:
+        return np.asarray(_energy(h, p) / T)
+    plan = _plan(t, h, T, tol)
+    n = t.size
+    rows = p.reshape(-1, n)
+    count = rows.shape[0]
+    step = max(1, _BLOCK_BYTES // (8 * n))
+    best = np.empty(count)
+    buffer = np.empty((min(step, count), n))
+    for start in range(0, count, step):  # memory blocks of rows, not a loop over samples
+        block = rows[start : start + step]
+        E = _cumulative(h, block, out=buffer[: block.shape[0]])
+        first, grid = _windows(plan, block, E)
+        out = best[start : start + step]
+        np.max(grid, axis=-1, out=out)  # max(x)/T == max(x/T) exactly for T > 0
+        if first is not None:
+            np.maximum(out, first[:, 0], out=out)
+    return np.asarray(best.reshape(p.shape[:-1]) / T)
+
+
+# ----------------------------------------------------------------------------- public API
+
+
+def cumulative_energy(time_s: ArrayLike, power_W: ArrayLike) -> FloatArray:
+    """Cumulative energy by the trapezoid rule.
+
+    .. math:: E(t_0) = 0, \\qquad E(t_{k+1}) = E(t_k) + \\tfrac12 (P_k + P_{k+1})\\, h_k,
+              \\qquad h_k = t_{k+1} - t_k
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+        ``E(t_k)`` [J], exact integral of the piecewise-linear interpolant of ``P``.
+
+    Notes
+    -----
+    A running (sequential) sum: its last value equals :func:`energy` up to round-off only.
+    """
+    _, h, p = _series(time_s, power_W)
+    return _cumulative(h, p)
+
+
+def energy(time_s: ArrayLike, power_W: ArrayLike) -> FloatArray:
+    """Energy over the whole grid by the trapezoid rule.
+
+    .. math:: E = \\int_{t_0}^{t_e} P\\,dt = \\sum_k \\tfrac12 (P_k + P_{k+1})\\, h_k
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+
+    Returns
+    -------
+    ndarray, shape power_W.shape[:-1]
+        Energy [J].
+    """
+    _, h, p = _series(time_s, power_W)
+    return _energy(h, p)
+
+
+def average(time_s: ArrayLike, power_W: ArrayLike) -> FloatArray:
+    """Average power over the whole grid.
+
+    .. math:: \\bar P = \\frac{1}{t_e - t_0} \\int_{t_0}^{t_e} P\\,dt
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+
+    Returns
+    -------
+    ndarray, shape power_W.shape[:-1]
+        Average power [W]: :func:`energy` divided by the duration.
+    """
+    t, h, p = _series(time_s, power_W)
+    return np.asarray(_energy(h, p) / (t[-1] - t[0]))
+
+
+def energy_at(time_s: ArrayLike, power_W: ArrayLike, tau: ArrayLike) -> FloatArray:
+    """Energy from ``t0`` to arbitrary times: exact integral of the linear interpolant of ``P``.
+
+    With ``t_k ≤ τ ≤ t_{k+1}``, ``s = τ - t_k`` and ``E_k`` the :func:`cumulative_energy`,
+
+    .. math:: E(\\tau) = E_k + P_k\\, s + (P_{k+1} - P_k)\\, \\frac{s^2}{2 h_k}
+
+    (piecewise quadratic in ``τ``, continuous, with derivative ``P(τ)``).
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+    tau : array_like, shape (m,)
+        Times [s] within ``[t0, te]`` (any order; round-off outside is clipped). A scalar or any
+        shape is accepted too.
+
+    Returns
+    -------
+    ndarray, shape power_W.shape[:-1] + tau.shape
+        ``E(τ)`` [J]; at a grid point exactly ``E_k``.
+
+    Raises
+    ------
+    ModelError
+        ``loc=("tau",)`` when a time is not finite or lies outside the grid.
+    """
+    t, h, p = _series(time_s, power_W)
+    tau_arr = np.asarray(tau, dtype=np.float64)
+    tol = _tolerance(t, h)
+    if not np.all(np.isfinite(tau_arr)) or np.any(
+        (tau_arr < t[0] - tol) | (tau_arr > t[-1] + tol)
+    ):
+        raise ModelError(
+            f"energy_at times must lie within the grid [{t[0]:.6g}, {t[-1]:.6g}] s",
+            loc=("tau",),
+        )
+    flat = np.clip(tau_arr.ravel(), t[0], t[-1])
+    E = _cumulative(h, p)
+    out = np.array(_energy_from(E, p, _locate(t, h, flat, 0.0)), copy=True)
+    return out.reshape(p.shape[:-1] + tau_arr.shape)
+
+
+def moving_average(
+    time_s: ArrayLike, power_W: ArrayLike, window_s: float
+) -> tuple[FloatArray, FloatArray]:
+    """Moving average over a trailing window of ``T`` seconds, where the window is complete.
+
+    .. math:: \\bar P_T(t) = \\frac{E(t) - E(t - T)}{T}, \\qquad t \\in [t_0 + T,\\, t_e]
+
+    evaluated at ``t0 + T`` itself and at every grid point after it, exactly (:func:`energy_at`
+    where ``t - T`` is not a grid point; an exact lookup where it is, e.g. ``T`` a multiple of a
+    uniform step: times within round-off of a grid point, see ``_SNAP_RTOL``, count as it).
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+    window_s : float
+        Window ``T`` [s], ``0 < T ≤ t_e - t_0`` (a window within round-off of the duration is
+        taken as the duration).
+
+    Returns
+    -------
+    t_out : ndarray, shape (m,)
+        Evaluation times [s]: ``t[j:]`` when ``t0 + T`` is the grid point ``t[j]``, otherwise
+        ``t0 + T`` followed by the grid points after it.
+    pbar : ndarray, shape (..., m)
+        ``P̄_T(t_out)`` [W]. For ``T`` equal to the duration, ``t_out = [t_e]`` and ``pbar`` is
+        exactly :func:`average`.
+
+    Raises
+    ------
+    ModelError
+        ``loc=("window_s",)`` for a window that is not > 0 or is longer than the flight.
+    """
+    t, h, p = _series(time_s, power_W)
+    tol = _tolerance(t, h)
+    T = _window(window_s, t, tol)
+    if T == t[-1] - t[0]:
+        return t[-1:].copy(), (_energy(h, p) / T)[..., None]
+    plan = _plan(t, h, T, tol)
+    m = plan.m
+    first, grid = _windows(plan, p, _cumulative(h, p))
+    if first is None:
+        return t[m:].copy(), np.divide(grid, T, out=grid)
+    t_out = np.concatenate([[t[0] + T], t[m:]])
+    return t_out, np.concatenate([first, grid], axis=-1) / T
+
+
+def peak(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> FloatArray:
+    """Peak power: the largest moving average over a window of ``T`` seconds.
+
+    .. math:: \\hat P_T = \\max_{t \\in t_{out}} \\frac{E(t) - E(t - T)}{T}
+
+    over the evaluation times of :func:`moving_average`. A spike shorter than ``T`` contributes
+    its energy divided by ``T``; ``T`` equal to the duration gives exactly :func:`average`.
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+    window_s : float
+        Window ``T`` [s], ``0 < T ≤ t_e - t_0``.
+
+    Returns
+    -------
+    ndarray, shape power_W.shape[:-1]
+        Peak power [W].
+
+    Raises
+    ------
+    ModelError
+        ``loc=("window_s",)`` for a window that is not > 0 or is longer than the flight.
+    """
+    t, h, p = _series(time_s, power_W)
+    tol = _tolerance(t, h)
+    T = _window(window_s, t, tol)
+    return _peak(t, h, p, T, tol)
+
+
+def filtered_power(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> FloatArray:
+    """Moving average on the whole grid, with a partial window at the start (for plots).
+
+    .. math:: \\tilde P_T(t_k) = \\frac{E(t_k) - E(\\max(t_0, t_k - T))}{\\min(T,\\, t_k - t_0)},
+              \\qquad \\tilde P_T(t_0) = P_0
+
+    i.e. :func:`moving_average` for ``t_k ≥ t0 + T`` and the average since ``t0`` over the
+    partial window ``[t0, t_k]`` before (its limit ``P_0`` at ``t0``).
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+    window_s : float
+        Window ``T`` [s], ``0 < T ≤ t_e - t_0``.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+        Filtered power [W] on ``time_s``.
+
+    Raises
+    ------
+    ModelError
+        ``loc=("window_s",)`` for a window that is not > 0 or is longer than the flight.
+    """
+    t, h, p = _series(time_s, power_W)
+    tol = _tolerance(t, h)
+    T = _window(window_s, t, tol)
+    E = _cumulative(h, p)
+    plan = _plan(t, h, T, tol)
+    m = plan.m
+    _, grid = _windows(plan, p, E)
+    out = np.empty(p.shape, dtype=np.float64)
+    np.divide(grid, T, out=out[..., m:])
+    if m > 1:
+        np.divide(E[..., 1:m], t[1:m] - t[0], out=out[..., 1:m])
+    if m > 0:
+        out[..., 0] = p[..., 0]
+    return out
+
+
+def node_criteria(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> dict[str, FloatArray]:
+    """All sizing criteria of a node's power in one pass over the data.
+
+    Parameters
+    ----------
+    time_s : array_like, shape (n,)
+        Strictly increasing time grid [s], n ≥ 2.
+    power_W : array_like, shape (..., n)
+        Power [W], time on the last axis.
+    window_s : float
+        Peak-power window ``T`` [s], ``0 < T ≤ t_e - t_0``.
+
+    Returns
+    -------
+    dict of str to ndarray, each of shape power_W.shape[:-1]
+        ``average_W`` (:func:`average`), ``peak_W`` (:func:`peak`), ``max_W`` and ``min_W``
+        (extremes of the samples, which are those of the interpolant), ``energy_J``
+        (:func:`energy`).
+
+    Raises
+    ------
+    ModelError
+        ``loc=("window_s",)`` for a window that is not > 0 or is longer than the flight.
+    """
+    t, h, p = _series(time_s, power_W)
+    tol = _tolerance(t, h)
+    T = _window(window_s, t, tol)
+    total = _energy(h, p)
+    return {
+        "average_W": np.asarray(total / (t[-1] - t[0])),
+        "peak_W": _peak(t, h, p, T, tol),
+        "max_W": np.asarray(p.max(axis=-1)),
+        "min_W": np.asarray(p.min(axis=-1)),
+        "energy_J": total,
+    }

@@ -1,0 +1,99 @@
+"""Summaries of a solve for the CLI: the JSON of INTERFACE.md, text tables, CSV time series."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.result import Result
+
+CRITERIA_KEYS = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
+
+
+def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> dict[str, Any]:
+    """``{"architecture", "time", "window_s", "nodes", "fuel_kg", "violations"}`` of a nominal run."""
+    criteria = result.criteria(window_s=window_s)
+    return {
+        "architecture": arch.name,
+        "time": {"start_s": arch.time.start_s, "stop_s": arch.time.stop_s,
+                 "step_s": arch.time.step_s, "points": arch.time.points},
+        "window_s": window_s,
+        "nodes": {name: {k: float(criteria[name][k]) for k in CRITERIA_KEYS}
+                  for name in result.nodes},
+        "fuel_kg": {k: float(v) for k, v in result.fuel_kg().items()},
+        "violations": [
+            {"node": v.node, "kind": v.kind, "message": v.message, "start_s": v.start_s,
+             "stop_s": v.stop_s, "worst": v.worst}
+            for v in result.violations
+        ],
+    }
+
+
+def _table(header: list[str], rows: list[list[str]], align: str) -> str:
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h)
+              for i, h in enumerate(header)]
+
+    def line(cells: list[str]) -> str:
+        return "  ".join(c.ljust(w) if a == "<" else c.rjust(w)
+                         for c, w, a in zip(cells, widths, align, strict=True)).rstrip()
+
+    rule = "  ".join("-" * w for w in widths)
+    return "\n".join([line(header), rule, *(line(r) for r in rows)])
+
+
+def criteria_table(summary: dict[str, Any], result: Result) -> str:
+    """The criteria of one run as a readable text table (kW, MJ, kg)."""
+    t = summary["time"]
+    lines = [f"{summary['architecture']}: {t['stop_s'] - t['start_s']:g} s, {t['points']} points "
+             f"(step {t['step_s']:g} s), peak window T = {summary['window_s']:g} s", ""]
+    header = ["node", "type", "average kW", "peak kW", "max kW", "min kW", "energy MJ"]
+    rows = []
+    for name, c in summary["nodes"].items():
+        rows.append([name, result.nodes[name].type,
+                     f"{c['average_W'] / 1e3:.3f}", f"{c['peak_W'] / 1e3:.3f}",
+                     f"{c['max_W'] / 1e3:.3f}", f"{c['min_W'] / 1e3:.3f}",
+                     f"{c['energy_J'] / 1e6:.4f}"])
+    lines.append(_table(header, rows, "<<>>>>>"))
+    lines.append("")
+    fuel = summary["fuel_kg"]
+    lines.append("extra fuel for the offtakes: " + ", ".join(
+        f"{k} {v:.3f} kg" for k, v in fuel.items()))
+    if summary["violations"]:
+        lines.append("")
+        lines.append("limits exceeded:")
+        for v in summary["violations"]:
+            lines.append(f"  {v['node']}: {v['message']} ({v['start_s']:g}–{v['stop_s']:g} s)")
+    return "\n".join(lines)
+
+
+def comparison_table(runs: list[dict[str, Any]]) -> str:
+    """Sources (engines, batteries...) and fuel of several runs side by side."""
+    names = [r["architecture"] for r in runs]
+    header = ["quantity", *names]
+    rows: list[list[str]] = []
+    rows.append(["fuel total kg", *(f"{r['fuel_kg']['total']:.3f}" for r in runs)])
+    all_nodes: list[str] = []
+    for r in runs:
+        all_nodes.extend(n for n in r["nodes"] if n not in all_nodes)
+    for node in all_nodes:
+        for key, label, scale in (("average_W", "average kW", 1e3), ("peak_W", "peak kW", 1e3),
+                                  ("energy_J", "energy MJ", 1e6)):
+            cells = []
+            for r in runs:
+                c = r["nodes"].get(node)
+                cells.append("" if c is None else f"{c[key] / scale:.3f}")
+            rows.append([f"{node} {label}", *cells])
+    return _table(header, rows, "<" + ">" * len(names))
+
+
+def write_timeseries(result: Result, path: Path) -> None:
+    """Every node's power over time as CSV: ``time_s,<node>_W,...`` (nominal runs)."""
+    names = list(result.nodes)
+    columns = [result.time] + [np.broadcast_to(result.power(n), result.time.shape) for n in names]
+    data = np.column_stack(columns)
+    header = ",".join(["time_s", *(f"{n}_W" for n in names)])
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savetxt(path, data, delimiter=",", header=header, comments="", fmt="%.9g")

@@ -1,0 +1,127 @@
+"""Node base classes, the solve context nodes see, and the registry keyed by ``type:``.
+
+A node type is one class: its ``Params`` (a pydantic model registered with the schema under the
+type string), its ports (role and domains) and two thin methods calling pure laws:
+
+- :meth:`Node.output_effort`, the forward pass: the effort (voltage, shaft speed) it imposes on
+  its consumers, from its feeder's effort;
+- :meth:`Node.backward`, the backward pass: from the power its consumers draw (``output_W``) to
+  the power it draws from its feeders, its losses and its flow variables.
+
+Arrays have time on the last axis; leading axes are Monte Carlo samples (``ctx.sample_shape``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Literal
+
+import numpy as np
+
+from powergraph.errors import Loc, ModelError
+from powergraph.nodes.signals import SignalValue, evaluate
+from powergraph.schema.nodes import NodeParams, register_params
+
+Array = np.ndarray
+Effort = dict[str, Array]  # e.g. {"voltage_V": ...} or {"speed_rad_per_s": ...}
+Role = Literal["source", "converter", "consumer"]
+
+MECHANICAL = "mechanical"
+ELECTRICAL = "electrical"
+
+
+@dataclass
+class Flow:
+    """What the backward pass gives for one node.
+
+    ``input_W`` is the power drawn from the feeders (for a source: the power it takes in to
+    deliver ``output_W``, e.g. the battery's chemical power); input = output + loss + dissipated.
+    ``variables`` holds flow and effort variables over time (``current_A``, ``torque_Nm``...).
+    """
+
+    input_W: Array
+    loss_W: Array | float = 0.0
+    dissipated_W: Array | float = 0.0
+    variables: dict[str, Array] = field(default_factory=dict)
+    supply_ratio: Array | None = None  # dynamic sources: the fraction of the demand they can meet
+
+
+class SolveContext:
+    """The time grid, sample shape and signal evaluation shared by all nodes of one solve."""
+
+    def __init__(self, time_s: Array, sample_shape: tuple[int, ...] = ()):
+        self.time_s = time_s
+        self.sample_shape = sample_shape
+        self.shape = (*sample_shape, time_s.size)
+        self._flow_scales: dict[str, tuple[Array, Array]] = {}
+
+    def signal(self, loc: Loc, signal: Any) -> SignalValue:
+        """Evaluate a signal on the grid; problems are located at ``loc`` in the architecture."""
+        try:
+            return evaluate(signal, self.time_s)
+        except ModelError as exc:
+            raise ModelError(exc.message, (*loc, *exc.loc)) from None
+
+    def set_flow_uncertainty(self, node: str, alpha: Array, delta: Array) -> None:
+        """Per-sample α and ΔI for a consumer's flow variable, shaped ``(*sample_shape, 1)``."""
+        self._flow_scales[node] = (alpha, delta)
+
+    def uncertain_flow(self, node: str, flow: Array) -> Array:
+        """α·I + ΔI for an uncertain consumer; the flow itself otherwise."""
+        scale = self._flow_scales.get(node)
+        if scale is None:
+            return flow
+        alpha, delta = scale
+        return alpha * flow + delta
+
+
+class Node:
+    """Base of every node type."""
+
+    type_name: ClassVar[str]
+    Params: ClassVar[type[NodeParams]]
+    role: ClassVar[Role]
+    input_domain: ClassVar[str | None] = None
+    output_domain: ClassVar[str | None] = None
+    dynamic: ClassVar[bool] = False
+
+    def __init__(self, name: str, params: NodeParams):
+        self.name = name
+        self.params = params
+
+    @property
+    def loc(self) -> Loc:
+        return ("nodes", self.name)
+
+    def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
+        """Effort imposed on the consumers; by default the feeder's effort passes through."""
+        return upstream
+
+    def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
+        raise NotImplementedError
+
+    def rating_W(self) -> float | None:
+        """Rated output power, if the node has one."""
+        return getattr(self.params, "rating_W", None)
+
+
+NODE_TYPES: dict[str, type[Node]] = {}
+
+
+def register(cls: type[Node]) -> type[Node]:
+    """Class decorator: make ``cls`` the node type ``cls.type_name``."""
+    register_params(cls.type_name, cls.Params)
+    NODE_TYPES[cls.type_name] = cls
+    return cls
+
+
+def as_array(ctx: SolveContext, value: Array | float) -> Array:
+    """``value`` broadcast to the full (samples × time) shape, as a read-only view."""
+    return np.broadcast_to(np.asarray(value, dtype=float), ctx.shape)
+
+
+def voltage_of(node: Node, upstream: Effort) -> Array:
+    """The feeding voltage, or a located error when the feeder imposes none."""
+    if "voltage_V" not in upstream:
+        raise ModelError("this node needs a feeding voltage, but its feeder sets none", node.loc)
+    return upstream["voltage_V"]

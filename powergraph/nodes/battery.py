@@ -1,0 +1,145 @@
+"""``battery``: a dynamic electrical source; its state of charge is integrated with solve_ivp.
+
+The battery connects to its bus through a power-controlled interface at ``voltage_V`` (the bus
+voltage it presents); behind it an open-circuit voltage OCV(SOC) in series with ``resistance_ohm``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
+from scipy.integrate import cumulative_trapezoid, solve_ivp
+
+from powergraph.errors import SolverError
+from powergraph.nodes.base import ELECTRICAL, Effort, Flow, Node, SolveContext, register
+from powergraph.nodes.laws.battery import (
+    battery_current,
+    open_circuit_voltage,
+    soc_rate_per_s,
+    terminal_voltage,
+)
+from powergraph.schema.base import Strict
+from powergraph.schema.nodes import NodeParams
+
+
+class OcvMap(Strict):
+    """Open-circuit voltage tabulated over the state of charge (linear interpolation)."""
+
+    soc: list[float] = Field(min_length=2)
+    voltage_V: list[float] = Field(min_length=2)
+
+    @model_validator(mode="after")
+    def _check(self) -> OcvMap:
+        if len(self.soc) != len(self.voltage_V):
+            raise ValueError("soc and voltage_V must have the same length")
+        if any(b <= a for a, b in zip(self.soc, self.soc[1:], strict=False)):
+            raise ValueError("soc must increase")
+        if any(v <= 0 for v in self.voltage_V):
+            raise ValueError("voltages must be > 0")
+        return self
+
+
+class BatteryParams(NodeParams):
+    type: Literal["battery"]
+    voltage_V: PositiveFloat = Field(description="voltage the battery interface presents to its bus, V")
+    capacity_Ah: PositiveFloat = Field(description="charge capacity, A·h")
+    open_circuit_voltage_V: PositiveFloat | OcvMap = Field(
+        description="open-circuit voltage, V: a constant or {soc: [...], voltage_V: [...]}")
+    resistance_ohm: NonNegativeFloat = Field(0.0, description="internal resistance, Ω")
+    soc_initial: float = Field(1.0, ge=0, le=1)
+    soc_min: float = Field(0.0, ge=0, le=1, description="below it the battery stops discharging")
+    soc_max: float = Field(1.0, ge=0, le=1, description="above it the battery stops charging")
+    max_step_s: PositiveFloat | None = Field(
+        None, description="integrator's largest step, s (default: 10 output steps)")
+
+    @model_validator(mode="after")
+    def _limits(self) -> BatteryParams:
+        if not self.soc_min < self.soc_max:
+            raise ValueError("soc_min must be below soc_max")
+        return self
+
+
+@register
+class Battery(Node):
+    """dSOC/dt = −I/Q with I from P = OCV(SOC)·I − R·I²; stops at the SOC limits."""
+
+    type_name = "battery"
+    Params = BatteryParams
+    role = "source"
+    output_domain = ELECTRICAL
+    dynamic = True
+    params: BatteryParams
+
+    def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
+        return {"voltage_V": np.broadcast_to(float(self.params.voltage_V), ctx.time_s.shape)}
+
+    def _ocv(self, soc: np.ndarray) -> np.ndarray:
+        ocv = self.params.open_circuit_voltage_V
+        if isinstance(ocv, OcvMap):
+            return open_circuit_voltage(soc, ocv.soc, ocv.voltage_V)
+        return np.full_like(soc, float(ocv))
+
+    def _allowed(self, power_W: np.ndarray, soc: np.ndarray) -> np.ndarray:
+        p = self.params
+        blocked = ((soc <= p.soc_min) & (power_W > 0)) | ((soc >= p.soc_max) & (power_W < 0))
+        return np.where(blocked, 0.0, power_W)
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        return self.integrate(ctx, output_W, upstream, limit=False)
+
+    def integrate(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort,
+                  limit: bool) -> Flow:
+        """Integrate the SOC under the demand ``output_W``.
+
+        With ``limit`` the battery delivers nothing past its SOC limits and ``supply_ratio`` says
+        which fraction of the demand it met; without, it delivers the demand and any SOC limit
+        crossing shows in the SOC trajectory (reported by the solver).
+        """
+        p = self.params
+        t = ctx.time_s
+        demand = np.broadcast_to(output_W, ctx.shape).reshape(-1, t.size)
+        q_As = p.capacity_Ah * 3600.0
+        r = p.resistance_ohm
+
+        def power_at(time: float) -> np.ndarray:
+            k = int(np.clip(np.searchsorted(t, time, side="right"), 1, t.size - 1))
+            w = (time - t[k - 1]) / (t[k] - t[k - 1])
+            return demand[:, k - 1] * (1.0 - w) + demand[:, k] * w
+
+        def rhs(time: float, soc: np.ndarray) -> np.ndarray:
+            power = power_at(time)
+            if limit:
+                power = self._allowed(power, soc)
+            current, _ = battery_current(power, self._ocv(soc), r)
+            return soc_rate_per_s(current, q_As)
+
+        max_step = p.max_step_s or 10.0 * float(t[1] - t[0])
+        soc0 = np.full(demand.shape[0], p.soc_initial)
+        sol = solve_ivp(rhs, (float(t[0]), float(t[-1])), soc0, t_eval=t, max_step=max_step,
+                        rtol=1e-8, atol=1e-10)
+        if not sol.success:
+            raise SolverError(f"battery '{self.name}': the SOC integration failed: {sol.message}")
+        soc_ode = sol.y
+        delivered = self._allowed(demand, soc_ode) if limit else demand
+        ocv = self._ocv(soc_ode)
+        current, saturated = battery_current(delivered, ocv, r)
+        # Charge balance exactly consistent with the grid currents (trapezoid rule).
+        soc = p.soc_initial - cumulative_trapezoid(current, t, axis=-1, initial=0.0) / q_As
+        shape = ctx.shape
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(demand != 0, delivered / demand, 1.0)
+        loss = r * current**2
+        return Flow(
+            input_W=(delivered + loss).reshape(shape),
+            loss_W=loss.reshape(shape),
+            variables={
+                "soc": soc.reshape(shape),
+                "current_A": current.reshape(shape),
+                "open_circuit_voltage_V": ocv.reshape(shape),
+                "terminal_voltage_V": terminal_voltage(ocv, current, r).reshape(shape),
+                "power_limited": saturated.reshape(shape).astype(float),
+            },
+            supply_ratio=ratio.reshape(shape),
+        )

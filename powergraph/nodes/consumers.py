@@ -1,0 +1,144 @@
+"""Electrical consumers: ``load`` (power or current profile) and ``ema`` (inverse actuator)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
+
+from powergraph.nodes.base import (
+    ELECTRICAL,
+    Effort,
+    Flow,
+    Node,
+    SolveContext,
+    as_array,
+    register,
+    voltage_of,
+)
+from powergraph.nodes.laws.electromechanical import ema_inverse
+from powergraph.schema.base import Strict
+from powergraph.schema.nodes import ConsumerParams
+from powergraph.schema.signals import Signal
+
+
+class LoadProfile(Strict):
+    """Exactly one of ``power_W`` and ``current_A`` (current at the feeding voltage)."""
+
+    power_W: Signal | None = None
+    current_A: Signal | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> LoadProfile:
+        if (self.power_W is None) == (self.current_A is None):
+            raise ValueError("give exactly one of 'power_W' and 'current_A'")
+        return self
+
+
+class LoadParams(ConsumerParams):
+    type: Literal["load"]
+    profile: LoadProfile
+
+
+@register
+class Load(Node):
+    """P = profile power, or V_feed·I for a current profile. Uncertainty acts on the current."""
+
+    type_name = "load"
+    Params = LoadParams
+    role = "consumer"
+    input_domain = ELECTRICAL
+    params: LoadParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        profile = self.params.profile
+        loc = (*self.loc, "profile")
+        voltage = upstream.get("voltage_V")
+        if profile.current_A is not None:
+            voltage = voltage_of(self, upstream)
+            current = ctx.signal((*loc, "current_A"), profile.current_A).value
+            current = ctx.uncertain_flow(self.name, current)
+            power = as_array(ctx, voltage * current)
+        else:
+            power = ctx.signal((*loc, "power_W"), profile.power_W).value
+            if voltage is not None:
+                current = ctx.uncertain_flow(self.name, power / voltage)
+                power = as_array(ctx, voltage * current)
+            else:
+                current = None
+                power = as_array(ctx, power)
+        variables = {"current_A": as_array(ctx, current)} if current is not None else {}
+        return Flow(power, variables=variables)
+
+
+class MotorParams(Strict):
+    resistance_ohm: NonNegativeFloat
+    inductance_H: NonNegativeFloat
+    torque_constant_Nm_per_A: PositiveFloat
+    inertia_kgm2: NonNegativeFloat
+    viscous_Nms_per_rad: NonNegativeFloat = 0.0
+
+
+class GearParams(Strict):
+    ratio: PositiveFloat = Field(description="motor speed / surface speed")
+    efficiency: float = Field(gt=0, le=1)
+
+
+class EmaProfile(Strict):
+    position_rad: Signal = Field(description="surface angle φ(t), rad")
+    hinge_moment_Nm: Signal = Field(description="hinge moment the actuator must supply, N·m")
+
+
+class EmaParams(ConsumerParams):
+    type: Literal["ema"]
+    motor: MotorParams
+    gear: GearParams
+    surface_inertia_kgm2: NonNegativeFloat = 0.0
+    electronics_efficiency: float = Field(gt=0, le=1)
+    regeneration: bool = False
+    profile: EmaProfile
+
+
+@register
+class Ema(Node):
+    """Inverse electro-mechanical actuator: surface angle and hinge moment → electrical power.
+
+    Uncertainty acts on the motor current I (the flow variable): I' = α·I + ΔI, with the motor
+    voltage and power recomputed from I'.
+    """
+
+    type_name = "ema"
+    Params = EmaParams
+    role = "consumer"
+    input_domain = ELECTRICAL
+    params: EmaParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        loc = (*self.loc, "profile")
+        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
+        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        motor = p.motor
+        state = ema_inverse(
+            ctx.time_s, phi.value, phi.d1, phi.d2, moment,
+            resistance_ohm=motor.resistance_ohm, inductance_H=motor.inductance_H,
+            torque_constant_Nm_per_A=motor.torque_constant_Nm_per_A,
+            inertia_kgm2=motor.inertia_kgm2, viscous_Nms_per_rad=motor.viscous_Nms_per_rad,
+            gear_ratio=p.gear.ratio, gear_efficiency=p.gear.efficiency,
+            surface_inertia_kgm2=p.surface_inertia_kgm2,
+            electronics_efficiency=p.electronics_efficiency, regeneration=p.regeneration,
+            current_transform=lambda current: ctx.uncertain_flow(self.name, current),
+        )
+        variables = {
+            "current_A": as_array(ctx, state.current_A),
+            "motor_voltage_V": as_array(ctx, state.voltage_V),
+            "motor_torque_Nm": as_array(ctx, state.motor_torque_Nm),
+            "motor_speed_rad_per_s": as_array(ctx, state.motor_speed_rad_per_s),
+            "surface_power_W": as_array(ctx, state.surface_power_W),
+            # regenerated power burnt in the drive's braking resistor (regeneration: false)
+            "braking_W": as_array(ctx, state.dissipated_W),
+        }
+        if "voltage_V" in upstream:
+            variables["supply_current_A"] = as_array(ctx, state.input_power_W / upstream["voltage_V"])
+        return Flow(as_array(ctx, state.input_power_W), variables=variables)

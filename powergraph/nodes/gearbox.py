@@ -1,0 +1,44 @@
+"""``gearbox``: mechanical → mechanical at a fixed ratio with losses."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, PositiveFloat
+
+from powergraph.nodes.base import MECHANICAL, Effort, Flow, Node, SolveContext, register
+from powergraph.nodes.losses import input_power
+from powergraph.schema.efficiency import EfficiencyParams
+from powergraph.schema.nodes import FedParams
+
+
+class GearboxParams(FedParams, EfficiencyParams):
+    type: Literal["gearbox"]
+    ratio: PositiveFloat = Field(description="input speed / output speed")
+
+
+@register
+class Gearbox(Node):
+    """ω_out = ω_in / ratio; P_in from P_out by the efficiency or loss law."""
+
+    type_name = "gearbox"
+    Params = GearboxParams
+    role = "converter"
+    input_domain = MECHANICAL
+    output_domain = MECHANICAL
+    params: GearboxParams
+
+    def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
+        if "speed_rad_per_s" not in upstream:
+            return {}
+        return {"speed_rad_per_s": upstream["speed_rad_per_s"] / self.params.ratio}
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        flow = input_power(self.params, output_W)
+        variables = {}
+        if "speed_rad_per_s" in upstream:
+            speed_out = upstream["speed_rad_per_s"] / self.params.ratio
+            with np.errstate(divide="ignore", invalid="ignore"):
+                variables["torque_Nm"] = np.where(speed_out != 0, output_W / speed_out, 0.0)
+        return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)

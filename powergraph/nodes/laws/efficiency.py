@@ -1,0 +1,262 @@
+"""Efficiency and loss laws of power-conversion nodes (generators, converters, gearboxes, pumps...).
+
+Every law maps the power a node delivers downstream, ``output_W`` (P_out), to the power it draws
+from its feeders and where the difference goes, as a :class:`PowerFlow`:
+
+.. math:: P_\\mathrm{in} = P_\\mathrm{out} + P_\\mathrm{loss} + P_\\mathrm{diss}
+
+which holds elementwise to round-off.
+
+* ``loss_W`` (P_loss ≥ 0) is the conversion loss of the node.
+* ``dissipated_W`` (P_diss ≥ 0) is power flowing back from downstream (P_out < 0) that a
+  non-bidirectional node cannot pass upstream: it passes 0 upstream and the surplus -P_out is
+  dissipated (braking resistor, relief valve...) and reported as such.
+
+P_out < 0 means energy flows back from the consumers. With ``bidirectional=True`` the node passes it
+back upstream through the same conversion: P_in = P_out·η for the efficiency laws (loss
+|P_out|·(1 − η)), P_in = P_out + P_loss for the loss polynomial.
+
+All functions are vectorised: scalar-or-array in, ndarray out, any shapes that broadcast (time on
+the last axis, Monte Carlo samples on leading axes); they never write into their inputs. Parameter
+problems raise :class:`ValueError` with a message naming the parameter.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "PowerFlow",
+    "constant_efficiency",
+    "efficiency_map",
+    "loss_polynomial",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+class PowerFlow(NamedTuple):
+    """Power drawn by a node and where it goes, in W (same broadcast shape for all fields).
+
+    ``input_W = output_W + loss_W + dissipated_W`` elementwise, to round-off.
+    """
+
+    input_W: FloatArray
+    """P_in: power drawn from the feeders [W] (negative: passed back upstream)."""
+    loss_W: FloatArray
+    """P_loss ≥ 0: conversion losses [W]."""
+    dissipated_W: FloatArray
+    """P_diss ≥ 0: returned power that could not be passed upstream and is dissipated [W]."""
+
+
+# ----------------------------------------------------------------------------------------------
+# validation helpers
+
+
+def _efficiency_in_range(efficiency: ArrayLike, name: str) -> FloatArray:
+    eta = np.asarray(efficiency, dtype=float)
+    if eta.size == 0:
+        raise ValueError(f"{name} is empty")
+    if not np.all(np.isfinite(eta)) or not np.all((eta > 0.0) & (eta <= 1.0)):
+        bad = eta[~(np.isfinite(eta) & (eta > 0.0) & (eta <= 1.0))].ravel()[0]
+        raise ValueError(f"{name} must lie in (0, 1], got {bad!r}")
+    return eta
+
+
+def _non_negative(value: ArrayLike, name: str) -> FloatArray:
+    v = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(v)) or not np.all(v >= 0.0):
+        bad = v[~(np.isfinite(v) & (v >= 0.0))].ravel()[0]
+        raise ValueError(f"{name} must be finite and >= 0, got {bad!r}")
+    return v
+
+
+def _flow_from_efficiency(
+    p_out: FloatArray, eta: FloatArray, bidirectional: ArrayLike
+) -> PowerFlow:
+    """Core of :func:`constant_efficiency` once η is validated."""
+    p_out, eta = np.broadcast_arrays(p_out, eta)
+    bidir = np.asarray(bidirectional, dtype=bool)
+    forward = p_out >= 0.0
+    back = ~forward & bidir
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p_in = np.where(forward, p_out / eta, np.where(back, p_out * eta, 0.0))
+    p_in = np.asarray(p_in, dtype=float)
+    passes = forward | back
+    loss = np.where(passes, p_in - p_out, 0.0)
+    dissipated = np.where(passes, 0.0, -p_out)
+    return PowerFlow(p_in, np.asarray(loss, dtype=float), np.asarray(dissipated, dtype=float))
+
+
+# ----------------------------------------------------------------------------------------------
+# laws
+
+
+def constant_efficiency(
+    output_W: ArrayLike, efficiency: ArrayLike, bidirectional: bool = False
+) -> PowerFlow:
+    """Power flow through a node of constant efficiency η.
+
+    .. math::
+
+        P_\\mathrm{in} =
+        \\begin{cases}
+            P_\\mathrm{out} / \\eta & P_\\mathrm{out} \\ge 0 \\\\
+            P_\\mathrm{out} \\cdot \\eta & P_\\mathrm{out} < 0,\\ \\text{bidirectional} \\\\
+            0 & P_\\mathrm{out} < 0,\\ \\text{otherwise}
+        \\end{cases}
+
+    with P_loss = P_in − P_out (= P_out·(1/η − 1) forward, |P_out|·(1 − η) backward) and, for a
+    non-bidirectional node with P_out < 0, P_loss = 0 and P_diss = −P_out.
+
+    Parameters
+    ----------
+    output_W : array_like
+        P_out, power delivered downstream [W]; negative when energy flows back.
+    efficiency : array_like
+        η in (0, 1] [-]; broadcasts against ``output_W`` (e.g. one value per Monte Carlo sample).
+    bidirectional : bool, optional
+        Whether returned power passes back upstream (default False: it is dissipated).
+
+    Returns
+    -------
+    PowerFlow
+        ``input_W``, ``loss_W``, ``dissipated_W`` [W], each of the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If any η is outside (0, 1] or not finite.
+    """
+    eta = _efficiency_in_range(efficiency, "efficiency")
+    return _flow_from_efficiency(np.asarray(output_W, dtype=float), eta, bidirectional)
+
+
+def loss_polynomial(
+    output_W: ArrayLike,
+    fixed_W: ArrayLike = 0.0,
+    proportional: ArrayLike = 0.0,
+    quadratic_per_W: ArrayLike = 0.0,
+    bidirectional: bool = False,
+) -> PowerFlow:
+    """Power flow through a node with a polynomial loss model.
+
+    .. math::
+
+        P_\\mathrm{loss} = a + b\\,|P_\\mathrm{out}| + c\\,P_\\mathrm{out}^2, \\qquad
+        P_\\mathrm{in} = P_\\mathrm{out} + P_\\mathrm{loss}
+
+    for P_out ≥ 0, and for P_out < 0 when the node is bidirectional (then P_in may still be
+    positive when the losses exceed the returned power). A non-bidirectional node with P_out < 0
+    passes P_in = 0 upstream, has P_loss = 0 and dissipates P_diss = −P_out. The fixed loss a
+    therefore applies at P_out = 0 (an idling node still draws a) but not to a non-bidirectional
+    node that is being back-fed.
+
+    Parameters
+    ----------
+    output_W : array_like
+        P_out, power delivered downstream [W].
+    fixed_W : array_like, optional
+        a ≥ 0, load-independent loss [W] (default 0).
+    proportional : array_like, optional
+        b ≥ 0, loss per unit of |P_out| [-] (default 0).
+    quadratic_per_W : array_like, optional
+        c ≥ 0, loss coefficient of P_out² [1/W] (default 0), e.g. copper losses.
+    bidirectional : bool, optional
+        Whether returned power passes back upstream (default False: it is dissipated).
+
+    Returns
+    -------
+    PowerFlow
+        ``input_W``, ``loss_W``, ``dissipated_W`` [W], each of the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If a coefficient is negative or not finite (negative losses would create energy).
+    """
+    a = _non_negative(fixed_W, "fixed_W")
+    b = _non_negative(proportional, "proportional")
+    c = _non_negative(quadratic_per_W, "quadratic_per_W")
+    p_out = np.asarray(output_W, dtype=float)
+    p_out, a, b, c = np.broadcast_arrays(p_out, a, b, c)
+    bidir = np.asarray(bidirectional, dtype=bool)
+    passes = (p_out >= 0.0) | bidir
+    loss = np.where(passes, a + b * np.abs(p_out) + c * p_out * p_out, 0.0)
+    p_in = np.where(passes, p_out + loss, 0.0)
+    dissipated = np.where(passes, 0.0, -p_out)
+    return PowerFlow(
+        np.asarray(p_in, dtype=float),
+        np.asarray(loss, dtype=float),
+        np.asarray(dissipated, dtype=float),
+    )
+
+
+def efficiency_map(
+    output_W: ArrayLike,
+    rating_W: ArrayLike,
+    load_fraction: ArrayLike,
+    efficiency: ArrayLike,
+    bidirectional: bool = False,
+) -> PowerFlow:
+    """Power flow through a node whose efficiency is a one-dimensional map over the load fraction.
+
+    .. math::
+
+        \\eta = \\operatorname{interp}\\left(\\frac{|P_\\mathrm{out}|}{P_\\mathrm{rating}};\\;
+        x_k, \\eta_k\\right)
+
+    piecewise linear in the load fraction |P_out|/P_rating and held constant beyond the first and
+    last map points (``np.interp`` clamping); then the flow is that of
+    :func:`constant_efficiency` with this η (backward flow uses η at |P_out|).
+
+    Parameters
+    ----------
+    output_W : array_like
+        P_out, power delivered downstream [W].
+    rating_W : array_like
+        P_rating > 0, the rated power the load fraction refers to [W]; broadcasts with ``output_W``.
+    load_fraction : array_like, 1-D
+        x_k, map abscissae [-], strictly increasing.
+    efficiency : array_like, 1-D
+        η_k in (0, 1] [-], same length as ``load_fraction``.
+    bidirectional : bool, optional
+        Whether returned power passes back upstream (default False: it is dissipated).
+
+    Returns
+    -------
+    PowerFlow
+        ``input_W``, ``loss_W``, ``dissipated_W`` [W], each of the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If the map is empty, not 1-D, of mismatched lengths, ``load_fraction`` is not strictly
+        increasing, an efficiency is outside (0, 1], or ``rating_W`` is not > 0.
+    """
+    x = np.asarray(load_fraction, dtype=float)
+    eta_k = np.asarray(efficiency, dtype=float)
+    if x.ndim != 1 or eta_k.ndim != 1:
+        raise ValueError("efficiency map: load_fraction and efficiency must be 1-D lists")
+    if x.size == 0:
+        raise ValueError("efficiency map: load_fraction is empty")
+    if x.size != eta_k.size:
+        raise ValueError(
+            f"efficiency map: load_fraction has {x.size} points but efficiency has {eta_k.size}"
+        )
+    if not np.all(np.isfinite(x)):
+        raise ValueError("efficiency map: load_fraction must be finite")
+    if x.size > 1 and not np.all(np.diff(x) > 0.0):
+        raise ValueError("efficiency map: load_fraction must be strictly increasing")
+    _efficiency_in_range(eta_k, "efficiency map: efficiency")
+    rating = np.asarray(rating_W, dtype=float)
+    if not np.all(np.isfinite(rating)) or not np.all(rating > 0.0):
+        raise ValueError("rating_W must be finite and > 0")
+    p_out = np.asarray(output_W, dtype=float)
+    eta = np.interp(np.abs(p_out) / rating, x, eta_k)
+    # interpolation round-off must not push η outside the map's own range (e.g. above 1)
+    eta = np.clip(eta, eta_k.min(), eta_k.max())
+    return _flow_from_efficiency(p_out, eta, bidirectional)

@@ -1,0 +1,319 @@
+"""Electro-mechanical laws: the DC motor and the inverse electro-mechanical actuator (EMA).
+
+The inverse EMA follows the paper's section 4 (see ``/work/shared/INTERFACE.md``, node ``ema``):
+from the prescribed surface angle φ(t) (with φ̇, φ̈ supplied analytically by the signal layer) and
+the hinge moment τ_load(t) the actuator must supply, it computes the motor current, voltage and the
+electrical power drawn from the feeding network.
+
+All functions are vectorised: scalar-or-array in, ndarray out, time on the LAST axis and any leading
+axes (Monte Carlo samples) broadcast. They never write into their inputs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from powergraph.nodes.laws.efficiency import constant_efficiency
+
+__all__ = ["EmaState", "dc_motor_voltage", "ema_inverse"]
+
+FloatArray = NDArray[np.float64]
+
+
+def dc_motor_voltage(
+    current_A: ArrayLike,
+    current_rate_A_per_s: ArrayLike,
+    speed_rad_per_s: ArrayLike,
+    resistance_ohm: ArrayLike,
+    inductance_H: ArrayLike,
+    torque_constant_Nm_per_A: ArrayLike,
+) -> FloatArray:
+    """Terminal voltage of a permanent-magnet DC motor (armature circuit).
+
+    .. math:: U = R\\,I + L\\,\\frac{dI}{dt} + k\\,\\omega
+
+    with k the torque constant, equal to the back-EMF constant ψ in SI units
+    (N·m/A = V·s/rad); the motor torque is τ_m = k·I.
+
+    Parameters
+    ----------
+    current_A : array_like
+        I, armature current [A].
+    current_rate_A_per_s : array_like
+        dI/dt [A/s].
+    speed_rad_per_s : array_like
+        ω, rotor speed [rad/s].
+    resistance_ohm : array_like
+        R, armature resistance [Ω].
+    inductance_H : array_like
+        L, armature inductance [H].
+    torque_constant_Nm_per_A : array_like
+        k [N·m/A] = [V·s/rad].
+
+    Returns
+    -------
+    ndarray
+        U, terminal voltage [V], of the broadcast shape.
+    """
+    i = np.asarray(current_A, dtype=float)
+    di = np.asarray(current_rate_A_per_s, dtype=float)
+    w = np.asarray(speed_rad_per_s, dtype=float)
+    return np.asarray(
+        np.asarray(resistance_ohm, dtype=float) * i
+        + np.asarray(inductance_H, dtype=float) * di
+        + np.asarray(torque_constant_Nm_per_A, dtype=float) * w,
+        dtype=float,
+    )
+
+
+class EmaState(NamedTuple):
+    """Inverse-EMA time histories, all of the same broadcast shape (time on the last axis)."""
+
+    surface_torque_Nm: FloatArray
+    """τ_s = J_s·φ̈ + τ_load, torque the gear output applies to the surface [N·m]."""
+    gear_torque_Nm: FloatArray
+    """τ_g, torque at the gear's motor side [N·m]."""
+    motor_torque_Nm: FloatArray
+    """τ_m = J_m·N·φ̈ + b·N·φ̇ + τ_g, electromagnetic motor torque [N·m]."""
+    motor_speed_rad_per_s: FloatArray
+    """ω_m = N·φ̇ [rad/s]."""
+    current_A: FloatArray
+    """I = τ_m / k [A]."""
+    current_rate_A_per_s: FloatArray
+    """dI/dt, numerical (``np.gradient``, second order) [A/s]."""
+    voltage_V: FloatArray
+    """U = R·I + L·dI/dt + k·ω_m [V]."""
+    motor_power_W: FloatArray
+    """P_m = U·I, electrical power at the motor terminals [W]."""
+    surface_power_W: FloatArray
+    """τ_s·φ̇, mechanical power delivered to the surface [W]."""
+    input_power_W: FloatArray
+    """P_in, electrical power drawn from the feeding network [W] (negative: regenerated)."""
+    dissipated_W: FloatArray
+    """Regenerated power the electronics cannot return (regeneration off) and dissipate [W]."""
+
+
+def _check(cond: bool, message: str) -> None:
+    if not cond:
+        raise ValueError(message)
+
+
+def _param(value: ArrayLike, name: str, *, positive: bool = False, at_most_one: bool = False):
+    v = np.asarray(value, dtype=float)
+    _check(bool(np.all(np.isfinite(v))), f"{name} must be finite")
+    if positive:
+        _check(bool(np.all(v > 0.0)), f"{name} must be > 0")
+    else:
+        _check(bool(np.all(v >= 0.0)), f"{name} must be >= 0")
+    if at_most_one:
+        _check(bool(np.all(v <= 1.0)), f"{name} must lie in (0, 1]")
+    return v
+
+
+def _time_derivative(y: FloatArray, time_s: FloatArray) -> FloatArray:
+    """dy/dt along the last axis on the (possibly non-uniform) grid ``time_s``."""
+    n = time_s.shape[-1]
+    if n >= 3:
+        return np.gradient(y, time_s, axis=-1, edge_order=2)
+    if n == 2:
+        return np.gradient(y, time_s, axis=-1, edge_order=1)
+    return np.zeros_like(y)
+
+
+def ema_inverse(
+    time_s: ArrayLike,
+    position_rad: ArrayLike,
+    rate_rad_per_s: ArrayLike,
+    acceleration_rad_per_s2: ArrayLike,
+    hinge_moment_Nm: ArrayLike,
+    *,
+    resistance_ohm: ArrayLike,
+    inductance_H: ArrayLike,
+    torque_constant_Nm_per_A: ArrayLike,
+    inertia_kgm2: ArrayLike,
+    viscous_Nms_per_rad: ArrayLike = 0.0,
+    gear_ratio: ArrayLike,
+    gear_efficiency: ArrayLike,
+    surface_inertia_kgm2: ArrayLike = 0.0,
+    electronics_efficiency: ArrayLike,
+    regeneration: bool = False,
+    current_transform: Callable[[FloatArray], ArrayLike] | None = None,
+) -> EmaState:
+    """Inverse model of an electro-mechanical actuator: surface motion and load → electrical power.
+
+    With φ the surface angle, τ_load the hinge moment the actuator must supply, N the gear ratio
+    (motor angle per surface angle), η_g the gear efficiency, J_m and J_s the motor-rotor and
+    surface inertias, b the motor viscous friction, k the torque constant, R and L the armature
+    resistance and inductance and η_pe the power-electronics efficiency:
+
+    .. math::
+
+        \\tau_s &= J_s\\,\\ddot\\varphi + \\tau_\\mathrm{load} \\\\
+        \\tau_g &= \\begin{cases}
+            \\tau_s / (N\\,\\eta_g) & \\tau_s\\,\\dot\\varphi \\ge 0
+                \\ \\text{(the motor drives the surface)} \\\\
+            \\tau_s\\,\\eta_g / N & \\text{otherwise (the surface back-drives the gear)}
+        \\end{cases} \\\\
+        \\tau_m &= J_m\\,N\\,\\ddot\\varphi + b\\,N\\,\\dot\\varphi + \\tau_g, \\qquad
+        \\omega_m = N\\,\\dot\\varphi, \\qquad I = \\tau_m / k \\\\
+        U &= R\\,I + L\\,\\frac{dI}{dt} + k\\,N\\,\\dot\\varphi, \\qquad P_m = U\\,I \\\\
+        P_\\mathrm{in} &= \\begin{cases}
+            P_m / \\eta_{pe} & P_m \\ge 0 \\\\
+            P_m\\,\\eta_{pe} & P_m < 0,\\ \\text{regeneration} \\\\
+            0 & P_m < 0,\\ \\text{no regeneration (then } P_\\mathrm{diss} = -P_m)
+        \\end{cases}
+
+    At rest (φ̇ = 0) the driving branch applies, so a held load costs τ_s/(N·η_g).
+
+    **Numerical derivative.** The profiles are only guaranteed twice differentiable, so φ⃛ (and
+    hence dI/dt analytically) is not available: dI/dt is computed numerically by
+    ``np.gradient(I, time_s, axis=-1, edge_order=2)`` (second-order central differences inside,
+    second-order one-sided at the ends; first order for two points, 0 for one). Its error is
+    O(h²·d³I/dt³) where I is smooth. Where η_g < 1 the branch switch makes τ_g, hence I,
+    discontinuous; there the difference quotient (and U, P_m, P_in at the one or two neighbouring
+    samples) shows a spike of height ≈ L·ΔI/(2h) that is an artefact of the ideal switch, not a
+    physical quantity; callers may exclude or filter those samples.
+
+    Parameters
+    ----------
+    time_s : array_like, 1-D
+        t, the strictly increasing time grid [s], of length n (may be non-uniform).
+    position_rad : array_like
+        φ, surface angle [rad], shape (..., n) or broadcastable to it (carried for completeness:
+        the equations only use its derivatives).
+    rate_rad_per_s : array_like
+        φ̇ [rad/s], shape (..., n) or broadcastable.
+    acceleration_rad_per_s2 : array_like
+        φ̈ [rad/s²], shape (..., n) or broadcastable.
+    hinge_moment_Nm : array_like
+        τ_load, the hinge moment the actuator must supply (positive in the φ direction) [N·m].
+    resistance_ohm : array_like
+        R ≥ 0, armature resistance [Ω].
+    inductance_H : array_like
+        L ≥ 0, armature inductance [H].
+    torque_constant_Nm_per_A : array_like
+        k > 0, torque constant [N·m/A] (= back-EMF constant [V·s/rad]).
+    inertia_kgm2 : array_like
+        J_m ≥ 0, motor rotor inertia (plus motor-side gear inertia) [kg·m²].
+    viscous_Nms_per_rad : array_like, optional
+        b ≥ 0, motor viscous friction [N·m·s/rad] (default 0).
+    gear_ratio : array_like
+        N > 0, motor angle per surface angle [-].
+    gear_efficiency : array_like
+        η_g in (0, 1] [-].
+    surface_inertia_kgm2 : array_like, optional
+        J_s ≥ 0, surface inertia about the hinge (plus surface-side gear inertia) [kg·m²]
+        (default 0).
+    electronics_efficiency : array_like
+        η_pe in (0, 1], power-electronics efficiency [-].
+    regeneration : bool, optional
+        Whether the electronics return negative motor power to the network (default False).
+    current_transform : callable, optional
+        Applied to the motor current I = τ_m/k (shape (..., n)) before dI/dt, U and the powers
+        are computed, e.g. the Monte Carlo uncertainty ``lambda i: alpha * i + delta`` of the
+        paper's section 6; its result may add leading (sample) axes. The torques and speeds stay
+        those the motion demands; ``current_A`` and everything electrical follow the transformed
+        current. Default None: no transformation.
+
+    All parameters are scalars or arrays broadcasting against the profiles, e.g. shape
+    (samples, 1) for one value per Monte Carlo sample.
+
+    Returns
+    -------
+    EmaState
+        Every field of the broadcast shape (..., n); see :class:`EmaState` for units.
+
+    Raises
+    ------
+    ValueError
+        If ``time_s`` is not a 1-D strictly increasing finite grid, a profile's last axis does not
+        match it, or a parameter is out of range.
+    """
+    t = np.asarray(time_s, dtype=float)
+    _check(t.ndim == 1 and t.size >= 1, "time_s must be a non-empty one-dimensional grid")
+    _check(bool(np.all(np.isfinite(t))), "time_s must be finite")
+    _check(t.size < 2 or bool(np.all(np.diff(t) > 0.0)), "time_s must be strictly increasing")
+
+    r = _param(resistance_ohm, "resistance_ohm")
+    ind = _param(inductance_H, "inductance_H")
+    k = _param(torque_constant_Nm_per_A, "torque_constant_Nm_per_A", positive=True)
+    j_m = _param(inertia_kgm2, "inertia_kgm2")
+    b = _param(viscous_Nms_per_rad, "viscous_Nms_per_rad")
+    n_g = _param(gear_ratio, "gear_ratio", positive=True)
+    eta_g = _param(gear_efficiency, "gear_efficiency", positive=True, at_most_one=True)
+    j_s = _param(surface_inertia_kgm2, "surface_inertia_kgm2")
+    eta_pe = _param(
+        electronics_efficiency, "electronics_efficiency", positive=True, at_most_one=True
+    )
+
+    phi = np.asarray(position_rad, dtype=float)
+    dphi = np.asarray(rate_rad_per_s, dtype=float)
+    ddphi = np.asarray(acceleration_rad_per_s2, dtype=float)
+    tau_load = np.asarray(hinge_moment_Nm, dtype=float)
+
+    try:
+        shape = np.broadcast_shapes(
+            t.shape,
+            phi.shape,
+            dphi.shape,
+            ddphi.shape,
+            tau_load.shape,
+            r.shape,
+            ind.shape,
+            k.shape,
+            j_m.shape,
+            b.shape,
+            n_g.shape,
+            eta_g.shape,
+            j_s.shape,
+            eta_pe.shape,
+        )
+    except ValueError as exc:
+        raise ValueError(
+            f"ema_inverse: profiles and parameters do not broadcast against the time grid "
+            f"of {t.size} points ({exc})"
+        ) from None
+    _check(shape[-1] == t.size, "ema_inverse: the profiles' last axis must be the time axis")
+
+    tau_s = j_s * ddphi + tau_load
+    driving = tau_s * dphi >= 0.0
+    tau_g = np.where(driving, tau_s / (n_g * eta_g), tau_s * eta_g / n_g)
+    tau_m = j_m * n_g * ddphi + b * n_g * dphi + tau_g
+    omega_m = n_g * dphi
+    current = np.broadcast_to(tau_m / k, shape)
+    if current_transform is not None:
+        current = np.asarray(current_transform(current), dtype=float)
+        try:
+            shape = np.broadcast_shapes(shape, current.shape)
+        except ValueError:
+            raise ValueError(
+                f"ema_inverse: current_transform returned shape {current.shape}, which does not "
+                f"broadcast against {shape}"
+            ) from None
+        _check(shape[-1] == t.size, "ema_inverse: current_transform must keep the time axis last")
+        current = np.broadcast_to(current, shape)
+    current_rate = _time_derivative(current, t)
+    voltage = dc_motor_voltage(current, current_rate, omega_m, r, ind, k)
+    p_m = voltage * current
+    flow = constant_efficiency(p_m, eta_pe, bidirectional=regeneration)
+
+    def full(x: ArrayLike) -> FloatArray:
+        return np.array(np.broadcast_to(np.asarray(x, dtype=float), shape))
+
+    return EmaState(
+        surface_torque_Nm=full(tau_s),
+        gear_torque_Nm=full(tau_g),
+        motor_torque_Nm=full(tau_m),
+        motor_speed_rad_per_s=full(omega_m),
+        current_A=full(current),
+        current_rate_A_per_s=full(current_rate),
+        voltage_V=full(voltage),
+        motor_power_W=full(p_m),
+        surface_power_W=full(tau_s * dphi),
+        input_power_W=full(flow.input_W),
+        dissipated_W=full(flow.dissipated_W),
+    )

@@ -1,0 +1,104 @@
+"""Engine law: the extra fuel an engine burns for its shaft-power and bleed-air offtakes.
+
+Linear sensitivities about the operating point (the off-design engine deck is not modelled):
+the fuel flow reported is the *extra* fuel caused by the offtakes, not the engine's total burn.
+Typical figures (see ``/work/shared/REFERENCES.md``): 0.125–0.17 kg/h per kW of shaft power
+(Scholz et al., AST 2013; pyCycle ``high_bypass_turbofan``, derived) and 62–75 kg/h per kg/s of
+customer bleed (pyCycle, derived), i.e. ``bleed_fuel_ratio`` ≈ 0.017–0.021.
+
+All functions are vectorised: scalar-or-array in, ndarray out, time on the last axis and any
+leading axes (Monte Carlo samples) broadcast.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["J_PER_KWH", "fuel_burned_kg", "fuel_flow_kg_per_s"]
+
+FloatArray = NDArray[np.float64]
+
+J_PER_KWH = 3.6e6
+"""Joules in one kilowatt-hour."""
+
+
+def fuel_flow_kg_per_s(
+    shaft_power_W: ArrayLike,
+    shaft_sfc_kg_per_kWh: ArrayLike,
+    bleed_kg_per_s: ArrayLike = 0.0,
+    bleed_fuel_ratio: ArrayLike = 0.0,
+) -> FloatArray:
+    """Extra fuel mass flow due to shaft-power and bleed offtakes.
+
+    .. math::
+
+        \\dot m_f = \\frac{\\mathrm{sfc}_P \\cdot P_\\mathrm{shaft}}{3.6\\times10^{6}}
+                   + r_b \\, \\dot m_\\mathrm{bleed}
+
+    with sfc_P in kg/kWh and P_shaft in W (3.6e6 J per kWh), r_b in kg of fuel per kg of bleed.
+
+    The law is linear on purpose: a negative shaft power (power put *into* the shaft, e.g. a
+    starter-generator motoring the spool or regenerated power) gives a negative extra fuel flow,
+    a fuel credit at the same sensitivity. Callers that do not want credits clip the power first.
+
+    Parameters
+    ----------
+    shaft_power_W : array_like
+        P_shaft, shaft-power offtake [W] (negative: power put into the shaft).
+    shaft_sfc_kg_per_kWh : array_like
+        sfc_P ≥ 0, extra fuel per shaft energy taken off [kg/kWh].
+    bleed_kg_per_s : array_like, optional
+        ṁ_bleed, bleed-air mass flow taken off [kg/s] (default 0).
+    bleed_fuel_ratio : array_like, optional
+        r_b ≥ 0, extra fuel mass flow per bleed mass flow [-] (default 0).
+
+    Returns
+    -------
+    ndarray
+        ṁ_f, extra fuel mass flow [kg/s], of the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``shaft_sfc_kg_per_kWh`` or ``bleed_fuel_ratio`` is negative or not finite.
+    """
+    sfc = np.asarray(shaft_sfc_kg_per_kWh, dtype=float)
+    ratio = np.asarray(bleed_fuel_ratio, dtype=float)
+    if not np.all(np.isfinite(sfc)) or not np.all(sfc >= 0.0):
+        raise ValueError("shaft_sfc_kg_per_kWh must be finite and >= 0")
+    if not np.all(np.isfinite(ratio)) or not np.all(ratio >= 0.0):
+        raise ValueError("bleed_fuel_ratio must be finite and >= 0")
+    return np.asarray(
+        sfc * np.asarray(shaft_power_W, dtype=float) / J_PER_KWH
+        + ratio * np.asarray(bleed_kg_per_s, dtype=float),
+        dtype=float,
+    )
+
+
+def fuel_burned_kg(time_s: ArrayLike, fuel_flow: ArrayLike) -> FloatArray:
+    """Fuel mass burned over the grid: the trapezoidal integral of the fuel flow.
+
+    .. math:: m_f = \\int_{t_0}^{t_{n-1}} \\dot m_f\\,dt
+
+    Parameters
+    ----------
+    time_s : array_like, 1-D
+        t, time grid of n points [s].
+    fuel_flow : array_like
+        ṁ_f [kg/s], shape (..., n).
+
+    Returns
+    -------
+    ndarray
+        m_f [kg], shape (...) (0-d for a single history; 0 for a one-point grid).
+    """
+    t = np.asarray(time_s, dtype=float)
+    q = np.asarray(fuel_flow, dtype=float)
+    if t.ndim != 1:
+        raise ValueError("time_s must be one-dimensional")
+    q = np.broadcast_to(q, np.broadcast_shapes(q.shape, t.shape))
+    if t.size < 2:
+        return np.zeros(q.shape[:-1])
+    # trapezoidal rule written out (np.trapezoid is numpy >= 2 only)
+    return np.asarray(np.sum(0.5 * (q[..., 1:] + q[..., :-1]) * np.diff(t), axis=-1), dtype=float)

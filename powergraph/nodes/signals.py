@@ -1,0 +1,342 @@
+"""Evaluation of signals (:mod:`powergraph.schema.signals`) on a time grid, with two derivatives.
+
+The inverse models need a signal ``u(t)`` together with ``du/dt`` and ``d²u/dt²``:
+:func:`evaluate` returns all three as a :class:`SignalValue`.
+
+Filtered signals
+----------------
+``filter: {cutoff_Hz: f_c}`` passes the raw signal through the critically damped low-pass filter
+``H(s) = ω²/(s+ω)²``, ``ω = 2π·f_c``, started at steady state. The raw signal is evaluated on a
+uniform *fine grid* spanning ``[t[0], t[-1]]`` whose step is at most
+
+- the step of ``t`` (for a uniform ``t`` the fine grid is an integer refinement of ``t``, so the
+  output is sampled exactly at ``t`` without interpolation),
+- the smallest spacing of the data samples (tables and CSV columns),
+- the period over :data:`SINE_POINTS_PER_PERIOD` (100) for sines: the filter sees the sine as
+  linear between fine-grid points, which changes its amplitude by about (2π/100)²/12 ≈ 3e-4,
+
+filtered there (:func:`critically_damped_lowpass`: exact for an input that is linear between the
+fine-grid points) and sampled at ``t``. The fine grid never has more than
+``max(FINE_GRID_CAP, t.size)`` points (:data:`FINE_GRID_CAP` = 2²² ≈ 4.2 million, about 32 MB per
+array): beyond that the refinement is coarsened (never coarser than ``t`` itself when ``t`` is
+uniform), so very fine data or a fast sine over a long interval is filtered at that resolution.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike
+from scipy.interpolate import CubicSpline
+from scipy.signal import lfilter
+
+from powergraph.errors import ModelError
+from powergraph.schema.signals import (
+    CsvSignal,
+    Signal,
+    SineSignal,
+    TableSignal,
+    coverage_problem,
+)
+
+__all__ = [
+    "FINE_GRID_CAP",
+    "SINE_POINTS_PER_PERIOD",
+    "SignalValue",
+    "critically_damped_lowpass",
+    "evaluate",
+]
+
+#: Most points of the fine grid a filtered signal is computed on (unless ``t`` has more).
+FINE_GRID_CAP = 2**22
+
+#: Fine-grid points per period when filtering a sine.
+SINE_POINTS_PER_PERIOD = 100
+
+# A grid whose steps differ by less than this fraction of the mean step counts as uniform.
+_UNIFORM_RTOL = 1e-6
+
+
+class SignalValue(NamedTuple):
+    """A signal and its first two time derivatives on a time grid.
+
+    Attributes
+    ----------
+    value : numpy.ndarray
+        u(t), in the unit of the signal; shape ``t.shape``.
+    d1 : numpy.ndarray
+        du/dt, in the unit of the signal per second [1/s].
+    d2 : numpy.ndarray
+        d²u/dt², in the unit of the signal per second squared [1/s²].
+
+    For constant signals the three arrays are read-only broadcast views: do not write into them.
+    """
+
+    value: np.ndarray
+    d1: np.ndarray
+    d2: np.ndarray
+
+
+def evaluate(signal: Signal, t: ArrayLike) -> SignalValue:
+    """Evaluate a signal and its first two derivatives on the time grid ``t``.
+
+    Parameters
+    ----------
+    signal : Signal
+        A number, :class:`~powergraph.schema.signals.SineSignal`,
+        :class:`~powergraph.schema.signals.TableSignal` or
+        :class:`~powergraph.schema.signals.CsvSignal`.
+    t : array_like
+        Time grid [s], 1-D and strictly increasing (normally uniform).
+
+    Returns
+    -------
+    SignalValue
+        ``(value, d1, d2)``, each of shape ``t.shape``:
+
+        - constant ``c``: ``u = c``, ``u' = u'' = 0`` (read-only broadcast views, no memory);
+        - sine: ``u = offset + A·sin(2πf·t + φ)``, ``u' = 2πf·A·cos(2πf·t + φ)``,
+          ``u'' = −(2πf)²·A·sin(2πf·t + φ)``;
+        - table / CSV, between the samples ``(t_k, u_k)``:
+          ``linear``: ``u = u_k + s_k·(t − t_k)``, ``s_k = (u_{k+1} − u_k)/(t_{k+1} − t_k)``,
+          ``u' = s_k``, ``u'' = 0``; ``cubic``: the not-a-knot C2 cubic spline and its
+          derivatives; ``hold``: ``u = u_k`` for ``t_k ≤ t < t_{k+1}``, ``u' = u'' = 0``.
+          Outside ``[t_0, t_last]``: ``extrapolation: hold`` keeps the end value with zero
+          derivatives, ``extend`` continues the end segment's interpolant, ``error`` refuses;
+        - ``filter: {cutoff_Hz: f_c}``: the output ``y`` of ``H(s) = ω²/(s+ω)²``,
+          ``ω = 2π·f_c`` [rad/s], driven by the raw signal ``u`` and started at steady state
+          (``y(t_0) = u(t_0)``, ``y'(t_0) = 0``), with ``y'`` and
+          ``y'' = ω²·(u − y) − 2ω·y'`` (see the module docstring for the fine grid).
+
+    Raises
+    ------
+    powergraph.errors.ModelError
+        ``loc=("extrapolation",)`` (relative to the signal) when ``extrapolation`` is ``error``
+        and ``t`` reaches outside the data.
+    ValueError
+        When ``t`` is not a 1-D, finite, strictly increasing array.
+    """
+    t = _check_grid(t)
+    _check_coverage(signal, t)
+    filt = None if _is_constant(signal) else signal.filter  # type: ignore[union-attr]
+    if filt is None or t.size == 0:
+        return _raw(signal, t)
+    return _filtered(signal, t, filt.cutoff_Hz)
+
+
+def critically_damped_lowpass(
+    u: ArrayLike, step_s: float, cutoff_Hz: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Filter uniformly sampled ``u`` through ``H(s) = ω²/(s+ω)²``, started at steady state.
+
+    The filter is the cascade ``w' = ω·(u − w)``, ``y' = ω·(w − y)`` with ``ω = 2π·cutoff_Hz``
+    [rad/s], started at ``w = y = u[..., 0]`` (so ``y' = 0``). Its exact discretisation for an
+    input that is linear between samples (first-order hold), with ``x = ω·h``, ``p = e^{−x}``::
+
+        w[k+1] = p·w[k] + g0·u[k] + g1·u[k+1]
+        y[k+1] = p·y[k] + x·p·w[k] + c0·u[k] + c1·u[k+1]
+
+        g1 = 1 − (1 − p)/x,              g0 = (1 − p) − g1
+        c0 = (2 − (x² + 2x + 2)·p)/x,    c1 = 1 − (1 + x)·p − c0
+
+    is applied with :func:`scipy.signal.lfilter` (two first-order recursions on the deviation from
+    ``u[..., 0]``, well conditioned even for ``x ≪ 1``; the coefficients use their Taylor series for
+    ``x ≤ 1``). Then ``y' = ω·(w − y)`` and ``y'' = ω²·(u − y) − 2ω·y'``.
+
+    Parameters
+    ----------
+    u : array_like
+        Input samples, time on the last axis (leading axes broadcast), uniform step ``step_s``.
+    step_s : float
+        Sampling step h [s], > 0.
+    cutoff_Hz : float
+        Cut-off frequency f_c [Hz], > 0.
+
+    Returns
+    -------
+    y, dy, ddy : numpy.ndarray
+        The filtered signal, its first [1/s] and second [1/s²] time derivatives, shaped like ``u``.
+    """
+    u = np.asarray(u, dtype=float)
+    if not step_s > 0 or not cutoff_Hz > 0:
+        raise ValueError(f"step_s and cutoff_Hz must be > 0, got {step_s!r} and {cutoff_Hz!r}")
+    omega = 2.0 * math.pi * cutoff_Hz
+    if u.shape[-1:] in ((), (0,)):
+        empty = np.zeros_like(u)
+        return u.copy(), empty, empty.copy()
+    x = omega * step_s
+    p, g0, g1, c0, c1 = _foh_coefficients(x)
+    u0 = u[..., :1]
+    du = u - u0
+    w = lfilter([g1, g0], [1.0, -p], du, axis=-1)
+    v = c1 * du
+    v[..., 1:] += c0 * du[..., :-1] + (x * p) * w[..., :-1]
+    y = lfilter([1.0], [1.0, -p], v, axis=-1)
+    dy = omega * (w - y)
+    ddy = omega**2 * (du - y) - 2.0 * omega * dy
+    return y + u0, dy, ddy
+
+
+def _foh_coefficients(x: float) -> tuple[float, float, float, float, float]:
+    """``p, g0, g1, c0, c1`` of :func:`critically_damped_lowpass` for ``x = ω·h``."""
+    p = math.exp(-x)
+    q = -math.expm1(-x)  # 1 − p without cancellation
+    if x <= 1.0:
+        # Alternating series with decreasing terms: full precision, no cancellation.
+        g1 = 0.0  # 1 − (1 − e^−x)/x   = Σ_{n≥1} (−1)^{n+1} xⁿ/(n+1)!
+        i1 = 0.0  # 1 − (1 + x)·e^−x   = Σ_{n≥2} (−1)ⁿ (n−1) xⁿ/n!
+        c0 = 0.0  # (2 − (x²+2x+2)e^−x)/x = Σ_{m≥0} (−1)^m x^{m+2}/(m!·(m+3))
+        power = 1.0  # xⁿ
+        factorial = 1.0  # n!
+        for n in range(1, 30):
+            power *= x
+            factorial *= n
+            sign = 1.0 if n % 2 else -1.0  # (−1)^{n+1}
+            g1 += sign * power / (factorial * (n + 1))
+            if n >= 2:
+                i1 -= sign * (n - 1) * power / factorial
+                m = n - 2
+                c0 += -sign * power / (math.factorial(m) * (m + 3))
+    else:
+        g1 = 1.0 - q / x
+        i1 = 1.0 - (1.0 + x) * p
+        c0 = (2.0 - (x * x + 2.0 * x + 2.0) * p) / x
+    return p, q - g1, g1, c0, i1 - c0
+
+
+def _check_grid(t: ArrayLike) -> np.ndarray:
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1:
+        raise ValueError(f"the time grid must be a 1-D array, got shape {t.shape}")
+    if t.size and not np.all(np.isfinite(t)):
+        raise ValueError("the time grid must be finite")
+    if t.size > 1 and not np.all(np.diff(t) > 0):
+        raise ValueError("the time grid must be strictly increasing")
+    return t
+
+
+def _is_constant(signal: Signal) -> bool:
+    return isinstance(signal, numbers.Real) and not isinstance(signal, (bool, np.bool_))
+
+
+def _check_coverage(signal: Signal, t: np.ndarray) -> None:
+    if t.size and isinstance(signal, (TableSignal, CsvSignal)):
+        problem = coverage_problem(signal, float(t[0]), float(t[-1]))
+        if problem is not None:
+            raise ModelError(problem, loc=("extrapolation",))
+
+
+def _data(signal: TableSignal | CsvSignal) -> tuple[np.ndarray, np.ndarray]:
+    if isinstance(signal, TableSignal):
+        return np.asarray(signal.table.time_s, dtype=float), np.asarray(signal.table.value, float)
+    return signal.time_s, signal.value
+
+
+def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
+    """The unfiltered signal (the filter field, if any, is ignored)."""
+    if _is_constant(signal):
+        zero = np.broadcast_to(np.float64(0.0), t.shape)
+        return SignalValue(np.broadcast_to(np.float64(signal), t.shape), zero, zero)
+    if isinstance(signal, SineSignal):
+        spec = signal.sine
+        omega = 2.0 * math.pi * spec.frequency_Hz
+        angle = omega * t + spec.phase_rad
+        sin = np.sin(angle)
+        amplitude = spec.amplitude
+        return SignalValue(
+            spec.offset + amplitude * sin,
+            (amplitude * omega) * np.cos(angle),
+            (-amplitude * omega**2) * sin,
+        )
+    if isinstance(signal, (TableSignal, CsvSignal)):
+        times, values = _data(signal)
+        return _interpolate(times, values, signal.interpolation, signal.extrapolation, t)
+    raise TypeError(f"not a signal: {signal!r}")
+
+
+def _interpolate(
+    times: np.ndarray, values: np.ndarray, interpolation: str, extrapolation: str, t: np.ndarray
+) -> SignalValue:
+    """Interpolate samples at ``t``; "error" extrapolation (checked before) acts as "hold"."""
+    extend = extrapolation == "extend"
+    inside = (t >= times[0]) & (t <= times[-1])
+    if interpolation == "cubic":
+        spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
+        where = t if extend else np.clip(t, times[0], times[-1])
+        value, d1, d2 = spline(where), spline(where, 1), spline(where, 2)
+        if not extend:
+            d1[~inside] = 0.0
+            d2[~inside] = 0.0
+        return SignalValue(value, d1, d2)
+    if interpolation == "linear":
+        slopes = np.diff(values) / np.diff(times)
+        segment = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 2)
+        d1 = slopes[segment]
+        if extend:
+            value = values[segment] + d1 * (t - times[segment])
+        else:
+            value = np.interp(t, times, values)
+            d1[~inside] = 0.0
+        return SignalValue(value, d1, np.zeros_like(t))
+    if interpolation == "hold":
+        sample = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 1)
+        return SignalValue(values[sample], np.zeros_like(t), np.zeros_like(t))
+    raise ValueError(f"unknown interpolation {interpolation!r}")
+
+
+def _fine_step(signal: Signal) -> float:
+    """The largest fine-grid step that resolves the raw signal [s] (inf when anything goes)."""
+    if isinstance(signal, SineSignal):
+        frequency = signal.sine.frequency_Hz
+        return 1.0 / (SINE_POINTS_PER_PERIOD * frequency) if frequency > 0 else math.inf
+    if isinstance(signal, (TableSignal, CsvSignal)):
+        times, _ = _data(signal)
+        return float(np.min(np.diff(times)))
+    return math.inf
+
+
+def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:
+    if t.size == 1:
+        u = _raw(signal, t).value
+        return SignalValue(np.array(u, dtype=float), np.zeros(1), np.zeros(1))
+    steps = np.diff(t)
+    span = float(t[-1] - t[0])
+    target = min(_fine_step(signal), float(steps.min()))
+    intervals = t.size - 1
+    if float(np.ptp(steps)) <= _UNIFORM_RTOL * span / intervals:
+        # Integer refinement of a uniform t: sample the output exactly at t.
+        refine = max(1, math.ceil(span / intervals / target * (1.0 - 1e-9)))
+        refine = min(refine, max(1, (FINE_GRID_CAP - 1) // intervals))
+        fine = np.linspace(t[0], t[-1], intervals * refine + 1)
+        fine[::refine] = t
+        u = _raw(signal, fine).value
+        y, dy, ddy = critically_damped_lowpass(u, span / (intervals * refine), cutoff_Hz)
+        return SignalValue(y[::refine].copy(), dy[::refine].copy(), ddy[::refine].copy())
+    count = min(math.ceil(span / target * (1.0 - 1e-9)) + 1, max(FINE_GRID_CAP, t.size))
+    fine = np.linspace(t[0], t[-1], count)
+    h = span / (count - 1)
+    u = _raw(signal, fine).value
+    y, dy, ddy = critically_damped_lowpass(u, h, cutoff_Hz)
+    # Cubic Hermite interpolation of y (with y') and y' (with y''); linear for y''.
+    k = np.clip(((t - t[0]) / h).astype(np.intp), 0, count - 2)
+    s = np.clip((t - fine[k]) / h, 0.0, 1.0)
+    return SignalValue(
+        _hermite(y, dy, k, s, h),
+        _hermite(dy, ddy, k, s, h),
+        ddy[k] + s * (ddy[k + 1] - ddy[k]),
+    )
+
+
+def _hermite(f: np.ndarray, df: np.ndarray, k: np.ndarray, s: np.ndarray, h: float) -> np.ndarray:
+    """Cubic Hermite interpolation on a uniform grid: interval ``k``, local coordinate ``s``."""
+    s2 = s * s
+    s3 = s2 * s
+    return (
+        (2 * s3 - 3 * s2 + 1) * f[k]
+        + (s3 - 2 * s2 + s) * h * df[k]
+        + (-2 * s3 + 3 * s2) * f[k + 1]
+        + (s3 - s2) * h * df[k + 1]
+    )

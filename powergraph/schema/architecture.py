@@ -1,0 +1,101 @@
+"""The architecture file model, built from the registered node types."""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import Field, PositiveFloat, PrivateAttr, StringConstraints, create_model, model_validator
+
+from powergraph.schema.base import Strict
+from powergraph.schema.nodes import NODE_NAME_PATTERN, PARAM_MODELS, NodeParams
+
+FORMAT = "powergraph/1"
+MAX_POINTS = 50_000_000
+
+
+class TimeGrid(Strict):
+    """The simulated interval and output grid: t_k = start_s + k·step_s up to stop_s."""
+
+    start_s: float = 0.0
+    stop_s: float
+    step_s: PositiveFloat
+
+    @model_validator(mode="after")
+    def _check(self) -> TimeGrid:
+        if not self.stop_s > self.start_s:
+            raise ValueError(f"stop_s ({self.stop_s}) must be greater than start_s ({self.start_s})")
+        intervals = (self.stop_s - self.start_s) / self.step_s
+        if intervals + 1 > MAX_POINTS:
+            raise ValueError(f"the grid has {intervals + 1:,.0f} points; at most {MAX_POINTS:,}")
+        if abs(intervals - round(intervals)) > 1e-6 * max(1.0, intervals):
+            raise ValueError(
+                f"stop_s - start_s = {self.stop_s - self.start_s:g} s is not a whole number of "
+                f"steps of {self.step_s:g} s")
+        return self
+
+    @property
+    def points(self) -> int:
+        return round((self.stop_s - self.start_s) / self.step_s) + 1
+
+    def grid(self) -> np.ndarray:
+        """The time grid, s."""
+        return self.start_s + self.step_s * np.arange(self.points, dtype=float)
+
+
+NodeName = Annotated[str, StringConstraints(pattern=NODE_NAME_PATTERN)]
+
+
+class ArchitectureBase(Strict):
+    """Top-level fields of an architecture file (``nodes`` is added per registered types)."""
+
+    format: Literal["powergraph/1"] = Field(description="file format and version")
+    name: str = Field(min_length=1)
+    description: str = ""
+    extends: str | None = Field(None, description="base architecture, relative to this file")
+    library: list[str] = Field(
+        default_factory=list, description="extra preset library folders or files, relative to this file")
+    time: TimeGrid
+    uncertain: bool = Field(False, description="turn every uncertainty block on")
+
+    _source: Any = PrivateAttr(default=None)
+    _path: Any = PrivateAttr(default=None)
+
+    nodes: dict[str, NodeParams]
+
+    @property
+    def source(self) -> Any:
+        """The :class:`~powergraph.schema.load.Source` this architecture was loaded from, if any."""
+        return self._source
+
+    @property
+    def path(self) -> Any:
+        return self._path
+
+
+@cache
+def _architecture_model(types: tuple[str, ...]) -> type[ArchitectureBase]:
+    models = tuple(PARAM_MODELS[t] for t in types)
+    if not models:
+        raise RuntimeError("no node types registered: import powergraph.nodes first")
+    union: Any = models[0] if len(models) == 1 else Annotated[
+        _union(models), Field(discriminator="type")]
+    return create_model(  # type: ignore[call-overload, no-any-return]
+        "Architecture",
+        __base__=ArchitectureBase,
+        nodes=(dict[NodeName, union], Field(min_length=1)),
+    )
+
+
+def _union(models: tuple[type, ...]) -> Any:
+    out: Any = models[0]
+    for m in models[1:]:
+        out = out | m
+    return out
+
+
+def architecture_model() -> type[ArchitectureBase]:
+    """The pydantic model of an architecture file with every node type registered so far."""
+    return _architecture_model(tuple(sorted(PARAM_MODELS)))
+

@@ -1,0 +1,364 @@
+"""Architecture files → validated models, every problem located as FILE:LINE:COL and dotted path.
+
+Steps: read YAML with positions → resolve file paths relative to the file that names them →
+``extends`` (deep merge into the base) → library presets → pydantic validation → consistency checks.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+
+from powergraph.errors import InputError, Loc, Problem, SchemaError
+from powergraph.schema.architecture import ArchitectureBase, architecture_model
+from powergraph.schema.checks import check_architecture
+from powergraph.schema.hints import did_you_mean
+from powergraph.schema.library import Preset, builtin_library_dir, load_presets
+from powergraph.schema.nodes import PARAM_MODELS
+from powergraph.schema.yamlload import SourceMap, read_yaml
+
+SIGNAL_FORMS = frozenset({"sine", "table", "csv"})
+MAX_EXTENDS_DEPTH = 16
+MAX_PRESET_DEPTH = 16
+
+
+@dataclass
+class Source:
+    """Where an architecture came from: merged raw data and the position of every location."""
+
+    file: str
+    data: dict[str, Any]
+    smap: SourceMap
+    files: list[str] = field(default_factory=list)  # the file and every base it extends
+    presets: dict[str, list[str]] = field(default_factory=dict)  # node → preset chain
+
+    def problem(self, message: str, loc: Loc, *, prefer_key: bool = False) -> Problem:
+        """A :class:`Problem` at ``loc`` (or its closest located parent)."""
+        pos = self.smap.locate(loc, prefer_key=prefer_key) or (self.file, 1, 1)
+        return Problem(message, tuple(loc), *pos)
+
+
+# --------------------------------------------------------------------------- raw files, extends
+
+
+def _resolve_paths(data: Any, base_dir: Path) -> None:
+    """Make CSV paths and library entries absolute, relative to the file that names them."""
+    if isinstance(data, dict):
+        if isinstance(data.get("csv"), str):
+            data["csv"] = str((base_dir / data["csv"]).resolve())
+        for value in data.values():
+            _resolve_paths(value, base_dir)
+    elif isinstance(data, list):
+        for value in data:
+            _resolve_paths(value, base_dir)
+
+
+def _replaces(key: Any, old: Any, new: Any) -> bool:
+    """True when ``new`` must replace ``old`` whole instead of merging into it."""
+    if key == "from":
+        return True
+    forms_new = SIGNAL_FORMS & set(new)
+    return bool(forms_new) and forms_new != SIGNAL_FORMS & set(old)
+
+
+def deep_merge(base: dict[Any, Any], over: dict[Any, Any], loc: Loc, smap: SourceMap,
+               over_smap: SourceMap) -> None:
+    """Merge ``over`` into ``base`` in place (``null`` deletes a key); positions follow the data."""
+    for key, value in over.items():
+        child = (*loc, key)
+        old = base.get(key)
+        if value is None:
+            base.pop(key, None)
+            smap.drop(child)
+        elif isinstance(value, dict) and isinstance(old, dict) and not _replaces(key, old, value):
+            deep_merge(old, value, child, smap, over_smap)
+            for table, src in ((smap.keys, over_smap.keys), (smap.values, over_smap.values)):
+                if child in src:
+                    table[child] = src[child]
+        else:
+            base[key] = copy.deepcopy(value)
+            smap.drop(child)
+            smap.update(over_smap.moved(child, child))
+
+
+def _load_raw(path: Path, chain: list[Path]) -> tuple[dict[str, Any], SourceMap, list[str]]:
+    data, smap = read_yaml(path)
+    if not isinstance(data, dict):
+        pos = smap.locate(()) or (str(path), 1, 1)
+        raise SchemaError([Problem("an architecture file is a mapping (format:, name:, nodes: ...)",
+                                   (), *pos)])
+    _resolve_paths(data.get("nodes"), path.parent)
+    if isinstance(data.get("library"), list):
+        data["library"] = [str((path.parent / e).resolve()) if isinstance(e, str) else e
+                           for e in data["library"]]
+    base_name = data.get("extends")
+    if base_name is None:
+        return data, smap, [str(path)]
+    where = smap.locate(("extends",)) or (str(path), 1, 1)
+    if not isinstance(base_name, str):
+        raise SchemaError([Problem("'extends' takes a file path", ("extends",), *where)])
+    base_path = (path.parent / base_name).resolve()
+    if base_path in chain:
+        cycle = " → ".join(p.name for p in [*chain, base_path])
+        raise SchemaError([Problem(f"'extends' makes a cycle: {cycle}", ("extends",), *where)])
+    if len(chain) > MAX_EXTENDS_DEPTH:
+        raise SchemaError([Problem("'extends' chain is too long", ("extends",), *where)])
+    if not base_path.is_file():
+        raise SchemaError([Problem(f"base architecture not found: {base_path}", ("extends",), *where)])
+    base, base_smap, files = _load_raw(base_path, [*chain, base_path])
+    merged, msmap = _merge_architectures(base, base_smap, data, smap)
+    return merged, msmap, [str(path), *files]
+
+
+def _merge_architectures(base: dict[str, Any], base_smap: SourceMap, over: dict[str, Any],
+                         over_smap: SourceMap) -> tuple[dict[str, Any], SourceMap]:
+    merged = copy.deepcopy(base)
+    smap = SourceMap(dict(base_smap.values), dict(base_smap.keys))
+    for key, value in over.items():
+        if key == "nodes" and isinstance(value, dict) and isinstance(merged.get("nodes"), dict):
+            nodes = merged["nodes"]
+            for name, node in value.items():
+                loc = ("nodes", name)
+                old = nodes.get(name)
+                same_type = (isinstance(node, dict) and isinstance(old, dict)
+                             and node.get("type", old.get("type")) == old.get("type"))
+                if node is not None and same_type:
+                    deep_merge(old, node, loc, smap, over_smap)
+                    smap.keys[loc] = over_smap.keys.get(loc, smap.keys.get(loc, ("", 1, 1)))
+                elif node is None:  # `name: null` removes a base node
+                    nodes.pop(name, None)
+                    smap.drop(loc)
+                else:
+                    nodes[name] = copy.deepcopy(node)
+                    smap.drop(loc)
+                    smap.update(over_smap.moved(loc, loc))
+                    if loc in over_smap.keys:
+                        smap.keys[loc] = over_smap.keys[loc]
+        elif key == "time" and isinstance(value, dict) and isinstance(merged.get("time"), dict):
+            deep_merge(merged["time"], value, ("time",), smap, over_smap)
+        elif key == "library" and isinstance(value, list) and isinstance(merged.get("library"), list):
+            merged["library"] = merged["library"] + value
+        else:
+            merged[key] = copy.deepcopy(value)
+            smap.drop((key,))
+            smap.update(over_smap.moved((key,), (key,)))
+            if (key,) in over_smap.keys:
+                smap.keys[(key,)] = over_smap.keys[(key,)]
+    return merged, smap
+
+
+# --------------------------------------------------------------------------- presets
+
+
+def _apply_presets(source: Source, presets: dict[str, Preset]) -> None:
+    nodes = source.data.get("nodes")
+    if not isinstance(nodes, dict):
+        return
+    for name, node in list(nodes.items()):
+        if not isinstance(node, dict):
+            continue
+        chain: list[str] = []
+        while isinstance(node.get("type"), str) and node["type"] not in PARAM_MODELS \
+                and node["type"] in presets:
+            preset = presets[node["type"]]
+            if preset.name in chain or len(chain) > MAX_PRESET_DEPTH:
+                raise SchemaError([source.problem(
+                    f"presets refer to each other in a cycle: {' → '.join([*chain, preset.name])}",
+                    ("nodes", name, "type"))])
+            chain.append(preset.name)
+            loc = ("nodes", name)
+            merged = copy.deepcopy(preset.body)
+            own = {k: v for k, v in node.items() if k != "type"}
+            # A value the node sets itself no longer comes from the preset's reference.
+            refs = merged.get("references")
+            if isinstance(refs, dict):
+                for key in own:
+                    refs.pop(key, None)
+            smap = preset.source.moved((), loc)
+            node_smap = source.smap.moved(loc, loc)
+            deep_merge(merged, own, loc, smap, node_smap)
+            smap.keys[loc] = source.smap.keys.get(loc, (source.file, 1, 1))
+            smap.values[(*loc, "type")] = source.smap.values.get((*loc, "type"), (source.file, 1, 1))
+            source.smap.drop(loc)
+            source.smap.update(smap)
+            nodes[name] = node = merged
+        if chain:
+            source.presets[name] = chain
+
+
+# --------------------------------------------------------------------------- pydantic errors
+
+
+def _walk_raw(data: Any, loc: tuple[Any, ...], keep_last: bool) -> Loc:
+    """Drop the union tags pydantic puts in error locations: keep only parts present in the data."""
+    out: list[Any] = []
+    current = data
+    for i, part in enumerate(loc):
+        last = i == len(loc) - 1
+        if isinstance(current, dict) and part in current:
+            out.append(part)
+            current = current[part]
+        elif isinstance(current, list) and isinstance(part, int) and 0 <= part < len(current):
+            out.append(part)
+            current = current[part]
+        elif last and keep_last:
+            out.append(part)
+        else:
+            current = current  # a union tag or a '[key]' marker: not part of the file
+    return tuple(out)
+
+
+def _model_fields(model: type[BaseModel]) -> list[str]:
+    return [f.alias or name for name, f in model.model_fields.items()]
+
+
+def _fields_at(data: dict[str, Any], loc: Loc) -> list[str]:
+    """Field names valid at ``loc`` (a mapping in the file), for 'did you mean' hints."""
+    if len(loc) == 0:
+        return _model_fields(ArchitectureBase)
+    if loc[0] == "time" and len(loc) == 1:
+        from powergraph.schema.architecture import TimeGrid
+        return _model_fields(TimeGrid)
+    if loc[0] != "nodes" or len(loc) < 2:
+        return []
+    node = data.get("nodes", {}).get(loc[1])
+    model = PARAM_MODELS.get(node.get("type")) if isinstance(node, dict) else None
+    candidates: list[type[BaseModel]] = [model] if model else []
+    for part in loc[2:]:
+        nxt: list[type[BaseModel]] = []
+        for m in candidates:
+            f = next((f for n, f in m.model_fields.items() if (f.alias or n) == part), None)
+            if f is not None:
+                nxt.extend(_models_in(f.annotation))
+        candidates = nxt
+    names: list[str] = []
+    for m in candidates:
+        names.extend(n for n in _model_fields(m) if n not in names)
+    return names
+
+
+def _models_in(annotation: Any) -> list[type[BaseModel]]:
+    """Pydantic models reachable in a type annotation (through unions, Annotated, dict values)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    out: list[type[BaseModel]] = []
+    for arg in getattr(annotation, "__args__", ()) or ():
+        out.extend(_models_in(arg))
+    origin = getattr(annotation, "__origin__", None)
+    if origin is not None and hasattr(annotation, "__metadata__"):
+        out.extend(_models_in(origin))
+    return out
+
+
+def _translate(error: dict[str, Any], source: Source, presets: dict[str, Preset]) -> Problem:
+    kind = error["type"]
+    raw_loc = tuple(error["loc"])
+    loc = _walk_raw(source.data, raw_loc, keep_last=kind in {"missing", "extra_forbidden"})
+    message = str(error["msg"])
+    prefer_key = False
+    ctx = error.get("ctx") or {}
+    if kind == "missing":
+        message = f"missing required field '{loc[-1]}'"
+        prefer_key = True
+        loc_for_pos: Loc = loc[:-1]
+    elif kind == "extra_forbidden":
+        allowed = _fields_at(source.data, loc[:-1])
+        message = f"unknown field '{loc[-1]}'{did_you_mean(str(loc[-1]), allowed)}"
+        if allowed:
+            message += f" (allowed: {', '.join(allowed)})"
+        prefer_key = True
+        loc_for_pos = loc
+    elif kind == "union_tag_invalid" and loc[-1:] == ("type",) or (
+            kind == "union_tag_invalid" and ctx.get("discriminator") == "'type'"):
+        tag = ctx.get("tag", "")
+        names = sorted(PARAM_MODELS) + sorted(presets)
+        loc = (*loc, "type") if loc[-1:] != ("type",) else loc
+        message = (f"unknown node type '{tag}'{did_you_mean(str(tag), names)} "
+                   f"(node types: {', '.join(sorted(PARAM_MODELS))}; or a library preset)")
+        loc_for_pos = loc
+    elif kind == "union_tag_not_found":
+        message = f"missing '{ctx.get('discriminator', 'type').strip(chr(39))}'"
+        loc_for_pos = loc
+    elif kind == "string_pattern_mismatch" and raw_loc[-1:] == ("[key]",):
+        message = (f"node name '{loc[-1]}' is not an identifier: use letters, digits and "
+                   "underscores, not starting with a digit")
+        prefer_key = True
+        loc_for_pos = loc
+    elif kind == "literal_error" and loc == ("format",):
+        message = "format must be 'powergraph/1' (the first line of an architecture file)"
+        loc_for_pos = loc
+    else:
+        if message.startswith("Value error, "):
+            message = message[len("Value error, "):]
+        loc_for_pos = loc
+        if "input" in error and kind.endswith("_type") and not isinstance(error["input"], dict):
+            message += f" (got {error['input']!r})"
+    problem = source.problem(message, loc_for_pos, prefer_key=prefer_key)
+    return Problem(problem.message, loc, problem.file, problem.line, problem.column)
+
+
+# --------------------------------------------------------------------------- entry points
+
+
+def read_source(path: str | Path) -> Source:
+    """Read an architecture file with its bases, paths resolved, presets applied (not validated)."""
+    p = Path(path)
+    data, smap, files = _load_raw(p.resolve() if p.exists() else p, [p.resolve()])
+    # Positions name the file as the user gave it where we can.
+    top = str(p.resolve()) if p.exists() else str(p)
+    smap = _rename_file(smap, top, str(path))
+    source = Source(str(path), data, smap, files)
+    libraries = [builtin_library_dir()]
+    if isinstance(data.get("library"), list):
+        libraries += [Path(e) for e in data["library"] if isinstance(e, str)]
+    presets = load_presets(libraries)
+    _apply_presets(source, presets)
+    source.presets_available = presets  # type: ignore[attr-defined]
+    return source
+
+
+def _rename_file(smap: SourceMap, old: str, new: str) -> SourceMap:
+    if old == new:
+        return smap
+    fix = {k: ((new, v[1], v[2]) if v[0] == old else v) for k, v in smap.values.items()}
+    fixk = {k: ((new, v[1], v[2]) if v[0] == old else v) for k, v in smap.keys.items()}
+    return SourceMap(fix, fixk)
+
+
+def validate_source(source: Source) -> ArchitectureBase:
+    """Validate merged raw data against the architecture model; errors located in the files."""
+    model = architecture_model()
+    presets: dict[str, Preset] = getattr(source, "presets_available", {})
+    try:
+        arch = model.model_validate(source.data)
+    except ValidationError as exc:
+        problems = [_translate(e, source, presets) for e in exc.errors(include_url=False)]
+        raise SchemaError(_unique(problems)) from None
+    arch._source = source
+    arch._path = Path(source.file)
+    return arch
+
+
+def _unique(problems: list[Problem]) -> list[Problem]:
+    seen: set[tuple[Any, ...]] = set()
+    out = []
+    for p in problems:
+        key = (p.loc, p.message)
+        if key not in seen:
+            seen.add(key)
+            out.append(p)
+    return out
+
+
+def load_architecture(path: str | Path) -> ArchitectureBase:
+    """Read and validate an architecture file (no graph checks: see :func:`powergraph.load`)."""
+    source = read_source(path)
+    arch = validate_source(source)
+    problems = check_architecture(arch)
+    if problems:
+        raise InputError(problems)
+    return arch

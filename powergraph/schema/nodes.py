@@ -1,0 +1,76 @@
+"""Parameter models common to every node type, and the registry of node parameter models.
+
+Node types live in :mod:`powergraph.nodes`; each registers its parameter model here under its
+``type:`` string, so that the schema stage never imports the physics stage.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import ConfigDict, Field, field_validator
+
+from powergraph.schema.base import Strict
+from powergraph.schema.uncertainty import Uncertainty
+
+NODE_NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
+SHARE_TOLERANCE = 1e-6
+
+PARAM_MODELS: dict[str, type[NodeParams]] = {}
+
+
+class NodeParams(Strict):
+    """Fields every node has."""
+
+    model_config = ConfigDict(populate_by_name=True)
+
+    type: str
+    description: str = ""
+    references: dict[str, str] = Field(
+        default_factory=dict, description="source of each number taken from literature, by field")
+
+
+class FedParams(NodeParams):
+    """A node with feeders: ``from: gen`` or ``from: {gen_1: 0.5, gen_2: 0.5}``."""
+
+    feeders: str | dict[str, float] = Field(
+        alias="from", description="feeding node, or {feeder: share} with shares summing to 1")
+
+    @field_validator("feeders")
+    @classmethod
+    def _shares(cls, value: str | dict[str, float]) -> str | dict[str, float]:
+        if isinstance(value, dict):
+            if not value:
+                raise ValueError("give at least one feeder")
+            for name, share in value.items():
+                if not share > 0:
+                    raise ValueError(f"the share of '{name}' is {share}; shares must be > 0")
+            total = sum(value.values())
+            if abs(total - 1.0) > SHARE_TOLERANCE:
+                raise ValueError(f"the shares sum to {total:g}; they must sum to 1")
+        return value
+
+    @property
+    def shares(self) -> dict[str, float]:
+        """Feeder name → share of this node's input power."""
+        if isinstance(self.feeders, str):
+            return {self.feeders: 1.0}
+        return dict(self.feeders)
+
+
+class ConsumerParams(FedParams):
+    """A consumer: may carry an uncertainty block on its flow variable."""
+
+    uncertainty: Uncertainty | None = None
+
+
+def register_params(type_name: str, model: type[NodeParams]) -> None:
+    """Make ``type: type_name`` valid in architecture files, validated by ``model``."""
+    annotation = model.model_fields["type"].annotation
+    args: tuple[Any, ...] = getattr(annotation, "__args__", ())
+    if args != (type_name,):
+        raise TypeError(f"{model.__name__}.type must be Literal[{type_name!r}]")
+    existing = PARAM_MODELS.get(type_name)
+    if existing is not None and existing is not model:
+        raise TypeError(f"node type {type_name!r} is registered twice")
+    PARAM_MODELS[type_name] = model

@@ -1,0 +1,424 @@
+"""Time-dependent signals: the pydantic models behind every ``signal`` field.
+
+A signal is one of four forms (see ``INTERFACE.md``, section "Signals")::
+
+    300                                                        constant
+    {sine: {amplitude: A, frequency_Hz: f, phase_rad: 0, offset: 0}}
+    {table: {time_s: [...], value: [...]}, interpolation: cubic, extrapolation: error}
+    {csv: file.csv, time_column: time_s, column: name, interpolation: cubic}
+
+and any non-constant form may add ``filter: {cutoff_Hz: f}``. :data:`Signal` is the annotated union
+that a model field uses (``power_W: Signal``); evaluation lives in :mod:`powergraph.nodes.signals`.
+
+Error locations
+---------------
+The union is a *callable-discriminated* (tagged) union, so pydantic puts the chosen tag in the error
+location right after the signal field. For a field ``power_W: Signal``:
+
+==================================================  ===========================================
+input                                               ``error["loc"]`` (``error["type"]``)
+==================================================  ===========================================
+``power_W: "abc"`` / ``true`` / ``[1, 2]``          ``("power_W",)`` (``signal_form``)
+``power_W: {sin: ...}`` (no form key)               ``("power_W",)`` (``signal_form``, with hint)
+``power_W: .nan``                                   ``("power_W", "constant")``
+``power_W: {sine: {amplitude: x}}``                 ``("power_W", "sine", "sine", "amplitude")``
+``power_W: {table: {time_s: [0, 0]...}}``           ``("power_W", "table", "table", "time_s")``
+``power_W: {table: ..., interpolation: spline}``    ``("power_W", "table", "interpolation")``
+``power_W: {csv: nope.csv, column: p}``             ``("power_W", "csv", "csv")``
+``power_W: {csv: f.csv, column: pwr}``              ``("power_W", "csv", "column")``
+==================================================  ===========================================
+
+The error-locating code strips one tag (:data:`SIGNAL_TAGS`: ``constant``, ``sine``, ``table``,
+``csv``) directly following a signal field, giving ``power_W.table.time_s``, ``power_W.csv``...
+Errors about the CSV file's *content* (bad cell, time not increasing, too few rows) are located at
+the ``csv`` key and name the file's line number in the message.
+"""
+
+from __future__ import annotations
+
+import csv as _csv
+import math
+import numbers
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import (
+    BeforeValidator,
+    Discriminator,
+    Field,
+    FiniteFloat,
+    PrivateAttr,
+    Tag,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import InitErrorDetails, PydanticCustomError
+
+from powergraph.schema.base import Strict
+from powergraph.schema.hints import closest, did_you_mean
+
+__all__ = [
+    "SIGNAL_FORM_MESSAGE",
+    "SIGNAL_TAGS",
+    "CsvSignal",
+    "Extrapolation",
+    "Filter",
+    "Interpolation",
+    "Signal",
+    "SineSignal",
+    "SineSpec",
+    "TableSignal",
+    "TableSpec",
+    "coverage_problem",
+    "signal_span",
+]
+
+#: The tags pydantic inserts in error locations right after a signal field.
+SIGNAL_TAGS: tuple[str, ...] = ("constant", "sine", "table", "csv")
+
+#: The one message for an input that is none of the signal forms.
+SIGNAL_FORM_MESSAGE = "a signal is a number, {sine: ...}, {table: ...} or {csv: ...}"
+
+Interpolation = Literal["linear", "cubic", "hold"]
+"""Between samples: ``linear``; ``cubic`` (not-a-knot C2 spline, the default); ``hold`` (previous
+sample, zero-order hold)."""
+
+Extrapolation = Literal["error", "hold", "extend"]
+"""Outside the data: ``error`` (the default: the time grid may not reach outside the data); ``hold``
+(keep the end values, zero derivatives); ``extend`` (continue the interpolant)."""
+
+# Relative slack when comparing the time grid with a data span (round-off in start/stop/step).
+_SPAN_RTOL = 1e-9
+
+
+class Filter(Strict):
+    """Critically damped second-order low-pass filter H(s) = ω²/(s+ω)², ω = 2π·cutoff_Hz."""
+
+    cutoff_Hz: float = Field(gt=0, description="cut-off frequency f_c [Hz] (ω = 2π·f_c)")
+
+
+class SineSpec(Strict):
+    """``offset + amplitude·sin(2π·frequency_Hz·t + phase_rad)``."""
+
+    amplitude: float = Field(description="amplitude A, in the unit of the signal")
+    frequency_Hz: float = Field(ge=0, description="frequency f [Hz]")
+    phase_rad: float = Field(0.0, description="phase φ at t = 0 [rad]")
+    offset: float = Field(0.0, description="mean value, in the unit of the signal")
+
+
+class SineSignal(Strict):
+    """A sine signal, ``{sine: {...}}``, optionally filtered."""
+
+    sine: SineSpec
+    filter: Filter | None = None
+
+
+class TableSpec(Strict):
+    """Sample points of a table signal: ``time_s`` strictly increasing, same length as ``value``."""
+
+    time_s: list[float] = Field(description="sample times [s], strictly increasing, >= 2 points")
+    value: list[float] = Field(description="sample values, one per time, in the unit of the signal")
+
+    @field_validator("time_s")
+    @classmethod
+    def _time_increasing(cls, time_s: list[float]) -> list[float]:
+        if len(time_s) < 2:
+            raise ValueError(f"a table needs at least 2 points, got {len(time_s)}")
+        for i in range(1, len(time_s)):
+            if not time_s[i] > time_s[i - 1]:
+                raise ValueError(
+                    f"time_s must be strictly increasing, but time_s[{i}] = {time_s[i]:g} is not "
+                    f"greater than time_s[{i - 1}] = {time_s[i - 1]:g}"
+                )
+        return time_s
+
+    @field_validator("value")
+    @classmethod
+    def _same_length(cls, value: list[float], info: ValidationInfo) -> list[float]:
+        time_s = info.data.get("time_s")
+        if time_s is not None and len(value) != len(time_s):
+            raise ValueError(
+                f"value has {len(value)} entries but time_s has {len(time_s)}: "
+                "they must have the same length"
+            )
+        return value
+
+
+class TableSignal(Strict):
+    """A table signal, ``{table: {time_s: [...], value: [...]}}``, interpolated between samples."""
+
+    table: TableSpec
+    interpolation: Interpolation = "cubic"
+    extrapolation: Extrapolation = "error"
+    filter: Filter | None = None
+
+
+class _CsvProblem(Exception):
+    """Internal: a CSV problem and the key of :class:`CsvSignal` it is located at."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        self.message = message
+        super().__init__(message)
+
+
+def _read_csv_columns(path: str, time_column: str, column: str) -> tuple[np.ndarray, np.ndarray]:
+    """Read two numeric columns of a CSV file (header row; ``#`` comments, blank lines skipped)."""
+    where = Path(path)
+    shown = str(where.absolute())
+    if not where.exists():
+        raise _CsvProblem("csv", f"CSV file not found: {shown}")
+    if not where.is_file():
+        raise _CsvProblem("csv", f"not a file: {shown}")
+    try:
+        with where.open(encoding="utf-8-sig", newline="") as handle:
+            numbered = [
+                (number, line)
+                for number, line in enumerate(handle, 1)
+                if line.strip() and not line.lstrip().startswith("#")
+            ]
+    except UnicodeDecodeError as exc:
+        raise _CsvProblem(
+            "csv", f"cannot read CSV file {shown}: not UTF-8 text ({exc.reason})"
+        ) from exc
+    except OSError as exc:
+        raise _CsvProblem("csv", f"cannot read CSV file {shown}: {exc.strerror or exc}") from exc
+    if not numbered:
+        raise _CsvProblem("csv", f"CSV file {shown} is empty (no header row)")
+
+    rows = list(_csv.reader(line for _, line in numbered))
+    header = [name.strip() for name in rows[0]]
+    indices: dict[str, int] = {}
+    for field, name in (("time_column", time_column), ("column", column)):
+        count = header.count(name)
+        if count == 0:
+            listed = ", ".join(repr(h) for h in header)
+            raise _CsvProblem(
+                field,
+                f"column '{name}' not in {shown} (columns: {listed}){did_you_mean(name, header)}",
+            )
+        if count > 1:
+            raise _CsvProblem(
+                field, f"column '{name}' appears {count} times in the header of {shown}"
+            )
+        indices[name] = header.index(name)
+
+    data_rows = rows[1:]
+    numbers_of_lines = [number for number, _ in numbered[1:]]
+    if len(data_rows) < 2:
+        raise _CsvProblem(
+            "csv", f"CSV file {shown} needs at least 2 data rows, got {len(data_rows)}"
+        )
+
+    def numeric(name: str) -> np.ndarray:
+        index = indices[name]
+        out = np.empty(len(data_rows))
+        for k, (row, line) in enumerate(zip(data_rows, numbers_of_lines, strict=True)):
+            if index >= len(row):
+                raise _CsvProblem(
+                    "csv",
+                    f"{shown} line {line}: {len(row)} fields, no value for column '{name}' "
+                    f"(the header has {len(header)})",
+                )
+            cell = row[index].strip()
+            try:
+                number = float(cell)
+            except ValueError:
+                raise _CsvProblem(
+                    "csv", f"{shown} line {line}, column '{name}': {cell!r} is not a number"
+                ) from None
+            if not math.isfinite(number):
+                raise _CsvProblem(
+                    "csv", f"{shown} line {line}, column '{name}': {cell!r} is not a finite number"
+                )
+            out[k] = number
+        return out
+
+    time_s = numeric(time_column)
+    value = numeric(column)
+    steps = np.diff(time_s)
+    bad = np.flatnonzero(steps <= 0)
+    if bad.size:
+        k = int(bad[0]) + 1
+        raise _CsvProblem(
+            "csv",
+            f"{shown} line {numbers_of_lines[k]}: column '{time_column}' must be strictly "
+            f"increasing, but {time_s[k]:g} follows {time_s[k - 1]:g} "
+            f"(line {numbers_of_lines[k - 1]})",
+        )
+    time_s.flags.writeable = False
+    value.flags.writeable = False
+    return time_s, value
+
+
+class CsvSignal(Strict):
+    """A column of a CSV file, ``{csv: path, time_column: time_s, column: name}``.
+
+    The file (a header row of names, comma-separated numeric rows, ``#`` comment lines) is read
+    once, during validation; :attr:`time_s` and :attr:`value` hold the two columns.
+    ``csv`` is the path as the loader resolved it (absolute, or relative to the working directory).
+    """
+
+    csv: str = Field(description="path of the CSV file (relative to the YAML file)")
+    time_column: str = Field("time_s", description="name of the time column [s]")
+    column: str = Field(description="name of the value column")
+    interpolation: Interpolation = "cubic"
+    extrapolation: Extrapolation = "error"
+    filter: Filter | None = None
+
+    _time_s: np.ndarray = PrivateAttr()
+    _value: np.ndarray = PrivateAttr()
+
+    @model_validator(mode="after")
+    def _load(self) -> CsvSignal:
+        try:
+            self._time_s, self._value = _read_csv_columns(self.csv, self.time_column, self.column)
+        except _CsvProblem as problem:
+            raise ValidationError.from_exception_data(
+                type(self).__name__,
+                [
+                    InitErrorDetails(
+                        type="value_error",
+                        loc=(problem.field,),
+                        input=getattr(self, problem.field),
+                        ctx={"error": problem.message},
+                    )
+                ],
+            ) from None
+        return self
+
+    @property
+    def time_s(self) -> np.ndarray:
+        """The time column [s], strictly increasing (read-only array)."""
+        return self._time_s
+
+    @property
+    def value(self) -> np.ndarray:
+        """The value column (read-only array)."""
+        return self._value
+
+    def __eq__(self, other: object) -> bool:
+        # BaseModel.__eq__ compares the private arrays with ``==``, which is ambiguous for arrays.
+        if not isinstance(other, CsvSignal):
+            return NotImplemented
+        return (
+            type(self) is type(other)
+            and self.__dict__ == other.__dict__
+            and np.array_equal(self._time_s, other._time_s)
+            and np.array_equal(self._value, other._value)
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+_FORMS = ("sine", "table", "csv")
+_FORM_CLASSES: tuple[tuple[type[Strict], str], ...] = (
+    (SineSignal, "sine"),
+    (TableSignal, "table"),
+    (CsvSignal, "csv"),
+)
+
+
+def _signal_tag(value: Any) -> str | None:
+    """The form of a signal input: its discriminator tag, or None for none of the forms."""
+    if isinstance(value, (bool, np.bool_)):
+        return None
+    if isinstance(value, numbers.Real):
+        return "constant"
+    for cls, tag in _FORM_CLASSES:
+        if isinstance(value, cls):
+            return tag
+    if isinstance(value, Mapping):
+        for key in value:
+            if key in _FORMS:
+                return str(key)
+    return None
+
+
+_SINE_KEYS = frozenset(SineSpec.model_fields)
+_TABLE_KEYS = frozenset(TableSpec.model_fields)
+_CSV_KEYS = frozenset(("time_column", "column"))
+
+
+def _form_hint(value: Any) -> Any:
+    """Before the union: one clear message, with a hint, for a mapping that has no form key."""
+    if isinstance(value, Mapping) and not any(key in _FORMS for key in value):
+        keys = [str(key) for key in value]
+        if _SINE_KEYS.intersection(keys):
+            hint = (
+                "; the sine parameters go under 'sine:', "
+                "e.g. {sine: {amplitude: 1, frequency_Hz: 2}}"
+            )
+        elif _TABLE_KEYS.intersection(keys):
+            hint = "; the samples go under 'table:', e.g. {table: {time_s: [0, 1], value: [0, 5]}}"
+        elif _CSV_KEYS.intersection(keys):
+            hint = "; a CSV column needs the file, e.g. {csv: profile.csv, column: power_W}"
+        elif not keys:
+            hint = "; got an empty mapping"
+        else:
+            near = [(key, closest(key, _FORMS)) for key in keys]
+            hint = next((f"; did you mean '{n}' instead of '{k}'?" for k, n in near if n), "")
+        raise PydanticCustomError("signal_form", SIGNAL_FORM_MESSAGE + hint)
+    return value
+
+
+Signal = Annotated[
+    Annotated[FiniteFloat, Tag("constant")]
+    | Annotated[SineSignal, Tag("sine")]
+    | Annotated[TableSignal, Tag("table")]
+    | Annotated[CsvSignal, Tag("csv")],
+    Discriminator(
+        _signal_tag,
+        custom_error_type="signal_form",
+        custom_error_message=SIGNAL_FORM_MESSAGE,
+    ),
+    BeforeValidator(_form_hint),
+]
+"""A time-dependent input: a number, a sine, a table or a CSV column (see the module docstring)."""
+
+
+def signal_span(signal: Signal) -> tuple[float, float] | None:
+    """The data time range ``(first, last)`` [s] of a table/CSV signal that may not be extrapolated.
+
+    Returns None for constants, sines and tables/CSVs whose ``extrapolation`` is ``hold`` or
+    ``extend`` (they can be evaluated at any time).
+    """
+    if isinstance(signal, TableSignal) and signal.extrapolation == "error":
+        return float(signal.table.time_s[0]), float(signal.table.time_s[-1])
+    if isinstance(signal, CsvSignal) and signal.extrapolation == "error":
+        return float(signal.time_s[0]), float(signal.time_s[-1])
+    return None
+
+
+def coverage_problem(signal: Signal, start_s: float, stop_s: float) -> str | None:
+    """A message when the time grid ``[start_s, stop_s]`` reaches outside the signal's data.
+
+    Returns None when the grid is covered.
+
+    Only table/CSV signals with ``extrapolation: error`` have a limited span (:func:`signal_span`).
+    A relative slack of 1e-9 of the span's magnitude absorbs round-off in the grid.
+    """
+    span = signal_span(signal)
+    if span is None:
+        return None
+    first, last = span
+    slack = _SPAN_RTOL * max(1.0, abs(first), abs(last), last - first)
+    before = first - start_s
+    after = stop_s - last
+    parts = []
+    if before > slack:
+        parts.append(f"{before:g} s before the first sample")
+    if after > slack:
+        parts.append(f"{after:g} s after the last sample")
+    if not parts:
+        return None
+    return (
+        f"the time grid [{start_s:g}, {stop_s:g}] s reaches outside the data "
+        f"[{first:g}, {last:g}] s of this signal ({' and '.join(parts)}); add "
+        "'extrapolation: hold' (keep the end values) or 'extrapolation: extend' "
+        "(continue the interpolant)"
+    )

@@ -1,0 +1,207 @@
+"""The inverse solve: efforts forward from the sources, demands backward from the consumers.
+
+Every stateless node is evaluated once over the whole time grid (numpy arrays, time on the last
+axis, optional leading sample axes). Dynamic nodes (batteries...) are integrated with
+``scipy.integrate.solve_ivp`` in place, when the backward pass reaches them. A dynamic source
+that cannot meet its demand (SOC limit) leaves the shortfall to its co-feeders: the backward pass
+is then run a second time with its delivery fixed.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import networkx as nx
+import numpy as np
+
+from powergraph.errors import ModelError
+from powergraph.nodes.base import Effort, Flow, Node, SolveContext
+from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.graph import build_graph, make_nodes
+from powergraph.solver.result import NodeResult, Result, Violation
+
+Array = np.ndarray
+RATIO_TOLERANCE = 1e-12
+
+
+class Network:
+    """An architecture prepared for solving: node objects, graph and evaluation order."""
+
+    def __init__(self, arch: ArchitectureBase):
+        self.arch = arch
+        self.nodes: dict[str, Node] = make_nodes(arch)
+        self.graph: nx.DiGraph = build_graph(arch, self.nodes)
+        # Lexicographic tie-breaking: results do not depend on the order of nodes in the file.
+        self.order: list[str] = list(nx.lexicographical_topological_sort(self.graph))
+        self.feeders = {n: sorted(self.graph.predecessors(n)) for n in self.order}
+        self.consumers = {n: sorted(self.graph.successors(n)) for n in self.order}
+        self.shares = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
+                       for n in self.order}
+
+    def efforts(self, ctx: SolveContext) -> dict[str, Effort]:
+        """Forward pass: the effort each node receives from its (first) feeder."""
+        received: dict[str, Effort] = {}
+        imposed: dict[str, Effort] = {}
+        for name in self.order:
+            feeders = self.feeders[name]
+            upstream = imposed[feeders[0]] if feeders else {}
+            received[name] = upstream
+            imposed[name] = self.nodes[name].output_effort(ctx, upstream)
+        return received
+
+    def backward(self, ctx: SolveContext, received: dict[str, Effort],
+                 limits: dict[str, Array], first_pass: bool) -> _Pass:
+        zero = np.broadcast_to(0.0, ctx.shape)
+        out = _Pass()
+        for name in reversed(self.order):
+            node = self.nodes[name]
+            draws = [out.edges[(name, c)] for c in self.consumers[name]]
+            output = _sum(draws, zero)
+            try:
+                if node.dynamic:
+                    flow: Flow = node.integrate(  # type: ignore[attr-defined]
+                        ctx, output, received[name], limit=first_pass)
+                else:
+                    flow = node.backward(ctx, output, received[name])
+            except ValueError as exc:  # a law refusing its inputs: say which node
+                raise ModelError(str(exc), node.loc) from exc
+            out.flows[name] = flow
+            out.outputs[name] = output
+            self._split(name, flow.input_W, limits, out)
+        return out
+
+    def _split(self, name: str, input_W: Array, limits: dict[str, Array], out: _Pass) -> None:
+        shares = self.shares[name]
+        if not shares:
+            return
+        limited = [f for f in shares if f in limits]
+        if not limited:
+            for feeder, share in shares.items():
+                out.edges[(feeder, name)] = input_W if share == 1.0 else share * input_W
+            return
+        deficit: Array | float = 0.0
+        for feeder in limited:
+            wanted = shares[feeder] * input_W
+            out.edges[(feeder, name)] = wanted * limits[feeder]
+            deficit = deficit + wanted * (1.0 - limits[feeder])
+        free = [f for f in shares if f not in limits]
+        free_total = sum(shares[f] for f in free)
+        for feeder in free:
+            out.edges[(feeder, name)] = (shares[feeder] * input_W
+                                         + deficit * (shares[feeder] / free_total))
+        if not free:
+            out.unserved[name] = np.asarray(deficit)
+
+
+class _Pass:
+    def __init__(self) -> None:
+        self.flows: dict[str, Flow] = {}
+        self.outputs: dict[str, Array] = {}
+        self.edges: dict[tuple[str, str], Array] = {}
+        self.unserved: dict[str, Array] = {}
+
+
+def _sum(arrays: list[Array], zero: Array) -> Array:
+    if not arrays:
+        return zero
+    if len(arrays) == 1:
+        return arrays[0]
+    total = arrays[0] + arrays[1]
+    for a in arrays[2:]:
+        total += a
+    return total
+
+
+def solve_network(network: Network, ctx: SolveContext) -> Result:
+    """Solve a prepared network on the context's grid and sample shape."""
+    received = network.efforts(ctx)
+    first = network.backward(ctx, received, {}, first_pass=True)
+    limits = {name: flow.supply_ratio for name, flow in first.flows.items()
+              if flow.supply_ratio is not None and network.nodes[name].role == "source"
+              and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
+    final = network.backward(ctx, received, limits, first_pass=False) if limits else first
+    return _result(network, ctx, final, first, limits)
+
+
+def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
+            limits: dict[str, Array]) -> Result:
+    shape = ctx.shape
+    nodes: dict[str, NodeResult] = {}
+    for name in network.order:
+        node, flow = network.nodes[name], final.flows[name]
+        nodes[name] = NodeResult(
+            type=node.type_name, role=node.role,
+            input_W=np.broadcast_to(flow.input_W, shape),
+            output_W=np.broadcast_to(final.outputs[name], shape),
+            loss_W=np.broadcast_to(flow.loss_W, shape),
+            dissipated_W=np.broadcast_to(flow.dissipated_W, shape),
+            variables=dict(flow.variables),
+        )
+    result = Result(
+        architecture=network.arch.name, time=ctx.time_s, nodes=nodes,
+        edges={k: np.broadcast_to(v, shape) for k, v in final.edges.items()},
+        unserved_W={k: np.broadcast_to(v, shape) for k, v in final.unserved.items()},
+        sample_shape=ctx.sample_shape,
+    )
+    result.violations = _violations(network, ctx, result, limits)
+    return result
+
+
+def _intervals(time: Array, mask: Array) -> list[tuple[float, float]]:
+    """[start, stop] times of the runs where ``mask`` (1-D) is true."""
+    if not mask.any():
+        return []
+    padded = np.concatenate([[False], mask, [False]])
+    edges = np.flatnonzero(np.diff(padded.astype(np.int8)))
+    return [(float(time[a]), float(time[b - 1])) for a, b in zip(edges[::2], edges[1::2],
+                                                                  strict=True)]
+
+
+def _violations(network: Network, ctx: SolveContext, result: Result,
+                limits: dict[str, Array]) -> list[Violation]:
+    """Ratings exceeded, SOC limits reached, demand left unserved (any sample)."""
+    out: list[Violation] = []
+    t = ctx.time_s
+
+    def any_sample(a: Any) -> Array:
+        a = np.asarray(a)
+        return a.reshape(-1, t.size).any(axis=0) if a.ndim > 1 else a
+
+    def add(node: str, kind: str, mask: Array, worst: float, text: str) -> None:
+        for start, stop in _intervals(t, mask):
+            out.append(Violation(node, kind, text, start, stop, worst))
+
+    for name, node in network.nodes.items():
+        rating = node.rating_W()
+        if rating is not None:
+            power = result.nodes[name].output_W
+            over = any_sample(power > rating)
+            if over.any():
+                worst = float(np.max(power))
+                add(name, "rating", over, worst,
+                    f"output {worst / 1e3:.1f} kW exceeds the rating {rating / 1e3:.1f} kW")
+        if name in limits:
+            short = any_sample(limits[name] < 1.0 - RATIO_TOLERANCE)
+            add(name, "soc_limit", short, float(np.min(limits[name])),
+                "state of charge at its limit: the other feeders took over")
+    for name, unserved in result.unserved_W.items():
+        missing = any_sample(np.abs(unserved) > 1e-9)
+        add(name, "unserved", missing, float(np.max(np.abs(unserved))),
+            "demand not met: every feeder is at its limit")
+    return out
+
+
+def solve(arch: ArchitectureBase, *, sample_shape: tuple[int, ...] = (),
+          context: SolveContext | None = None) -> Result:
+    """The nominal inverse run of ``arch`` over its time grid.
+
+    Raises
+    ------
+    GraphError
+        When the graph is inconsistent.
+    ModelError
+        For a located problem found while evaluating (e.g. a table not covering the grid).
+    """
+    network = Network(arch)
+    ctx = context or SolveContext(arch.time.grid(), sample_shape)
+    return solve_network(network, ctx)

@@ -1,0 +1,330 @@
+"""Evaluation of signals: each result is checked against a closed form or an independent computation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.signal import cont2discrete, dlsim
+
+import powergraph.nodes.signals as signals_module
+from powergraph.errors import ModelError
+from powergraph.nodes.signals import SignalValue, critically_damped_lowpass, evaluate
+from powergraph.schema.signals import CsvSignal, SineSignal, TableSignal
+
+
+def sine(amplitude=1.0, frequency_Hz=1.0, phase_rad=0.0, offset=0.0, cutoff_Hz=None) -> SineSignal:
+    data: dict = {
+        "sine": {
+            "amplitude": amplitude,
+            "frequency_Hz": frequency_Hz,
+            "phase_rad": phase_rad,
+            "offset": offset,
+        }
+    }
+    if cutoff_Hz is not None:
+        data["filter"] = {"cutoff_Hz": cutoff_Hz}
+    return SineSignal.model_validate(data)
+
+
+def table(times, values, interpolation="cubic", extrapolation="error", cutoff_Hz=None):
+    data: dict = {
+        "table": {"time_s": list(map(float, times)), "value": list(map(float, values))},
+        "interpolation": interpolation,
+        "extrapolation": extrapolation,
+    }
+    if cutoff_Hz is not None:
+        data["filter"] = {"cutoff_Hz": cutoff_Hz}
+    return TableSignal.model_validate(data)
+
+
+# --- constant ------------------------------------------------------------------------------------
+
+
+def test_constant_is_a_zero_memory_view():
+    t = np.linspace(0.0, 10.0, 1001)
+    out = evaluate(300, t)
+    assert isinstance(out, SignalValue)
+    for array, expected in zip(out, (300.0, 0.0, 0.0), strict=True):
+        assert array.shape == t.shape
+        assert array.strides == (0,)
+        assert not array.flags.writeable
+        np.testing.assert_array_equal(array, expected)
+
+
+# --- sine ----------------------------------------------------------------------------------------
+
+
+def test_sine_closed_form_and_derivatives():
+    a, f, phi, c = 2.5, 3.0, 0.7, -1.0
+    t = np.linspace(-1.0, 2.0, 30001)
+    out = evaluate(sine(a, f, phi, c), t)
+    w = 2 * math.pi * f
+    np.testing.assert_allclose(out.value, c + a * np.sin(w * t + phi), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(out.d1, a * w * np.cos(w * t + phi), rtol=0, atol=1e-10)
+    np.testing.assert_allclose(out.d2, -a * w**2 * np.sin(w * t + phi), rtol=0, atol=1e-8)
+    # independent check: centred finite differences (error ~ h²/6·|u'''| ≈ 4e-4·|u'|)
+    h = t[1] - t[0]
+    np.testing.assert_allclose(np.gradient(out.value, h)[1:-1], out.d1[1:-1], atol=1e-3 * a * w)
+    np.testing.assert_allclose(np.gradient(out.d1, h)[1:-1], out.d2[1:-1], atol=1e-3 * a * w**2)
+
+
+def test_zero_frequency_sine_is_constant():
+    out = evaluate(sine(2.0, 0.0, math.pi / 6, 1.0), np.linspace(0, 1, 11))
+    np.testing.assert_allclose(out.value, 2.0, atol=1e-15)
+    np.testing.assert_array_equal(out.d1, 0.0)
+
+
+# --- tables --------------------------------------------------------------------------------------
+
+
+def cubic(t):
+    return 2.0 - t + 0.5 * t**2 - 0.3 * t**3, -1.0 + t - 0.9 * t**2, 1.0 - 1.8 * t
+
+
+def test_cubic_spline_reproduces_a_cubic():
+    knots = np.array([0.0, 0.3, 1.0, 1.7, 2.2, 4.0])
+    t = np.linspace(0.0, 4.0, 4001)
+    out = evaluate(table(knots, cubic(knots)[0]), t)
+    for got, want in zip(out, cubic(t), strict=True):
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-11)
+
+
+def test_cubic_spline_is_c2_across_knots():
+    rng = np.random.default_rng(3)
+    knots = np.cumsum(rng.uniform(0.2, 1.0, 12))
+    values = rng.normal(size=12)
+    eps = 1e-7
+    inner = knots[1:-1]
+    left = evaluate(table(knots, values), inner - eps)
+    right = evaluate(table(knots, values), inner + eps)
+    scale = np.max(
+        np.abs(evaluate(table(knots, values), np.linspace(knots[0], knots[-1], 2001)).d2)
+    )
+    # continuous value, slope and curvature: jumps ≤ 2ε·(bound on the next derivative)
+    np.testing.assert_allclose(left.value, right.value, atol=1e-5 * scale * eps * 100)
+    np.testing.assert_allclose(left.d1, right.d1, atol=10 * scale * eps)
+    np.testing.assert_allclose(left.d2, right.d2, atol=1e-4 * scale)
+    # while the third derivative does jump (it is a genuine spline, not one polynomial)
+    third = np.diff(evaluate(table(knots, values), knots).d2) / np.diff(knots)
+    assert np.ptp(third) > 1e-3
+
+
+def test_linear():
+    knots = np.array([0.0, 1.0, 1.5, 4.0])
+    values = np.array([1.0, 3.0, 2.0, 2.0])
+    t = np.linspace(0.0, 4.0, 81)
+    out = evaluate(table(knots, values, "linear"), t)
+    np.testing.assert_allclose(out.value, np.interp(t, knots, values), atol=1e-14)
+    slope = np.select([t < 1.0, t < 1.5], [2.0, -2.0], 0.0)
+    np.testing.assert_allclose(out.d1, slope, atol=1e-12)
+    np.testing.assert_array_equal(out.d2, 0.0)
+
+
+def test_hold():
+    out = evaluate(table([0, 1, 2], [5, 7, 9], "hold"), np.array([0.0, 0.5, 1.0, 1.99, 2.0]))
+    np.testing.assert_array_equal(out.value, [5, 5, 7, 7, 9])
+    np.testing.assert_array_equal(out.d1, 0.0)
+    np.testing.assert_array_equal(out.d2, 0.0)
+
+
+def test_two_and_three_point_cubic():
+    line = evaluate(table([0, 2], [1, 5]), np.linspace(0, 2, 9))
+    np.testing.assert_allclose(line.value, 1 + 2 * np.linspace(0, 2, 9), atol=1e-14)
+    t = np.linspace(0, 2, 9)
+    parabola = evaluate(table([0, 1, 2], [0, 1, 4]), t)  # not-a-knot through 3 points: t²
+    np.testing.assert_allclose(parabola.value, t**2, atol=1e-13)
+    np.testing.assert_allclose(parabola.d2, 2.0, atol=1e-12)
+
+
+# --- extrapolation -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("interpolation", ["linear", "cubic", "hold"])
+def test_extrapolation_hold(interpolation):
+    signal = table([0, 1, 3], [1, 4, 2], interpolation, "hold")
+    out = evaluate(signal, np.array([-2.0, -0.1, 3.1, 10.0]))
+    np.testing.assert_allclose(out.value, [1, 1, 2, 2], atol=1e-14)
+    np.testing.assert_array_equal(out.d1, 0.0)
+    np.testing.assert_array_equal(out.d2, 0.0)
+
+
+def test_extrapolation_extend():
+    knots = np.array([0.0, 0.5, 1.5, 2.0, 3.0])
+    t = np.linspace(-1.0, 4.0, 101)
+    out = evaluate(table(knots, cubic(knots)[0], "cubic", "extend"), t)
+    for got, want in zip(out, cubic(t), strict=True):  # the polynomial continues
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-10)
+    out = evaluate(table([0, 1, 2], [0, 2, 1], "linear", "extend"), np.array([-1.0, 3.0]))
+    np.testing.assert_allclose(out.value, [-2.0, 0.0], atol=1e-14)  # end slopes 2 and -1
+    np.testing.assert_allclose(out.d1, [2.0, -1.0], atol=1e-14)
+    out = evaluate(table([0, 1], [3, 4], "hold", "extend"), np.array([-1.0, 2.0]))
+    np.testing.assert_array_equal(out.value, [3.0, 4.0])
+
+
+def test_extrapolation_error():
+    signal = table([0, 1, 2], [0, 1, 0], "linear")
+    evaluate(signal, np.linspace(0, 2, 5))  # inside: fine
+    evaluate(signal, np.linspace(-1e-13, 2 + 1e-13, 5))  # round-off: fine
+    with pytest.raises(ModelError) as info:
+        evaluate(signal, np.linspace(0, 2.5, 6))
+    assert info.value.loc == ("extrapolation",)
+    assert "0.5 s after the last sample" in info.value.message
+    assert "extrapolation: hold" in info.value.message
+
+
+# --- filter --------------------------------------------------------------------------------------
+
+
+def test_filter_step_response():
+    # u = 0 for t < 0 and 1 from t = 0 on (zero-order hold, a sample exactly at 0): the filter sees
+    # a ramp from -h to 0, i.e. the step at -h/2 up to O(h²): y = 1 − (1+ωτ)e^{−ωτ}, τ = t + h/2.
+    fc, h = 1.0, 1e-4
+    w = 2 * math.pi * fc
+    t = np.arange(-10000, 50001) * h
+    out = evaluate(table([-1, 0, 5], [0, 1, 1], "hold", cutoff_Hz=fc), t)
+    tau = np.maximum(t + h / 2, 0.0)
+    y = np.where(t >= 0, 1 - (1 + w * tau) * np.exp(-w * tau), 0.0)
+    dy = np.where(t >= 0, w**2 * tau * np.exp(-w * tau), 0.0)
+    np.testing.assert_allclose(out.value, y, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(out.d1, dy, rtol=0, atol=1e-6 * w)
+    # y'' = ω²(u − y) − 2ωy' against the closed form ω²(1 − ωτ)e^{−ωτ} (after the ramp)
+    after = t > 0
+    ddy = w**2 * (1 - w * tau) * np.exp(-w * tau)
+    np.testing.assert_allclose(out.d2[after], ddy[after], rtol=0, atol=1e-5 * w**2)
+    np.testing.assert_array_equal(out.value[t < -h], 0.0)  # steady state before the step
+
+
+def test_filter_exact_for_piecewise_linear_input():
+    # ramp u = r·t for t ≥ 0 (knots on the grid): y = r·(t − 2/ω + (t + 2/ω)e^{−ωt}) exactly
+    fc, r = 0.7, 3.0
+    w = 2 * math.pi * fc
+    t = np.linspace(-1.0, 5.0, 601)
+    out = evaluate(table([-1, 0, 5], [0, 0, 5 * r], "linear", cutoff_Hz=fc), t)
+    tau = np.maximum(t, 0.0)
+    e = np.exp(-w * tau)
+    np.testing.assert_allclose(out.value, r * (tau - 2 / w + (tau + 2 / w) * e), atol=1e-12)
+    np.testing.assert_allclose(out.d1, r * (1 - e - w * tau * e), atol=1e-11)
+    np.testing.assert_allclose(out.d2[t > 0], r * w**2 * tau[t > 0] * e[t > 0], atol=1e-9)
+
+
+def test_lowpass_against_scipy_state_space():
+    # independent computation: scipy's own FOH discretisation of the state space (y, y')
+    fc, h = 2.0, 0.01
+    w = 2 * math.pi * fc
+    rng = np.random.default_rng(7)
+    u = np.concatenate([[0.5], rng.normal(size=499)])
+    a = np.array([[0.0, 1.0], [-(w**2), -2 * w]])
+    b = np.array([[0.0], [w**2]])
+    ad, bd, cd, dd, _ = cont2discrete((a, b, np.eye(2), np.zeros((2, 1))), h, method="foh")
+    # start at steady state for u[0]: the FOH state is x − Γ1·u[0] (scipy's state convention)
+    x0 = np.linalg.solve(np.eye(2) - ad, bd[:, 0] * u[0])
+    _, ref, _ = dlsim((ad, bd, cd, dd, h), u[:, None], x0=x0)
+    y, dy, ddy = critically_damped_lowpass(u, h, fc)
+    np.testing.assert_allclose(y, ref[:, 0], atol=1e-11)
+    np.testing.assert_allclose(dy, ref[:, 1], atol=1e-9)
+    np.testing.assert_allclose(ddy, w**2 * (u - y) - 2 * w * dy, atol=1e-8)
+    # leading axes broadcast, time on the last axis
+    stacked = critically_damped_lowpass(np.stack([u, 2 * u]), h, fc)
+    np.testing.assert_allclose(stacked[0][1], 2 * y, atol=1e-11)
+
+
+def test_lowpass_tiny_step_is_well_conditioned():
+    # ω·h = 6e-7: a constant input stays exactly constant, a slow ramp lags by 2/ω
+    fc, h = 1e-3, 1e-4
+    w = 2 * math.pi * fc
+    y, dy, _ = critically_damped_lowpass(np.full(1000, 7.0), h, fc)
+    np.testing.assert_array_equal(y, 7.0)
+    np.testing.assert_array_equal(dy, 0.0)
+    t = np.arange(200001) * h
+    y, dy, _ = critically_damped_lowpass(t, h, fc)
+    e = np.exp(-w * t)
+    np.testing.assert_allclose(y, t - 2 / w + (t + 2 / w) * e, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(dy, 1 - e - w * t * e, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize(("f", "fc"), [(1.0, 2.0), (3.0, 1.0), (0.2, 0.2)])
+def test_filtered_sine_steady_state(f, fc):
+    a, offset = 2.0, 1.0
+    t = np.linspace(0.0, 30.0, 3001)  # 0.01 s: the fine grid refines to 100 points per period
+    out = evaluate(sine(a, f, 0.3, offset, cutoff_Hz=fc), t)
+    assert out.value[0] == pytest.approx(offset + a * math.sin(0.3), abs=1e-12)  # steady start
+    assert out.d1[0] == 0.0
+    late = t > 20.0  # transient e^{−ωt}·(1+ωt) negligible
+    basis = np.column_stack(
+        [np.sin(2 * np.pi * f * t[late] + 0.3), np.cos(2 * np.pi * f * t[late] + 0.3)]
+    )
+    coef, *_ = np.linalg.lstsq(basis, out.value[late] - offset, rcond=None)
+    gain = math.hypot(*coef) / a
+    phase = math.atan2(coef[1], coef[0])
+    # |H| = 1/(1+(f/fc)²), arg H = −2·atan(f/fc); the piecewise-linear input costs ~3e-4
+    assert gain == pytest.approx(1 / (1 + (f / fc) ** 2), rel=5e-4)
+    assert phase == pytest.approx(-2 * math.atan(f / fc), abs=1e-3)
+
+
+def test_filtered_signal_on_a_non_uniform_grid():
+    signal = sine(1.0, 0.5, cutoff_Hz=1.0)
+    reference_t = np.linspace(0.0, 10.0, 100001)
+    reference = evaluate(signal, reference_t)
+    t = np.sort(np.concatenate([np.linspace(0.0, 10.0, 101), [1.2345, 6.789]]))
+    out = evaluate(signal, t)
+    for got, ref in zip(out, reference, strict=True):
+        np.testing.assert_allclose(got, np.interp(t, reference_t, ref), atol=1e-4 * np.ptp(ref))
+
+
+def test_fine_grid_cap(monkeypatch):
+    # the cap only coarsens the fine grid; a uniform t is still sampled exactly
+    signal = table(np.linspace(0, 10, 10001), np.sin(np.linspace(0, 10, 10001)), cutoff_Hz=0.5)
+    t = np.linspace(0, 10, 101)
+    fine = evaluate(signal, t)
+    monkeypatch.setattr(signals_module, "FINE_GRID_CAP", 1000)
+    coarse = evaluate(signal, t)
+    np.testing.assert_allclose(coarse.value, fine.value, atol=1e-4)
+
+
+# --- CSV -----------------------------------------------------------------------------------------
+
+
+def test_csv_evaluation(tmp_path):
+    times = np.array([0.0, 0.5, 1.25, 2.0, 3.0])
+    values = np.array([1.0, -2.0, 0.5, 4.0, 3.0])
+    path = tmp_path / "profile.csv"
+    rows = "\n".join(f"{a!r},{b!r},x" for a, b in zip(times, values, strict=True))
+    path.write_text("# measured\ntime_s,power_W,note\n" + rows + "\n", encoding="utf-8")
+    linear = CsvSignal.model_validate(
+        {"csv": str(path), "column": "power_W", "interpolation": "linear"}
+    )
+    t = np.linspace(0, 3, 61)
+    np.testing.assert_allclose(evaluate(linear, t).value, np.interp(t, times, values), atol=1e-14)
+    default = CsvSignal.model_validate({"csv": str(path), "column": "power_W"})
+    same = evaluate(table(times, values), t)
+    for got, want in zip(evaluate(default, t), same, strict=True):
+        np.testing.assert_allclose(got, want, atol=1e-13)
+    with pytest.raises(ModelError):
+        evaluate(default, np.linspace(0, 4, 5))
+
+
+# --- size sanity (not timed) ---------------------------------------------------------------------
+
+
+def test_large_grid():
+    t = np.linspace(0.0, 7200.0, 72001)
+    knots = np.linspace(0.0, 7200.0, 3601)
+    signal = table(knots, np.cos(knots / 100), "cubic", cutoff_Hz=1.0)
+    out = evaluate(signal, t)
+    assert all(a.shape == t.shape and np.all(np.isfinite(a)) for a in out)
+    # a slow cosine passes nearly unchanged: |1 − H(jΩ)| ≈ 2Ω/ω for Ω = 0.01 rad/s
+    np.testing.assert_allclose(out.value[t > 10], np.cos(t[t > 10] / 100), atol=1e-4)
+    out = evaluate(sine(1.0, 0.05, cutoff_Hz=0.5), t)
+    assert all(a.shape == t.shape and np.all(np.isfinite(a)) for a in out)
+
+
+def test_bad_grid():
+    with pytest.raises(ValueError, match="1-D"):
+        evaluate(1.0, np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="increasing"):
+        evaluate(sine(), np.array([0.0, 1.0, 1.0]))
+    single = evaluate(sine(2.0, 1.0, 0.5, cutoff_Hz=1.0), np.array([0.0]))
+    assert single.value[0] == pytest.approx(2.0 * math.sin(0.5))
+    assert single.d1[0] == 0.0 and single.d2[0] == 0.0
