@@ -48,7 +48,7 @@ _SNAP_RTOL = 1e-9
 _SNAP_ULPS = 16.0
 
 #: Peak computation works on blocks of rows of about this many bytes (cache-sized).
-_BLOCK_BYTES = 4 * 1024 * 1024
+_BLOCK_BYTES = 1024 * 1024
 
 
 # ----------------------------------------------------------------------------- input checks
@@ -102,7 +102,8 @@ def _window(window_s: float, t: FloatArray, tol: float) -> float:
         ) from None
     if not np.isfinite(T) or T <= 0.0:
         raise ModelError(
-            f"the averaging window must be > 0 s, got {T:.6g} s (the flight lasts {duration:.6g} s)",
+            f"the averaging window must be > 0 s, got {T:.6g} s "
+            f"(the flight lasts {duration:.6g} s)",
             loc=("window_s",),
         )
     if T > duration + tol:
@@ -140,43 +141,58 @@ def _cumulative(h: FloatArray, p: FloatArray, out: FloatArray | None = None) -> 
     return E
 
 
-def _take(x: FloatArray, k: NDArray[np.intp]) -> FloatArray:
-    """``x[..., k]``, as a slice view when the indices are consecutive (no gather)."""
+Index = slice | NDArray[np.intp]
+
+
+def _indexer(k: NDArray[np.intp]) -> Index:
+    """``k`` as a slice when the indices are consecutive (a view instead of a gather)."""
     if k.size and int(k[-1]) - int(k[0]) == k.size - 1 and np.all(np.diff(k) == 1):
-        return x[..., int(k[0]) : int(k[0]) + k.size]
-    return np.take(x, k, axis=-1)
+        return slice(int(k[0]), int(k[0]) + k.size)
+    return k
 
 
-_Located = tuple[NDArray[np.intp], NDArray[np.intp], FloatArray, FloatArray, bool]
+def _take(x: FloatArray, k: Index) -> FloatArray:
+    """``x[..., k]`` (a view for a slice)."""
+    return x[..., k] if isinstance(k, slice) else np.take(x, k, axis=-1)
+
+
+class _Located(NamedTuple):
+    """Times ``τ`` located on the grid: ``E(τ) = E_k + a·P_k + b·P_{k1}``.
+
+    With ``s = τ - t_k`` in ``[0, h_k]``: ``b = s²/(2h_k)`` and ``a = s - b``. A τ within the
+    round-off tolerance of a grid point has that point as ``k`` and ``a = b = 0`` (exact lookup);
+    when every τ does, ``a`` and ``b`` are None.
+    """
+
+    k: Index
+    k1: Index
+    a: FloatArray | None
+    b: FloatArray | None
 
 
 def _locate(t: FloatArray, h: FloatArray, tau: FloatArray, tol: float) -> _Located:
-    """Interval and interpolation weights of times ``tau`` (1-D, within ``[t0, te]``).
-
-    Returns ``(k, k1, a, b, on_grid)`` with ``E(τ) = E_k + a·P_k + b·P_{k1}``: ``s = τ - t_k``,
-    ``b = s²/(2h_k)``, ``a = s - b``; a τ within ``tol`` of a grid point gets that point as ``k``
-    and ``a = b = 0`` (exact lookup). ``on_grid`` tells whether that holds for every τ.
-    """
+    """Locate the 1-D times ``tau`` (within ``[t0, te]``) on the grid; see :class:`_Located`."""
     n = t.size
     hi = np.clip(np.searchsorted(t, tau, side="left"), 1, n - 1)  # t[hi-1] < τ <= t[hi]
     lo = hi - 1
     near = np.where(tau - t[lo] <= t[hi] - tau, lo, hi)
     snap = np.abs(t[near] - tau) <= tol
     k = np.where(snap, near, lo)
+    k1 = np.minimum(k + 1, n - 1)
+    if np.all(snap):
+        return _Located(_indexer(k), _indexer(k1), None, None)
     s = np.where(snap, 0.0, np.clip(tau - t[lo], 0.0, h[lo]))
     b = s * s / (2.0 * h[np.minimum(k, n - 2)])
-    a = s - b
-    return k, np.minimum(k + 1, n - 1), a, b, bool(np.all(snap))
+    return _Located(_indexer(k), _indexer(k1), s - b, b)
 
 
-def _energy_from(E: FloatArray, p: FloatArray, located: _Located) -> FloatArray:
-    """``E(τ)`` [J] from :func:`_locate`'s output; may be a view of ``E`` when all τ are grid points."""
-    k, k1, a, b, on_grid = located
-    if on_grid:
-        return _take(E, k)
-    out = np.multiply(_take(p, k), a)
-    out += _take(E, k)
-    out += np.multiply(_take(p, k1), b)
+def _energy_from(E: FloatArray, p: FloatArray, where: _Located) -> FloatArray:
+    """``E(τ)`` [J] at located times; a view of ``E`` when they are all grid points."""
+    if where.a is None or where.b is None:
+        return _take(E, where.k)
+    out = np.multiply(_take(p, where.k), where.a)
+    out += _take(E, where.k)
+    out += np.multiply(_take(p, where.k1), where.b)
     return out
 
 
@@ -205,20 +221,22 @@ def _plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:
 
 
 def _windows(
-    plan: _Plan, p: FloatArray, E: FloatArray
+    plan: _Plan, p: FloatArray, E: FloatArray, out: FloatArray | None = None
 ) -> tuple[FloatArray | None, FloatArray]:
     """Window energies ``E(t) - E(t - T)`` [J] at the evaluation times of ``plan``.
 
     Returns ``(first, grid)``: ``first`` (shape ``(..., 1)``, or None) for ``t0 + T`` when that
     is not a grid point (its window starts at ``t0`` where ``E = 0``), ``grid`` of shape
-    ``(..., n - m)`` for the grid points ``t[m:]``.
+    ``(..., n - m)`` for the grid points ``t[m:]`` (written into ``out`` when given). Off the
+    grid, ``(E(t) - E_k) - a·P_k - b·P_{k+1}``: the large terms cancel first.
     """
     first = None if plan.first is None else _energy_from(E, p, plan.first)
-    lower = _energy_from(E, p, plan.lower)
-    upper = E[..., plan.m :]
-    if np.may_share_memory(lower, E):
-        return first, np.subtract(upper, lower)
-    return first, np.subtract(upper, lower, out=lower)
+    low = plan.lower
+    grid = np.subtract(E[..., plan.m :], _take(E, low.k), out=out)
+    if low.a is not None and low.b is not None:
+        grid -= np.multiply(_take(p, low.k), low.a)
+        grid -= np.multiply(_take(p, low.k1), low.b)
+    return first, grid
 
 
 def _peak(t: FloatArray, h: FloatArray, p: FloatArray, T: float, tol: float) -> FloatArray:
@@ -238,12 +256,14 @@ def _peak(t: FloatArray, h: FloatArray, p: FloatArray, T: float, tol: float) -> 
     count = rows.shape[0]
     step = max(1, _BLOCK_BYTES // (8 * n))
     best = np.empty(count)
-    buffer = np.empty((min(step, count), n))
+    energy_buf = np.empty((min(step, count), n))
+    window_buf = np.empty((min(step, count), n - plan.m))
     for start in range(0, count, step):  # memory blocks of rows, not a loop over samples
         block = rows[start : start + step]
-        E = _cumulative(h, block, out=buffer[: block.shape[0]])
-        first, grid = _windows(plan, block, E)
-        out = best[start : start + step]
+        size = block.shape[0]
+        E = _cumulative(h, block, out=energy_buf[:size])
+        first, grid = _windows(plan, block, E, out=window_buf[:size])
+        out = best[start : start + size]
         np.max(grid, axis=-1, out=out)  # max(x)/T == max(x/T) exactly for T > 0
         if first is not None:
             np.maximum(out, first[:, 0], out=out)
@@ -353,9 +373,7 @@ def energy_at(time_s: ArrayLike, power_W: ArrayLike, tau: ArrayLike) -> FloatArr
     t, h, p = _series(time_s, power_W)
     tau_arr = np.asarray(tau, dtype=np.float64)
     tol = _tolerance(t, h)
-    if not np.all(np.isfinite(tau_arr)) or np.any(
-        (tau_arr < t[0] - tol) | (tau_arr > t[-1] + tol)
-    ):
+    if not np.all(np.isfinite(tau_arr)) or np.any((tau_arr < t[0] - tol) | (tau_arr > t[-1] + tol)):
         raise ModelError(
             f"energy_at times must lie within the grid [{t[0]:.6g}, {t[-1]:.6g}] s",
             loc=("tau",),

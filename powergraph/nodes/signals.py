@@ -12,14 +12,18 @@ uniform *fine grid* spanning ``[t[0], t[-1]]`` whose step is at most
 - the step of ``t`` (for a uniform ``t`` the fine grid is an integer refinement of ``t``, so the
   output is sampled exactly at ``t`` without interpolation),
 - the smallest spacing of the data samples (tables and CSV columns),
-- the period over :data:`SINE_POINTS_PER_PERIOD` (100) for sines: the filter sees the sine as
-  linear between fine-grid points, which changes its amplitude by about (2π/100)²/12 ≈ 3e-4,
+- the period of a sine over :data:`POINTS_PER_PERIOD` (100): the filter sees the input as linear
+  between fine-grid points, which changes a sine's amplitude by about (2π/100)²/12 ≈ 3e-4,
+- the period of the cut-off, ``1/f_c``, over :data:`POINTS_PER_PERIOD`: the filter's own time
+  scale is resolved, and the error of ``y''`` (≈ (ω·h)²/12 of the input's curvature, from the
+  linear input between fine-grid points) stays near 3e-4,
 
 filtered there (:func:`critically_damped_lowpass`: exact for an input that is linear between the
 fine-grid points) and sampled at ``t``. The fine grid never has more than
-``max(FINE_GRID_CAP, t.size)`` points (:data:`FINE_GRID_CAP` = 2²² ≈ 4.2 million, about 32 MB per
-array): beyond that the refinement is coarsened (never coarser than ``t`` itself when ``t`` is
-uniform), so very fine data or a fast sine over a long interval is filtered at that resolution.
+``max(FINE_GRID_CAP, t.size)`` points (:data:`FINE_GRID_CAP` = 2²¹ ≈ 2.1 million: 16 MB per array,
+about 8 arrays at the peak): beyond that the refinement is coarsened (never coarser than ``t``
+itself when ``t`` is uniform), so very fine data, a fast sine or a high cut-off over a long interval
+is filtered at that resolution. Typical cost for 72 001 points: a few ms to ~0.1 s (at the cap).
 """
 
 from __future__ import annotations
@@ -44,17 +48,17 @@ from powergraph.schema.signals import (
 
 __all__ = [
     "FINE_GRID_CAP",
-    "SINE_POINTS_PER_PERIOD",
+    "POINTS_PER_PERIOD",
     "SignalValue",
     "critically_damped_lowpass",
     "evaluate",
 ]
 
 #: Most points of the fine grid a filtered signal is computed on (unless ``t`` has more).
-FINE_GRID_CAP = 2**22
+FINE_GRID_CAP = 2**21
 
-#: Fine-grid points per period when filtering a sine.
-SINE_POINTS_PER_PERIOD = 100
+#: Fine-grid points per period of a sine and per period 1/f_c of the filter's cut-off.
+POINTS_PER_PERIOD = 100
 
 # A grid whose steps differ by less than this fraction of the mean step counts as uniform.
 _UNIFORM_RTOL = 1e-6
@@ -121,7 +125,7 @@ def evaluate(signal: Signal, t: ArrayLike) -> SignalValue:
     """
     t = _check_grid(t)
     _check_coverage(signal, t)
-    filt = None if _is_constant(signal) else signal.filter  # type: ignore[union-attr]
+    filt = getattr(signal, "filter", None)
     if filt is None or t.size == 0:
         return _raw(signal, t)
     return _filtered(signal, t, filt.cutoff_Hz)
@@ -239,7 +243,7 @@ def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
     """The unfiltered signal (the filter field, if any, is ignored)."""
     if _is_constant(signal):
         zero = np.broadcast_to(np.float64(0.0), t.shape)
-        return SignalValue(np.broadcast_to(np.float64(signal), t.shape), zero, zero)
+        return SignalValue(np.broadcast_to(np.asarray(signal, dtype=float), t.shape), zero, zero)
     if isinstance(signal, SineSignal):
         spec = signal.sine
         omega = 2.0 * math.pi * spec.frequency_Hz
@@ -287,11 +291,30 @@ def _interpolate(
     raise ValueError(f"unknown interpolation {interpolation!r}")
 
 
+def _raw_value(signal: Signal, t: np.ndarray) -> np.ndarray:
+    """The unfiltered signal's value only (what the filter needs on the fine grid)."""
+    if isinstance(signal, SineSignal):
+        spec = signal.sine
+        return spec.offset + spec.amplitude * np.sin(
+            (2.0 * math.pi * spec.frequency_Hz) * t + spec.phase_rad
+        )
+    if isinstance(signal, (TableSignal, CsvSignal)) and signal.interpolation != "linear":
+        times, values = _data(signal)
+        if signal.interpolation == "cubic":
+            spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
+            return spline(
+                t if signal.extrapolation == "extend" else np.clip(t, times[0], times[-1])
+            )
+        sample = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 1)
+        return values[sample]
+    return np.asarray(_raw(signal, t).value, dtype=float)
+
+
 def _fine_step(signal: Signal) -> float:
     """The largest fine-grid step that resolves the raw signal [s] (inf when anything goes)."""
     if isinstance(signal, SineSignal):
         frequency = signal.sine.frequency_Hz
-        return 1.0 / (SINE_POINTS_PER_PERIOD * frequency) if frequency > 0 else math.inf
+        return 1.0 / (POINTS_PER_PERIOD * frequency) if frequency > 0 else math.inf
     if isinstance(signal, (TableSignal, CsvSignal)):
         times, _ = _data(signal)
         return float(np.min(np.diff(times)))
@@ -300,11 +323,10 @@ def _fine_step(signal: Signal) -> float:
 
 def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:
     if t.size == 1:
-        u = _raw(signal, t).value
-        return SignalValue(np.array(u, dtype=float), np.zeros(1), np.zeros(1))
+        return SignalValue(_raw_value(signal, t), np.zeros(1), np.zeros(1))
     steps = np.diff(t)
     span = float(t[-1] - t[0])
-    target = min(_fine_step(signal), float(steps.min()))
+    target = min(_fine_step(signal), float(steps.min()), 1.0 / (POINTS_PER_PERIOD * cutoff_Hz))
     intervals = t.size - 1
     if float(np.ptp(steps)) <= _UNIFORM_RTOL * span / intervals:
         # Integer refinement of a uniform t: sample the output exactly at t.
@@ -312,13 +334,13 @@ def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:
         refine = min(refine, max(1, (FINE_GRID_CAP - 1) // intervals))
         fine = np.linspace(t[0], t[-1], intervals * refine + 1)
         fine[::refine] = t
-        u = _raw(signal, fine).value
+        u = _raw_value(signal, fine)
         y, dy, ddy = critically_damped_lowpass(u, span / (intervals * refine), cutoff_Hz)
         return SignalValue(y[::refine].copy(), dy[::refine].copy(), ddy[::refine].copy())
     count = min(math.ceil(span / target * (1.0 - 1e-9)) + 1, max(FINE_GRID_CAP, t.size))
     fine = np.linspace(t[0], t[-1], count)
     h = span / (count - 1)
-    u = _raw(signal, fine).value
+    u = _raw_value(signal, fine)
     y, dy, ddy = critically_damped_lowpass(u, h, cutoff_Hz)
     # Cubic Hermite interpolation of y (with y') and y' (with y''); linear for y''.
     k = np.clip(((t - t[0]) / h).astype(np.intp), 0, count - 2)

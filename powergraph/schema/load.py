@@ -265,6 +265,10 @@ def _translate(error: dict[str, Any], source: Source, presets: dict[str, Preset]
         message = f"missing required field '{loc[-1]}'"
         prefer_key = True
         loc_for_pos: Loc = loc[:-1]
+    elif kind == "extra_forbidden" and len(loc) == 3 and loc[0] == "nodes" and loc[2] == "from":
+        message = "a source has no feeders: remove 'from' (power flows from sources to consumers)"
+        prefer_key = True
+        loc_for_pos = loc
     elif kind == "extra_forbidden":
         allowed = _fields_at(source.data, loc[:-1])
         message = f"unknown field '{loc[-1]}'{did_you_mean(str(loc[-1]), allowed)}"

@@ -7,6 +7,7 @@ silently collapses, and (c) bound alias expansion ("billion laughs"), nesting de
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -65,6 +66,18 @@ class SourceMap:
         return out
 
 
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that also reads ``1e3`` and ``2E-5`` as floats (YAML 1.2, as engineers write)."""
+
+
+_Loader.yaml_implicit_resolvers = {k: list(v) for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+)$"""),
+    list("-+0123456789"),
+)
+
+
 def _position(file: str, mark: yaml.Mark | None) -> Position:
     if mark is None:
         return (file, 1, 1)
@@ -72,7 +85,7 @@ def _position(file: str, mark: yaml.Mark | None) -> Position:
 
 
 class _Builder:
-    def __init__(self, file: str, loader: yaml.SafeLoader):
+    def __init__(self, file: str, loader: _Loader):
         self.file = file
         self.loader = loader
         self.smap = SourceMap()
@@ -182,7 +195,7 @@ def parse_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
     """
     if len(text.encode("utf-8", errors="replace")) > MAX_FILE_BYTES:
         raise YamlError([Problem(f"file larger than {MAX_FILE_BYTES // 2**20} MiB", (), file, 1, 1)])
-    loader = yaml.SafeLoader(text)
+    loader = _Loader(text)
     try:
         root = loader.get_single_node()
     except yaml.MarkedYAMLError as exc:

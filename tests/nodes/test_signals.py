@@ -1,4 +1,4 @@
-"""Evaluation of signals: each result is checked against a closed form or an independent computation."""
+"""Evaluation of signals, each checked against a closed form or an independent computation."""
 
 from __future__ import annotations
 
@@ -95,20 +95,22 @@ def test_cubic_spline_is_c2_across_knots():
     rng = np.random.default_rng(3)
     knots = np.cumsum(rng.uniform(0.2, 1.0, 12))
     values = rng.normal(size=12)
+    signal = table(knots, values)
+    at_knots = evaluate(signal, knots)
+    # the third derivative is constant on each segment; it jumps at the inner knots except the
+    # second and the second-to-last ("not-a-knot": one cubic spans the first and last two segments)
+    d3 = np.diff(at_knots.d2) / np.diff(knots)
+    jumps = np.abs(np.diff(d3))
+    assert jumps[0] < 1e-9 * np.abs(d3).max() and jumps[-1] < 1e-9 * np.abs(d3).max()
+    assert np.min(jumps[1:-1]) > 1e-3
+    dense = evaluate(signal, np.linspace(knots[0], knots[-1], 20001))
     eps = 1e-7
-    inner = knots[1:-1]
-    left = evaluate(table(knots, values), inner - eps)
-    right = evaluate(table(knots, values), inner + eps)
-    scale = np.max(
-        np.abs(evaluate(table(knots, values), np.linspace(knots[0], knots[-1], 2001)).d2)
-    )
-    # continuous value, slope and curvature: jumps ≤ 2ε·(bound on the next derivative)
-    np.testing.assert_allclose(left.value, right.value, atol=1e-5 * scale * eps * 100)
-    np.testing.assert_allclose(left.d1, right.d1, atol=10 * scale * eps)
-    np.testing.assert_allclose(left.d2, right.d2, atol=1e-4 * scale)
-    # while the third derivative does jump (it is a genuine spline, not one polynomial)
-    third = np.diff(evaluate(table(knots, values), knots).d2) / np.diff(knots)
-    assert np.ptp(third) > 1e-3
+    left = evaluate(signal, knots[1:-1] - eps)
+    right = evaluate(signal, knots[1:-1] + eps)
+    # across ±ε a continuous quantity moves by at most 2ε·max|its derivative| (+ round-off)
+    bounds = (np.abs(dense.d1).max(), np.abs(dense.d2).max(), np.abs(d3).max())
+    for l_side, r_side, bound in zip(left, right, bounds, strict=True):
+        assert np.all(np.abs(r_side - l_side) <= 2 * eps * bound * 1.01 + 1e-12)
 
 
 def test_linear():
@@ -270,7 +272,8 @@ def test_filtered_signal_on_a_non_uniform_grid():
     t = np.sort(np.concatenate([np.linspace(0.0, 10.0, 101), [1.2345, 6.789]]))
     out = evaluate(signal, t)
     for got, ref in zip(out, reference, strict=True):
-        np.testing.assert_allclose(got, np.interp(t, reference_t, ref), atol=1e-4 * np.ptp(ref))
+        # the fine grids differ (h ≈ 0.01 s and 1e-4 s): y'' differs by ≈ (ωh)²/12 ≈ 3e-4
+        np.testing.assert_allclose(got, np.interp(t, reference_t, ref), atol=1e-3 * np.ptp(ref))
 
 
 def test_fine_grid_cap(monkeypatch):
@@ -290,7 +293,7 @@ def test_csv_evaluation(tmp_path):
     times = np.array([0.0, 0.5, 1.25, 2.0, 3.0])
     values = np.array([1.0, -2.0, 0.5, 4.0, 3.0])
     path = tmp_path / "profile.csv"
-    rows = "\n".join(f"{a!r},{b!r},x" for a, b in zip(times, values, strict=True))
+    rows = "\n".join(f"{a:.17g},{b:.17g},x" for a, b in zip(times, values, strict=True))
     path.write_text("# measured\ntime_s,power_W,note\n" + rows + "\n", encoding="utf-8")
     linear = CsvSignal.model_validate(
         {"csv": str(path), "column": "power_W", "interpolation": "linear"}
@@ -314,8 +317,11 @@ def test_large_grid():
     signal = table(knots, np.cos(knots / 100), "cubic", cutoff_Hz=1.0)
     out = evaluate(signal, t)
     assert all(a.shape == t.shape and np.all(np.isfinite(a)) for a in out)
-    # a slow cosine passes nearly unchanged: |1 − H(jΩ)| ≈ 2Ω/ω for Ω = 0.01 rad/s
-    np.testing.assert_allclose(out.value[t > 10], np.cos(t[t > 10] / 100), atol=1e-4)
+    # steady state of a slow cosine (Ω = 0.01 rad/s): gain 1/(1+(Ω/ω)²), phase −2·atan(Ω/ω)
+    w, big_w = 2 * math.pi * 1.0, 0.01
+    gain, lag = 1 / (1 + (big_w / w) ** 2), -2 * math.atan(big_w / w)
+    late = t > 10
+    np.testing.assert_allclose(out.value[late], gain * np.cos(big_w * t[late] + lag), atol=1e-6)
     out = evaluate(sine(1.0, 0.05, cutoff_Hz=0.5), t)
     assert all(a.shape == t.shape and np.all(np.isfinite(a)) for a in out)
 

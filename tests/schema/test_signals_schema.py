@@ -133,6 +133,8 @@ def test_wrong_form_single_error(bad):
         ({"tabel": {"time_s": [0, 1], "value": [0, 1]}}, "did you mean 'table'"),
         ({"amplitude": 1, "frequency_Hz": 1}, "go under 'sine:'"),
         ({"time_s": [0, 1], "value": [0, 1]}, "go under 'table:'"),
+        ({"column": "power_W"}, "needs the file"),
+        ({}, "empty mapping"),
     ],
 )
 def test_mapping_without_form_key_gets_hint(bad, hint):

@@ -1,0 +1,117 @@
+"""The inverse solve against hand computations; the energy balance; order independence."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import BASIC
+
+import powergraph as pg
+
+TWO_FEEDERS = """\
+format: powergraph/1
+name: two feeders
+time: {start_s: 0, stop_s: 20, step_s: 0.05}
+nodes:
+  eng_1: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  eng_2: {type: engine, shaft_sfc_kg_per_kWh: 0.17, speed_rad_per_s: 1000}
+  gbx: {type: gearbox, from: eng_2, ratio: 0.5, losses: {fixed_W: 50, quadratic_per_W: 1.0e-6}}
+  gen_1: {type: generator, from: eng_1, voltage_V: 115, efficiency: 0.8}
+  gen_2:
+    type: generator
+    from: gbx
+    voltage_V: 115
+    rating_W: 6000
+    efficiency: {map: {load_fraction: [0.0, 0.5, 1.0], efficiency: [0.6, 0.8, 0.9]}}
+  ac_bus: {type: bus, from: {gen_1: 0.25, gen_2: 0.75}}
+  tru: {type: converter, from: ac_bus, voltage_V: 28, losses: {fixed_W: 100, proportional: 0.1}}
+  dc_bus: {type: bus, from: tru}
+  galley: {type: load, from: ac_bus, profile: {power_W: {table: {time_s: [0, 10, 20], value: [1000, 5000, 2000]}, interpolation: linear}}}
+  avionics: {type: load, from: dc_bus, profile: {current_A: 40}}
+  lights: {type: load, from: dc_bus, profile: {power_W: {sine: {amplitude: 200, frequency_Hz: 0.5, offset: 500}}}}
+"""
+
+
+def test_basic_by_hand(write):
+    result = pg.solve(pg.load(write(BASIC)))
+    np.testing.assert_allclose(result.power("l1"), 1000.0)
+    np.testing.assert_allclose(result.power("gen"), 1000.0 / 0.9)
+    np.testing.assert_allclose(result.power("eng"), 1000.0 / 0.9)
+    fuel = result.fuel_kg()
+    assert fuel["eng"] == pytest.approx(0.14 * (1000 / 0.9) / 3.6e6 * 10, rel=1e-12)
+    assert fuel["total"] == fuel["eng"]
+    np.testing.assert_allclose(result.variable("gen", "current_A"), 1000 / 270)
+
+
+def test_two_feeders_by_hand(write):
+    result = pg.solve(pg.load(write(TWO_FEEDERS)))
+    t = result.time
+    galley = np.interp(t, [0, 10, 20], [1000, 5000, 2000])
+    lights = 500 + 200 * np.sin(2 * np.pi * 0.5 * t)
+    dc = 40 * 28 + lights
+    tru_in = dc + 100 + 0.1 * dc
+    ac = galley + tru_in
+    np.testing.assert_allclose(result.power("tru"), tru_in, rtol=1e-12)
+    np.testing.assert_allclose(result.power("ac_bus"), ac, rtol=1e-12)
+    p1, p2 = 0.25 * ac, 0.75 * ac
+    np.testing.assert_allclose(result.power("gen_1"), p1 / 0.8, rtol=1e-12)
+    eta2 = np.interp(p2 / 6000, [0, 0.5, 1], [0.6, 0.8, 0.9])
+    np.testing.assert_allclose(result.power("gen_2"), p2 / eta2, rtol=1e-12)
+    gbx_out = p2 / eta2
+    np.testing.assert_allclose(result.power("gbx"), gbx_out + 50 + 1e-6 * gbx_out**2, rtol=1e-12)
+    np.testing.assert_allclose(result.variable("gbx", "torque_Nm"), gbx_out / 2000, rtol=1e-12)
+    np.testing.assert_allclose(result.variable("eng_2", "torque_Nm"),
+                               result.power("eng_2") / 1000, rtol=1e-12)
+    assert np.abs(result.energy_balance_W()).max() < 1e-9 * ac.max()
+
+
+def test_rating_violation_reported(write):
+    text = TWO_FEEDERS.replace("rating_W: 6000", "rating_W: 3000")
+    result = pg.solve(pg.load(write(text)))
+    kinds = {(v.node, v.kind) for v in result.violations}
+    assert kinds == {("gen_2", "rating")}
+    v = next(v for v in result.violations if v.node == "gen_2")
+    out = result.nodes["gen_2"].output_W
+    first = result.time[np.argmax(out > 3000)]
+    assert v.start_s == pytest.approx(first) and v.worst == pytest.approx(out.max())
+
+
+def test_back_flow_dissipated_or_passed(write):
+    text = BASIC.replace("power_W: 1000", "power_W: -500")
+    result = pg.solve(pg.load(write(text)))
+    np.testing.assert_allclose(result.power("gen"), 0.0)
+    np.testing.assert_allclose(result.nodes["gen"].dissipated_W, 500.0)
+    assert np.abs(result.energy_balance_W()).max() < 1e-9
+    result = pg.solve(pg.load(write(text.replace("efficiency: 0.9", "efficiency: 0.9, bidirectional: true"))))
+    np.testing.assert_allclose(result.power("gen"), -450.0)
+    assert np.abs(result.energy_balance_W()).max() < 1e-9
+
+
+def test_order_of_nodes_does_not_matter(write):
+    lines = TWO_FEEDERS.splitlines()
+    head, body = lines[:4], lines[4:]
+    # keep multi-line node blocks together while reversing
+    blocks: list[list[str]] = []
+    for line in body:
+        if line.startswith("  ") and not line.startswith("    "):
+            blocks.append([line])
+        else:
+            blocks[-1].append(line)
+    reordered = "\n".join(head + [ln for b in reversed(blocks) for ln in b]) + "\n"
+    a = pg.solve(pg.load(write(TWO_FEEDERS, "a.yaml")))
+    b = pg.solve(pg.load(write(reordered, "b.yaml")))
+    for name in a.nodes:
+        np.testing.assert_array_equal(a.power(name), b.power(name))
+
+
+def test_unknown_node_in_result(write):
+    result = pg.solve(pg.load(write(BASIC)))
+    with pytest.raises(pg.ModelError, match="did you mean 'gen'"):
+        result.power("gne")
+
+
+def test_current_profile_uses_feeding_voltage(write):
+    arch = pg.load(write(BASIC.replace("profile: {power_W: 1000}", "profile: {current_A: 3}")))
+    result = pg.solve(arch)
+    np.testing.assert_allclose(result.power("l1"), 3 * 270.0)
+    np.testing.assert_allclose(result.variable("l1", "current_A"), 3.0)
