@@ -15,8 +15,11 @@ evaluated at ``t = t_0 + T`` and at every grid point after it. A spike shorter t
 adds its energy divided by ``T``, not its height. ``T`` equal to the flight duration gives the
 average power exactly.
 
-No function loops in Python over time steps or over leading axes; the work is one cumulative sum
-of the trapezoids plus a few vectorised passes.
+Nothing loops in Python over time steps or over samples: the work is one cumulative sum of the
+trapezoids plus a few vectorised passes. The one loop is in :func:`peak` (and
+:func:`node_criteria`), over cache-sized blocks of rows (about ``_BLOCK_BYTES`` each, so one
+iteration for a short batch): it halves the run time of a large batch and bounds the extra memory,
+with results bitwise independent of the blocking.
 """
 
 from __future__ import annotations
@@ -102,8 +105,7 @@ def _window(window_s: float, t: FloatArray, tol: float) -> float:
         ) from None
     if not np.isfinite(T) or T <= 0.0:
         raise ModelError(
-            f"the averaging window must be > 0 s, got {T:.6g} s "
-            f"(the flight lasts {duration:.6g} s)",
+            f"the averaging window must be > 0 s, got {T:.6g} s (the flight lasts {duration:.6g} s)",
             loc=("window_s",),
         )
     if T > duration + tol:
@@ -384,9 +386,7 @@ def energy_at(time_s: ArrayLike, power_W: ArrayLike, tau: ArrayLike) -> FloatArr
     return out.reshape(p.shape[:-1] + tau_arr.shape)
 
 
-def moving_average(
-    time_s: ArrayLike, power_W: ArrayLike, window_s: float
-) -> tuple[FloatArray, FloatArray]:
+def moving_average(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> tuple[FloatArray, FloatArray]:
     """Moving average over a trailing window of ``T`` seconds, where the window is complete.
 
     .. math:: \\bar P_T(t) = \\frac{E(t) - E(t - T)}{T}, \\qquad t \\in [t_0 + T,\\, t_e]

@@ -49,18 +49,18 @@ def criteria_table(summary: dict[str, Any], result: Result) -> str:
     t = summary["time"]
     lines = [f"{summary['architecture']}: {t['stop_s'] - t['start_s']:g} s, {t['points']} points "
              f"(step {t['step_s']:g} s), peak window T = {summary['window_s']:g} s", ""]
-    header = ["node", "type", "average kW", "peak kW", "max kW", "min kW", "energy MJ"]
+    header = ["node", "type", "average W", "peak W", "max W", "min W", "energy kJ"]
     rows = []
     for name, c in summary["nodes"].items():
         rows.append([name, result.nodes[name].type,
-                     f"{c['average_W'] / 1e3:.3f}", f"{c['peak_W'] / 1e3:.3f}",
-                     f"{c['max_W'] / 1e3:.3f}", f"{c['min_W'] / 1e3:.3f}",
-                     f"{c['energy_J'] / 1e6:.4f}"])
+                     f"{c['average_W']:,.1f}", f"{c['peak_W']:,.1f}",
+                     f"{c['max_W']:,.1f}", f"{c['min_W']:,.1f}",
+                     f"{c['energy_J'] / 1e3:,.2f}"])
     lines.append(_table(header, rows, "<<>>>>>"))
     lines.append("")
     fuel = summary["fuel_kg"]
     lines.append("extra fuel for the offtakes: " + ", ".join(
-        f"{k} {v:.3f} kg" for k, v in fuel.items()))
+        f"{k} {v:.4g} kg" for k, v in fuel.items()))
     if summary["violations"]:
         lines.append("")
         lines.append("limits exceeded:")
@@ -74,17 +74,17 @@ def comparison_table(runs: list[dict[str, Any]]) -> str:
     names = [r["architecture"] for r in runs]
     header = ["quantity", *names]
     rows: list[list[str]] = []
-    rows.append(["fuel total kg", *(f"{r['fuel_kg']['total']:.3f}" for r in runs)])
+    rows.append(["extra fuel total kg", *(f"{r['fuel_kg']['total']:.4g}" for r in runs)])
     all_nodes: list[str] = []
     for r in runs:
         all_nodes.extend(n for n in r["nodes"] if n not in all_nodes)
     for node in all_nodes:
-        for key, label, scale in (("average_W", "average kW", 1e3), ("peak_W", "peak kW", 1e3),
-                                  ("energy_J", "energy MJ", 1e6)):
+        for key, label, scale in (("average_W", "average W", 1.0), ("peak_W", "peak W", 1.0),
+                                  ("energy_J", "energy kJ", 1e3)):
             cells = []
             for r in runs:
                 c = r["nodes"].get(node)
-                cells.append("" if c is None else f"{c[key] / scale:.3f}")
+                cells.append("" if c is None else f"{c[key] / scale:,.1f}")
             rows.append([f"{node} {label}", *cells])
     return _table(header, rows, "<" + ">" * len(names))
 

@@ -6,7 +6,14 @@ from functools import cache
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import Field, PositiveFloat, PrivateAttr, StringConstraints, create_model, model_validator
+from pydantic import (
+    Field,
+    PositiveFloat,
+    PrivateAttr,
+    StringConstraints,
+    create_model,
+    model_validator,
+)
 
 from powergraph.schema.base import Strict
 from powergraph.schema.nodes import NODE_NAME_PATTERN, PARAM_MODELS, NodeParams
@@ -81,7 +88,7 @@ def _architecture_model(types: tuple[str, ...]) -> type[ArchitectureBase]:
         raise RuntimeError("no node types registered: import powergraph.nodes first")
     union: Any = models[0] if len(models) == 1 else Annotated[
         _union(models), Field(discriminator="type")]
-    return create_model(  # type: ignore[call-overload, no-any-return]
+    return create_model(
         "Architecture",
         __base__=ArchitectureBase,
         nodes=(dict[NodeName, union], Field(min_length=1)),

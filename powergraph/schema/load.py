@@ -14,7 +14,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from powergraph.errors import InputError, Loc, Problem, SchemaError
-from powergraph.schema.architecture import ArchitectureBase, architecture_model
+from powergraph.schema.architecture import ArchitectureBase, TimeGrid, architecture_model
 from powergraph.schema.checks import check_architecture
 from powergraph.schema.hints import did_you_mean
 from powergraph.schema.library import Preset, builtin_library_dir, load_presets
@@ -221,12 +221,11 @@ def _fields_at(data: dict[str, Any], loc: Loc) -> list[str]:
     if len(loc) == 0:
         return _model_fields(ArchitectureBase)
     if loc[0] == "time" and len(loc) == 1:
-        from powergraph.schema.architecture import TimeGrid
         return _model_fields(TimeGrid)
     if loc[0] != "nodes" or len(loc) < 2:
         return []
     node = data.get("nodes", {}).get(loc[1])
-    model = PARAM_MODELS.get(node.get("type")) if isinstance(node, dict) else None
+    model = PARAM_MODELS.get(str(node.get("type"))) if isinstance(node, dict) else None
     candidates: list[type[BaseModel]] = [model] if model else []
     for part in loc[2:]:
         nxt: list[type[BaseModel]] = []
@@ -276,7 +275,7 @@ def _translate(error: dict[str, Any], source: Source, presets: dict[str, Preset]
             message += f" (allowed: {', '.join(allowed)})"
         prefer_key = True
         loc_for_pos = loc
-    elif kind == "union_tag_invalid" and loc[-1:] == ("type",) or (
+    elif (kind == "union_tag_invalid" and loc[-1:] == ("type",)) or (
             kind == "union_tag_invalid" and ctx.get("discriminator") == "'type'"):
         tag = ctx.get("tag", "")
         names = sorted(PARAM_MODELS) + sorted(presets)
@@ -340,7 +339,7 @@ def validate_source(source: Source) -> ArchitectureBase:
     try:
         arch = model.model_validate(source.data)
     except ValidationError as exc:
-        problems = [_translate(e, source, presets) for e in exc.errors(include_url=False)]
+        problems = [_translate(dict(e), source, presets) for e in exc.errors(include_url=False)]
         raise SchemaError(_unique(problems)) from None
     arch._source = source
     arch._path = Path(source.file)

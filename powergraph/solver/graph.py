@@ -18,7 +18,7 @@ def make_nodes(arch: ArchitectureBase) -> dict[str, Node]:
 
 def _problem(arch: ArchitectureBase, message: str, loc: Loc) -> Problem:
     if arch.source is not None:
-        return arch.source.problem(message, loc)  # type: ignore[no-any-return]
+        return arch.source.problem(message, loc)
     return Problem(message, loc)
 
 

@@ -1,0 +1,127 @@
+"""Standard checks run on every registered node type, so that none can be forgotten.
+
+A new node type needs: its class (registered), a preset in ``library/``, an entry in ``EXTRA``
+below (what a minimal architecture must add to the preset, e.g. a profile) and its own reference
+test.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+
+import powergraph as pg
+from powergraph.nodes import NODE_TYPES
+from powergraph.nodes.base import ELECTRICAL, MECHANICAL, SolveContext
+from powergraph.schema.jsonschema import architecture_json_schema
+from powergraph.schema.library import builtin_library_dir, load_presets
+from powergraph.solver.solve import Network, solve_network
+
+SINE = {"sine": {"amplitude": 0.2, "frequency_Hz": 0.5}}
+EXTRA: dict[str, dict[str, Any]] = {
+    "engine": {},
+    "gearbox": {},
+    "generator": {},
+    "converter": {},
+    "bus": {},
+    "battery": {},
+    "load": {"profile": {"power_W": {"sine": {"amplitude": 300, "frequency_Hz": 0.2,
+                                              "offset": 500}}}},
+    "ema": {"profile": {"position_rad": SINE,
+                        "hinge_moment_Nm": {"sine": {"amplitude": 800, "frequency_Hz": 0.5,
+                                                     "offset": 100}}}},
+}
+
+PRESETS = load_presets([builtin_library_dir()])
+TYPES = sorted(NODE_TYPES)
+
+
+def preset_for(type_name: str) -> str:
+    names = [n for n, p in PRESETS.items() if p.body["type"] == type_name]
+    assert names, f"node type '{type_name}' has no preset in library/"
+    return names[0]
+
+
+def harness(type_name: str) -> dict[str, Any]:
+    """A minimal architecture exercising ``type_name`` from its first library preset."""
+    cls = NODE_TYPES[type_name]
+    node = {"type": preset_for(type_name), **EXTRA[type_name]}
+    eng = {"type": "engine", "shaft_sfc_kg_per_kWh": 0.15, "speed_rad_per_s": 1200}
+    gen = {"type": "generator", "voltage_V": 270, "efficiency": 0.9}
+    load = {"type": "load", "profile": {"power_W": 1500}}
+    nodes: dict[str, Any] = {}
+    if cls.role == "source":
+        nodes["x"] = node
+        if cls.output_domain == MECHANICAL:
+            nodes |= {"g": gen | {"from": "x"}, "c": load | {"from": "g"}}
+        else:
+            nodes["c"] = load | {"from": "x", "profile": {"power_W": 100}}
+    elif cls.role == "converter":
+        nodes["e"] = eng
+        feeder = "e"
+        if cls.input_domain == ELECTRICAL:
+            nodes["g"] = gen | {"from": "e"}
+            feeder = "g"
+        nodes["x"] = node | {"from": feeder}
+        if cls.output_domain == MECHANICAL:
+            nodes |= {"g2": gen | {"from": "x"}, "c": load | {"from": "g2"}}
+        else:
+            nodes["c"] = load | {"from": "x"}
+    else:
+        nodes |= {"e": eng, "g": gen | {"from": "e"}, "x": node | {"from": "g"}}
+    return {"format": "powergraph/1", "name": f"harness for {type_name}",
+            "time": {"start_s": 0, "stop_s": 20, "step_s": 0.01}, "nodes": nodes}
+
+
+def test_every_type_has_an_example():
+    assert set(EXTRA) == set(NODE_TYPES), "add the new node type to EXTRA"
+
+
+@pytest.mark.parametrize("type_name", TYPES)
+def test_class_shape(type_name):
+    cls = NODE_TYPES[type_name]
+    assert cls.__doc__ and cls.__doc__.strip()
+    assert cls.Params.model_config.get("extra") == "forbid"
+    assert cls.role in {"source", "converter", "consumer"}
+    assert (cls.input_domain is None) == (cls.role == "source")
+    assert (cls.output_domain is None) == (cls.role == "consumer")
+
+
+@pytest.mark.parametrize("type_name", TYPES)
+def test_in_json_schema(type_name):
+    text = json.dumps(architecture_json_schema())
+    assert f'"const": "{type_name}"' in text or f'"{type_name}"' in text
+
+
+@pytest.mark.parametrize("type_name", TYPES)
+def test_presets_cite_existing_fields(type_name):
+    fields = {f.alias or n for n, f in NODE_TYPES[type_name].Params.model_fields.items()}
+    for name, preset in PRESETS.items():
+        if preset.body["type"] != type_name:
+            continue
+        assert preset.body.get("description"), f"preset {name} needs a description"
+        for key in preset.body.get("references", {}):
+            assert key.split(".")[0] in fields, f"preset {name} cites unknown field {key}"
+
+
+@pytest.mark.parametrize("type_name", TYPES)
+def test_solves_balanced_deterministic_and_vectorised(type_name, write):
+    path = write(yaml.safe_dump(harness(type_name), sort_keys=False))
+    arch = pg.load(path)
+    first, second = pg.solve(arch), pg.solve(arch)
+    scale = max(np.abs(first.power(n)).max() for n in first.nodes) or 1.0
+    assert np.abs(first.energy_balance_W()).max() <= 1e-9 * scale
+    for name in first.nodes:
+        np.testing.assert_array_equal(first.power(name), second.power(name))
+        assert np.all(np.isfinite(first.power(name)))
+    # A leading sample axis passes through every node unchanged.
+    network = Network(arch)
+    sampled = solve_network(network, SolveContext(arch.time.grid(), (3,)))
+    for name in first.nodes:
+        power = np.broadcast_to(sampled.power(name), (3, arch.time.points))
+        np.testing.assert_allclose(power, np.broadcast_to(first.power(name), power.shape),
+                                   rtol=1e-9, atol=1e-9)
