@@ -197,8 +197,8 @@ def _ema(rng: random.Random, sig: _Signals, feeder: str, index: int) -> dict[str
     body.update(_ema_params(rng))
     kind = index % 3  # 0: sine/sine, 1: table/table, 2: sine position, table hinge moment
     if kind == 0:
-        position = sig.sine(0.0, rng.uniform(0.03, 0.25), 0.05, 0.8)
-        moment = sig.sine(rng.uniform(100, 600), rng.uniform(100, 900), 0.05, 0.8)
+        position = sig.sine(0.0, rng.uniform(0.02, 0.15), 0.05, 0.5)
+        moment = sig.sine(rng.uniform(100, 600), rng.uniform(100, 900), 0.05, 0.5)
     else:
         filtered = (index // 3) % FILTER_EVERY == FILTER_EVERY - 1
         count = rng.randint(200, 600)
@@ -221,7 +221,7 @@ def _ema(rng: random.Random, sig: _Signals, feeder: str, index: int) -> dict[str
             if filtered:
                 moment["filter"] = {"cutoff_Hz": _r(rng.uniform(2.0, 5.0), 2)}
         else:
-            moment = sig.sine(rng.uniform(100, 600), rng.uniform(100, 900), 0.05, 0.8)
+            moment = sig.sine(rng.uniform(100, 600), rng.uniform(100, 900), 0.05, 0.5)
     body["profile"] = {"position_rad": position, "hinge_moment_Nm": moment}
     if rng.random() < 0.2:  # ignored unless the architecture is uncertain
         body["uncertainty"] = {"alpha": {"dist": "normal", "mean": 1.0, "std": 0.05},

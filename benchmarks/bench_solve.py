@@ -1,0 +1,186 @@
+"""Benchmark the nominal solve of a large generated architecture (not a pytest test).
+
+Generates the architecture of :mod:`benchmarks.generate` (240 nodes, 0..7200 s at 0.1 s:
+72 001 points by default) into a temporary directory, then times, each as the best of
+``--repeat`` runs with :func:`time.perf_counter`:
+
+- ``pg.load`` (YAML with positions, presets, pydantic validation, graph checks),
+- ``pg.solve`` (the inverse run),
+- ``result.criteria(window_s=1.0)``,
+- solve + criteria together (what node-steps per second refers to);
+
+then, once each, the end-to-end command line ``python3 -m powergraph.cli solve FILE --json``
+(output discarded) and ``python3 -c "import powergraph"``. Prints a table, the node-steps per
+second (nodes × points / seconds of solve + criteria), the largest energy-balance residual
+(``result.energy_balance_W()``) and the peak resident memory of this process.
+
+Usage::
+
+    cd /work/main && PYTHONPATH=. python3 benchmarks/bench_solve.py [--nodes 240] [--stop 7200]
+        [--step 0.1] [--repeat 3] [--profile 25] [--keep DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import gc
+import io
+import os
+import pstats
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:  # run as a script: make `powergraph` and `benchmarks` importable
+    sys.path.insert(0, str(ROOT))
+
+import powergraph as pg  # noqa: E402
+from benchmarks.generate import generate_architecture  # noqa: E402
+
+
+def best_of(repeat: int, func: Callable[[], Any]) -> tuple[float, Any]:
+    """The smallest wall time of ``repeat`` calls of ``func`` [s], and the last call's value."""
+    best = float("inf")
+    value = None
+    for _ in range(repeat):
+        value = None  # free the previous result before the next run
+        gc.collect()
+        start = time.perf_counter()
+        value = func()
+        best = min(best, time.perf_counter() - start)
+    return best, value
+
+
+def run_once(cmd: list[str], env: dict[str, str]) -> tuple[float, int, str]:
+    """Wall time [s], exit status and stderr tail of one subprocess run (stdout discarded)."""
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env,
+                          cwd=ROOT, text=True, check=False)
+    return time.perf_counter() - start, proc.returncode, proc.stderr.strip()[-500:]
+
+
+def profile_solve(arch: Any, top: int, window_s: float) -> str:
+    """cProfile of one solve + criteria, top functions by total and by cumulative time."""
+    profiler = cProfile.Profile()
+    profiler.enable()
+    result = pg.solve(arch)
+    result.criteria(window_s=window_s)
+    profiler.disable()
+    out = io.StringIO()
+    stats = pstats.Stats(profiler, stream=out)
+    stats.strip_dirs().sort_stats("tottime").print_stats(top)
+    stats.sort_stats("cumulative").print_stats(top)
+    return out.getvalue()
+
+
+def _table(rows: list[tuple[str, str, str]]) -> str:
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    lines = []
+    for k, row in enumerate(rows):
+        lines.append(f"{row[0]:<{widths[0]}}  {row[1]:>{widths[1]}}  {row[2]:<{widths[2]}}".rstrip())
+        if k == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description="Time load, solve and criteria of a generated architecture.")
+    parser.add_argument("--nodes", type=int, default=240, help="number of nodes (default 240)")
+    parser.add_argument("--stop", type=float, default=7200.0, help="stop time, s (default 7200)")
+    parser.add_argument("--step", type=float, default=0.1, help="time step, s (default 0.1)")
+    parser.add_argument("--repeat", type=int, default=3, help="repeats per timing, best kept (default 3)")
+    parser.add_argument("--window", type=float, default=1.0, help="peak-power window, s (default 1)")
+    parser.add_argument("--profile", type=int, default=0, metavar="N",
+                        help="also print the top N functions of a cProfile of solve + criteria")
+    parser.add_argument("--no-cli", action="store_true", help="skip the subprocess timings")
+    parser.add_argument("--keep", metavar="DIR", help="write the YAML to DIR instead of a temp dir")
+    args = parser.parse_args(argv)
+    repeat = max(1, args.repeat)
+
+    start = time.perf_counter()
+    text = generate_architecture(args.nodes, args.stop, args.step)
+    t_generate = time.perf_counter() - start
+
+    with tempfile.TemporaryDirectory(prefix="powergraph-bench-") as tmp:
+        folder = Path(args.keep) if args.keep else Path(tmp)
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / f"arch_{args.nodes}.yaml"
+        path.write_text(text, encoding="utf-8")
+
+        t_load, arch = best_of(repeat, lambda: pg.load(path))
+        points = arch.time.points
+        nodes = len(arch.nodes)
+        t_solve, result = best_of(repeat, lambda: pg.solve(arch))
+        t_criteria, _ = best_of(repeat, lambda: result.criteria(window_s=args.window))
+        residual = float(np.max(np.abs(result.energy_balance_W())))
+        violations = len(result.violations)
+        del result
+
+        def solve_and_criteria() -> Any:
+            return pg.solve(arch).criteria(window_s=args.window)
+
+        t_both, criteria = best_of(repeat, solve_and_criteria)
+        rss_MiB = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+        cli_rows: list[tuple[str, str, str]] = []
+        if not args.no_cli:
+            env = dict(os.environ)
+            env["PYTHONPATH"] = os.pathsep.join(
+                [str(ROOT), *([env["PYTHONPATH"]] if env.get("PYTHONPATH") else [])])
+            t_cli, rc, err = run_once(
+                [sys.executable, "-m", "powergraph.cli", "solve", str(path), "--json",
+                 "--window", str(args.window)], env)
+            cli_rows.append(("cli solve --json (once)", f"{t_cli:.3f}",
+                             "ok" if rc == 0 else f"exit {rc}: {err}"))
+            t_import, rc, err = run_once([sys.executable, "-c", "import powergraph"], env)
+            t_bare, _, _ = run_once([sys.executable, "-c", "pass"], env)
+            cli_rows.append(("python3 -c 'import powergraph'", f"{t_import:.3f}",
+                             f"interpreter alone {t_bare:.3f} s" if rc == 0 else f"exit {rc}: {err}"))
+
+        steps = nodes * points
+        rows = [
+            ("stage", "seconds", "note"),
+            ("generate (YAML text)", f"{t_generate:.3f}", f"{len(text) / 1024:.0f} KiB"),
+            ("pg.load", f"{t_load:.3f}", f"best of {repeat}"),
+            ("pg.solve", f"{t_solve:.3f}", f"best of {repeat}"),
+            (f"result.criteria(window_s={args.window:g})", f"{t_criteria:.3f}", f"best of {repeat}"),
+            ("solve + criteria", f"{t_both:.3f}", f"best of {repeat}"),
+            *cli_rows,
+        ]
+        print(f"powergraph benchmark: {nodes} nodes x {points} points "
+              f"({args.stop:g} s at {args.step:g} s) = {steps:,} node-steps")
+        types: dict[str, int] = {}
+        for params in arch.nodes.values():
+            types[params.type] = types.get(params.type, 0) + 1
+        print("node types: " + ", ".join(f"{k} {v}" for k, v in sorted(types.items())))
+        print()
+        print(_table(rows))
+        print()
+        print(f"node-steps per second (solve + criteria): {steps / t_both:,.0f}")
+        print(f"per node and point: {t_both / steps * 1e9:.1f} ns; per node: {t_both / nodes * 1e3:.2f} ms")
+        print(f"energy-balance residual max: {residual:.3e} W")
+        print(f"violations reported: {violations}")
+        print(f"peak resident memory of this process: {rss_MiB:,.0f} MiB")
+        total = sum(c["energy_J"] for n, c in criteria.items() if n.startswith("eng_"))
+        print(f"engine shaft energy (sanity): {total / 3.6e6:,.1f} kWh")
+
+        if args.profile:
+            print()
+            print(f"cProfile of one solve + criteria (top {args.profile}):")
+            print(profile_solve(arch, args.profile, args.window))
+        if args.keep:
+            print(f"architecture kept at {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
