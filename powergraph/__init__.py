@@ -47,6 +47,7 @@ __all__ = [
     "SolverError",
     "YamlError",
     "load",
+    "monte_carlo",
     "solve",
 ]
 
@@ -80,3 +81,75 @@ def solve(arch: Architecture, **options: Any) -> Result:
         return _solve(arch, **options)
     except ModelError as exc:
         raise locate(arch, exc) from None
+
+
+def monte_carlo(
+    arch: Architecture,
+    samples: int = 1000,
+    seed: int = 1,
+    *,
+    workers: int = 1,
+    scheduler: str | None = None,
+    sampler: str = "random",
+    window_s: float = 1.0,
+    level: float = 0.95,
+    bands: Any = "auto",
+    chunk_size: int | None = None,
+    checkpoint: str | Path | None = None,
+    resume: bool = False,
+    uncertain: bool | None = None,
+    progress: bool | None = False,
+) -> Any:
+    """Monte Carlo of the uncertain consumers: distributions of the criteria and bands over time.
+
+    Parameters
+    ----------
+    samples, seed
+        Sample count and seed; sample i depends only on (seed, i) (and the sample count for the
+        ``lhs`` and ``sobol`` samplers), not on ``workers``, ``scheduler`` or ``chunk_size``.
+    workers
+        Worker processes on this machine (or Dask workers with ``scheduler="local"``).
+    scheduler
+        ``"tcp://host:port"`` of a Dask scheduler, or ``"local"`` for a Dask LocalCluster.
+    sampler
+        ``"random"``, ``"lhs"`` (Latin hypercube) or ``"sobol"`` (scrambled).
+    bands
+        Nodes whose power trajectories are kept for bands: a list, ``"all"``, ``None`` or
+        ``"auto"`` (every node but the consumers).
+    checkpoint, resume
+        A folder where finished chunks are written as they end; ``resume`` continues a killed run.
+    uncertain
+        Override the architecture's ``uncertain:`` switch.
+
+    Returns
+    -------
+    powergraph.analysis.statistics.MonteCarloResult
+    """
+    from powergraph.analysis.montecarlo import Plan, default_chunk_size
+    from powergraph.analysis.montecarlo import run as run_chunks
+    from powergraph.analysis.statistics import MonteCarloResult
+
+    nominal = solve(arch)
+    if bands == "auto":
+        band_nodes = [n for n, r in nominal.nodes.items() if r.role != "consumer"]
+    elif bands == "all":
+        band_nodes = list(nominal.nodes)
+    elif bands is None:
+        band_nodes = []
+    else:
+        band_nodes = list(bands)
+        for node in band_nodes:
+            nominal.power(node)  # a located "did you mean" for unknown names
+    if samples < 1:
+        raise ModelError("samples must be at least 1", ("samples",))
+    plan = Plan(samples=samples, seed=seed, sampler=sampler, window_s=window_s,
+                chunk_size=chunk_size or default_chunk_size(arch.time.points),
+                band_nodes=tuple(band_nodes),
+                uncertain=arch.uncertain if uncertain is None else uncertain)
+    try:
+        result = run_chunks(arch, plan, workers=workers, scheduler=scheduler,
+                            checkpoint=Path(checkpoint) if checkpoint else None, resume=resume,
+                            progress=progress)
+    except ModelError as exc:
+        raise locate(arch, exc) from None
+    return MonteCarloResult(result, nominal, level)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import json
 import os
+import shutil
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -137,6 +138,87 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool) -> None:
         click.echo(json.dumps({"runs": runs}, indent=2))
     else:
         click.echo(comparison_table(runs))
+
+
+def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
+    from powergraph.analysis.report import _table
+
+    lines = [f"{summary['samples']} samples, seed {summary['seed']}, sampler {summary['sampler']}, "
+             f"uncertain parameters: {len(summary['parameters'])}", ""]
+    header = ["node", "criterion", "mean", "std", "p2.5", "p50", "p97.5"]
+    rows = []
+    for node, table in summary["nodes"].items():
+        for key, label, scale in (("average_W", "average W", 1.0), ("peak_W", "peak W", 1.0),
+                                  ("energy_J", "energy kJ", 1e3)):
+            s = table[key]
+            rows.append([node, label, *(f"{s[k] / scale:,.2f}" for k in
+                                        ("mean", "std", "p2_5", "p50", "p97_5"))])
+    for engine, s in summary["fuel_kg"].items():
+        rows.append([f"fuel {engine}", "kg", *(f"{s[k]:.5g}" for k in
+                                               ("mean", "std", "p2_5", "p50", "p97_5"))])
+    lines.append(_table(header, rows, "<<>>>>>"))
+    exceed = {k: v for k, v in summary["rating_exceedance_probability"].items() if v > 0}
+    if exceed:
+        lines += ["", "probability that a rating is exceeded: " + ", ".join(
+            f"{k} {100 * v:.1f} %" for k, v in exceed.items())]
+    return "\n".join(lines)
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--samples", type=click.IntRange(min=1), required=True, help="number of samples")
+@click.option("--seed", type=int, required=True, help="seed: same seed, same numbers")
+@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+              help="worker processes on this machine (Dask workers with --scheduler local)")
+@click.option("--scheduler", help="Dask scheduler address tcp://HOST:PORT, or 'local' for a LocalCluster")
+@click.option("--sampler", type=click.Choice(["random", "lhs", "sobol"]), default="random",
+              show_default=True)
+@click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
+              help="window T of the moving-average peak power, s")
+@click.option("--level", type=click.FloatRange(0, 1, min_open=True, max_open=True), default=0.95,
+              show_default=True, help="probability covered by the bands")
+@click.option("--json", "as_json", is_flag=True, help="print the statistics as JSON")
+@click.option("--band", "band_file", type=click.Path(dir_okay=False),
+              help="write the bands over time (CSV: time_s,node,nominal_W,lower_W,median_W,upper_W)")
+@click.option("--band-node", "band_nodes", multiple=True,
+              help="node to write bands for (repeatable; default: every node but the consumers)")
+@click.option("--out", type=click.Path(dir_okay=False),
+              help="write every sample's parameters and criteria (CSV); chunks stream to OUT.parts/")
+@click.option("--resume", is_flag=True, help="continue a killed run from OUT.parts/")
+@click.option("--chunk-size", type=click.IntRange(min=1), help="samples solved at once")
+@click.option("--uncertain/--nominal", "uncertain", default=None,
+              help="override the architecture's 'uncertain:' switch")
+@guarded
+def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str | None,
+               sampler: str, window_s: float, level: float, as_json: bool, band_file: str | None,
+               band_nodes: tuple[str, ...], out: str | None, resume: bool, chunk_size: int | None,
+               uncertain: bool | None) -> None:
+    """Monte Carlo of the uncertain consumers: criteria distributions and bands."""
+    import powergraph as pg
+
+    if resume and not out:
+        raise click.UsageError("--resume continues the run streamed to --out FILE: give --out")
+    arch = pg.load(file)
+    if not (arch.uncertain if uncertain is None else uncertain):
+        click.echo("note: the architecture is not uncertain (uncertain: false): every sample is "
+                   "the nominal run; add --uncertain to turn the uncertainty blocks on", err=True)
+    bands: Any = None
+    if band_file:
+        bands = list(band_nodes) if band_nodes else "auto"
+    mc = pg.monte_carlo(arch, samples=samples, seed=seed, workers=workers, scheduler=scheduler,
+                        sampler=sampler, window_s=window_s, level=level, bands=bands,
+                        chunk_size=chunk_size, checkpoint=f"{out}.parts" if out else None,
+                        resume=resume, uncertain=uncertain, progress=None)
+    if out:
+        mc.write_samples_csv(Path(out))
+        shutil.rmtree(f"{out}.parts", ignore_errors=True)  # complete: the checkpoint is spent
+    if band_file:
+        mc.write_band_csv(Path(band_file))
+    summary = mc.summary()
+    if as_json:
+        click.echo(json.dumps(summary, indent=2))
+    else:
+        click.echo(_montecarlo_table(summary, level))
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -127,11 +127,6 @@ def _weights(h: FloatArray) -> FloatArray:
     return w
 
 
-def _energy(h: FloatArray, p: FloatArray) -> FloatArray:
-    """Total trapezoid energy [J] as one matrix-vector product (fast and accurate)."""
-    return np.asarray(np.matmul(p, _weights(h)))
-
-
 def _cumulative(h: FloatArray, p: FloatArray, out: FloatArray | None = None) -> FloatArray:
     """Cumulative trapezoid energy [J], computed in one output buffer (no temporaries)."""
     E = np.empty(p.shape, dtype=np.float64) if out is None else out
@@ -241,35 +236,83 @@ def _windows(
     return first, grid
 
 
-def _peak(t: FloatArray, h: FloatArray, p: FloatArray, T: float, tol: float) -> FloatArray:
-    """:func:`peak` on checked inputs.
+class _Reduced(NamedTuple):
+    """Per-row reductions of :func:`_reduce`, each of shape ``p.shape[:-1]`` (None if not asked)."""
+
+    energy_J: FloatArray | None
+    peak_W: FloatArray | None
+    max_W: FloatArray | None
+    min_W: FloatArray | None
+
+
+def _reduce(
+    t: FloatArray,
+    h: FloatArray,
+    p: FloatArray,
+    *,
+    window_s: float | None = None,
+    tol: float = 0.0,
+    energy: bool = False,
+    extremes: bool = False,
+) -> _Reduced:
+    """Energy, peak over the checked window ``window_s`` and extremes of every row of ``p``.
 
     The rows (all leading axes flattened) are processed in memory blocks of about
     ``_BLOCK_BYTES`` so that the cumulative energy and the window differences stay in cache and
     the extra memory is bounded (a Monte Carlo batch needs no full-size temporaries). Every
-    operation is vectorised over the block and the time axis, and a row's result does not depend
-    on the blocking (identical operations, bitwise).
+    operation is vectorised over the block and the time axis and is the same for a row whatever
+    the batch around it: results are bitwise independent of the blocking, of the leading shape and
+    of how a caller splits its samples. The energy is a pairwise sum ``Σ w_k P_k`` (numpy's
+    per-row reduction, not BLAS, whose kernels depend on the batch shape).
     """
-    if T == t[-1] - t[0]:
-        return np.asarray(_energy(h, p) / T)
-    plan = _plan(t, h, T, tol)
+    lead = p.shape[:-1]
     n = t.size
+    duration = t[-1] - t[0]
     rows = p.reshape(-1, n)
     count = rows.shape[0]
+    whole = window_s is not None and window_s == duration
+    energy = energy or whole
+    plan = None if window_s is None or whole else _plan(t, h, window_s, tol)
+    w = _weights(h) if energy else None
     step = max(1, _BLOCK_BYTES // (8 * n))
-    best = np.empty(count)
-    energy_buf = np.empty((min(step, count), n))
-    window_buf = np.empty((min(step, count), n - plan.m))
+    scratch = np.empty((min(step, count), n)) if energy or plan is not None else None
+    window_buf = None if plan is None else np.empty((min(step, count), n - plan.m))
+    total, best, high, low = (np.empty(count) for _ in range(4))
     for start in range(0, count, step):  # memory blocks of rows, not a loop over samples
         block = rows[start : start + step]
         size = block.shape[0]
-        E = _cumulative(h, block, out=energy_buf[:size])
-        first, grid = _windows(plan, block, E, out=window_buf[:size])
-        out = best[start : start + size]
-        np.max(grid, axis=-1, out=out)  # max(x)/T == max(x/T) exactly for T > 0
-        if first is not None:
-            np.maximum(out, first[:, 0], out=out)
-    return np.asarray(best.reshape(p.shape[:-1]) / T)
+        stop = start + size
+        if extremes:
+            np.max(block, axis=-1, out=high[start:stop])
+            np.min(block, axis=-1, out=low[start:stop])
+        if w is not None and scratch is not None:
+            np.sum(np.multiply(block, w, out=scratch[:size]), axis=-1, out=total[start:stop])
+        if plan is not None and scratch is not None and window_buf is not None:
+            E = _cumulative(h, block, out=scratch[:size])
+            first, grid = _windows(plan, block, E, out=window_buf[:size])
+            out = best[start:stop]
+            np.max(grid, axis=-1, out=out)  # max(x)/T == max(x/T) exactly for T > 0
+            if first is not None:
+                np.maximum(out, first[:, 0], out=out)
+    energy_J = total.reshape(lead) if energy else None
+    peak_W = None
+    if whole:
+        peak_W = np.asarray(total.reshape(lead) / duration)  # bitwise the average
+    elif window_s is not None:
+        peak_W = np.asarray(best.reshape(lead) / window_s)
+    return _Reduced(
+        None if energy_J is None else np.asarray(energy_J),
+        peak_W,
+        np.asarray(high.reshape(lead)) if extremes else None,
+        np.asarray(low.reshape(lead)) if extremes else None,
+    )
+
+
+def _total(t: FloatArray, h: FloatArray, p: FloatArray) -> FloatArray:
+    """Energy [J] of every row (see :func:`_reduce`)."""
+    out = _reduce(t, h, p, energy=True).energy_J
+    assert out is not None
+    return out
 
 
 # ----------------------------------------------------------------------------- public API
@@ -317,9 +360,15 @@ def energy(time_s: ArrayLike, power_W: ArrayLike) -> FloatArray:
     -------
     ndarray, shape power_W.shape[:-1]
         Energy [J].
+
+    Notes
+    -----
+    Computed as the pairwise sum ``Σ_k w_k P_k`` of the trapezoid weights
+    ``w_k = (h_{k-1} + h_k)/2`` (half steps at the ends): a row's value does not depend on the
+    other rows passed with it (bitwise), so Monte Carlo results do not depend on the chunking.
     """
-    _, h, p = _series(time_s, power_W)
-    return _energy(h, p)
+    t, h, p = _series(time_s, power_W)
+    return _total(t, h, p)
 
 
 def average(time_s: ArrayLike, power_W: ArrayLike) -> FloatArray:
@@ -340,7 +389,7 @@ def average(time_s: ArrayLike, power_W: ArrayLike) -> FloatArray:
         Average power [W]: :func:`energy` divided by the duration.
     """
     t, h, p = _series(time_s, power_W)
-    return np.asarray(_energy(h, p) / (t[-1] - t[0]))
+    return np.asarray(_total(t, h, p) / (t[-1] - t[0]))
 
 
 def energy_at(time_s: ArrayLike, power_W: ArrayLike, tau: ArrayLike) -> FloatArray:
@@ -423,7 +472,7 @@ def moving_average(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> tu
     tol = _tolerance(t, h)
     T = _window(window_s, t, tol)
     if T == t[-1] - t[0]:
-        return t[-1:].copy(), (_energy(h, p) / T)[..., None]
+        return t[-1:].copy(), np.asarray(_total(t, h, p) / T)[..., None]
     plan = _plan(t, h, T, tol)
     m = plan.m
     first, grid = _windows(plan, p, _cumulative(h, p))
@@ -463,7 +512,9 @@ def peak(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> FloatArray:
     t, h, p = _series(time_s, power_W)
     tol = _tolerance(t, h)
     T = _window(window_s, t, tol)
-    return _peak(t, h, p, T, tol)
+    out = _reduce(t, h, p, window_s=T, tol=tol).peak_W
+    assert out is not None
+    return out
 
 
 def filtered_power(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> FloatArray:
@@ -537,11 +588,13 @@ def node_criteria(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> dic
     t, h, p = _series(time_s, power_W)
     tol = _tolerance(t, h)
     T = _window(window_s, t, tol)
-    total = _energy(h, p)
+    r = _reduce(t, h, p, window_s=T, tol=tol, energy=True, extremes=True)
+    assert r.energy_J is not None and r.peak_W is not None
+    assert r.max_W is not None and r.min_W is not None
     return {
-        "average_W": np.asarray(total / (t[-1] - t[0])),
-        "peak_W": _peak(t, h, p, T, tol),
-        "max_W": np.asarray(p.max(axis=-1)),
-        "min_W": np.asarray(p.min(axis=-1)),
-        "energy_J": total,
+        "average_W": np.asarray(r.energy_J / (t[-1] - t[0])),
+        "peak_W": r.peak_W,
+        "max_W": r.max_W,
+        "min_W": r.min_W,
+        "energy_J": r.energy_J,
     }

@@ -49,18 +49,26 @@ class Flow:
 class SolveContext:
     """The time grid, sample shape and signal evaluation shared by all nodes of one solve."""
 
-    def __init__(self, time_s: Array, sample_shape: tuple[int, ...] = ()):
+    def __init__(self, time_s: Array, sample_shape: tuple[int, ...] = (),
+                 signal_cache: dict[Loc, SignalValue] | None = None):
         self.time_s = time_s
         self.sample_shape = sample_shape
         self.shape = (*sample_shape, time_s.size)
         self._flow_scales: dict[str, tuple[Array, Array]] = {}
+        # Signals are deterministic: Monte Carlo chunks of one run share their evaluations.
+        self._signals: dict[Loc, SignalValue] = {} if signal_cache is None else signal_cache
 
     def signal(self, loc: Loc, signal: Any) -> SignalValue:
         """Evaluate a signal on the grid; problems are located at ``loc`` in the architecture."""
+        cached = self._signals.get(loc)
+        if cached is not None:
+            return cached
         try:
-            return evaluate(signal, self.time_s)
+            value = evaluate(signal, self.time_s)
         except ModelError as exc:
             raise ModelError(exc.message, (*loc, *exc.loc)) from None
+        self._signals[loc] = value
+        return value
 
     def set_flow_uncertainty(self, node: str, alpha: Array, delta: Array) -> None:
         """Per-sample α and ΔI for a consumer's flow variable, shaped ``(*sample_shape, 1)``."""

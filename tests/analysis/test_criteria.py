@@ -283,13 +283,11 @@ def test_leading_axes_match_row_by_row():
         for i in range(2):
             for j in range(3):
                 row = p[i, j]
-                # The peak, extremes and moving averages run the same operations per row:
-                # identical. Energy is a matrix product (BLAS): 1e-13 relative.
+                # Every reduction runs the same operations on a row whatever the batch around
+                # it (no BLAS): identical, bitwise.
                 rc = node_criteria(t, row, T)
-                for key in ("peak_W", "max_W", "min_W"):
+                for key in KEYS:
                     assert c[key][i, j] == rc[key]
-                for key in ("average_W", "energy_J"):
-                    np.testing.assert_allclose(c[key][i, j], rc[key], rtol=1e-13)
                 np.testing.assert_array_equal(pbar[i, j], moving_average(t, row, T)[1])
                 np.testing.assert_array_equal(filt[i, j], filtered_power(t, row, T))
                 np.testing.assert_array_equal(cumulative_energy(t, p)[i, j], cumulative_energy(t, row))
@@ -305,15 +303,26 @@ def test_one_dimensional_power_gives_zero_dimensional_arrays():
     assert energy_at(t, np.ones((4, 11)), [[0.1, 0.2], [0.3, 0.4]]).shape == (4, 2, 2)
 
 
-def test_blocking_does_not_change_the_peak(monkeypatch):
+def test_blocking_and_batch_split_do_not_change_any_number(monkeypatch):
+    # Monte Carlo runs must give the same numbers whatever the chunking: bitwise.
     rng = np.random.default_rng(11)
     t = np.linspace(0.0, 50.0, 501)
     p = rng.normal(0.0, 1.0, (7, t.size))
-    expected = {T: peak(t, p, T) for T in (1.0, 1.23)}
+    windows_s = (1.0, 1.23, 50.0)
+    expected = {T: node_criteria(t, p, T) for T in windows_s}
+    split = {T: [node_criteria(t, p[:3], T), node_criteria(t, p[3:], T)] for T in windows_s}
     monkeypatch.setattr(criteria, "_BLOCK_BYTES", 2 * 8 * t.size)  # 2 rows per block
     for T, value in expected.items():
-        np.testing.assert_array_equal(peak(t, p, T), value)
+        blocked = node_criteria(t, p, T)
+        for key in KEYS:
+            np.testing.assert_array_equal(blocked[key], value[key])
+            joined = np.concatenate([split[T][0][key], split[T][1][key]])
+            np.testing.assert_array_equal(joined, value[key])
+    np.testing.assert_array_equal(energy(t, p), expected[1.0]["energy_J"])
+    np.testing.assert_array_equal(average(t, p), expected[1.0]["average_W"])
+    np.testing.assert_array_equal(peak(t, p, 1.23), expected[1.23]["peak_W"])
     assert peak(t, p[:0], 1.0).shape == (0,)
+    assert node_criteria(t, p[:0], 1.0)["max_W"].shape == (0,)
 
 
 def test_energy_at_grid_points_is_the_cumulative_energy():

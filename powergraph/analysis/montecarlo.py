@@ -1,0 +1,400 @@
+"""Monte Carlo runs: chunks of samples solved at once by the solver, in parallel, reduced here.
+
+A run is cut into chunks of consecutive samples. Each chunk is solved as one vectorised solve with
+a leading sample axis (arrays ``samples × time``), so the per-node Python overhead is paid once per
+chunk, not once per sample. Chunks run in this process, in worker processes, or on a Dask cluster;
+sample ``i`` is the same whichever (see :mod:`powergraph.solver.sampling`).
+
+With a checkpoint folder, every finished chunk is written there at once (atomically), so that a
+run killed part-way resumes with the chunks it lacks and ends with the same numbers. A chunk that
+fails is retried; one that keeps failing is reported, never dropped.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing
+import os
+import sys
+import time
+import uuid
+from collections.abc import Callable, Iterator
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from powergraph.analysis.criteria import node_criteria
+from powergraph.errors import PowergraphError, SolverError
+from powergraph.nodes.base import SolveContext
+from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
+from powergraph.solver.solve import Network, solve_network
+
+CRITERIA = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
+TARGET_CHUNK_ELEMENTS = 1 << 17  # samples × points per array: keeps a chunk's arrays in cache
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What a Monte Carlo run computes; identical plans give identical numbers."""
+
+    samples: int
+    seed: int
+    sampler: str = "random"
+    window_s: float = 1.0
+    chunk_size: int = 32
+    band_nodes: tuple[str, ...] = ()
+    uncertain: bool = True
+    token: str = field(default_factory=lambda: uuid.uuid4().hex)  # worker-side cache key
+
+    @property
+    def chunks(self) -> int:
+        return -(-self.samples // self.chunk_size)
+
+    def bounds(self, index: int) -> tuple[int, int]:
+        start = index * self.chunk_size
+        return start, min(self.samples, start + self.chunk_size)
+
+
+def default_chunk_size(points: int) -> int:
+    """Samples per chunk for a grid of ``points``: about 10⁵ elements per array, 1 to 256."""
+    return int(np.clip(TARGET_CHUNK_ELEMENTS // max(points, 1), 1, 256))
+
+
+@dataclass
+class Chunk:
+    """Results of samples ``start:stop``: per-sample criteria, fuel, ratings, band trajectories."""
+
+    index: int
+    start: int
+    stop: int
+    values: np.ndarray  # (S, parameters)
+    criteria: dict[str, dict[str, np.ndarray]]  # node → criterion → (S,)
+    fuel_kg: dict[str, np.ndarray]  # engine (and "total") → (S,)
+    exceeded: dict[str, np.ndarray]  # rated node → (S,) bool
+    bands: dict[str, np.ndarray]  # node → (S, points) float32
+
+    def save(self, path: Path) -> None:
+        arrays: dict[str, np.ndarray] = {"values": self.values,
+                                         "bounds": np.array([self.index, self.start, self.stop])}
+        for node, table in self.criteria.items():
+            for key, value in table.items():
+                arrays[f"criteria/{node}/{key}"] = value
+        arrays |= {f"fuel/{k}": v for k, v in self.fuel_kg.items()}
+        arrays |= {f"exceeded/{k}": v for k, v in self.exceeded.items()}
+        arrays |= {f"bands/{k}": v for k, v in self.bands.items()}
+        tmp = path.with_suffix(".tmp.npz")
+        np.savez(tmp, **arrays)  # type: ignore[arg-type]
+        os.replace(tmp, path)  # atomic: a killed run never leaves half a chunk
+
+    @classmethod
+    def load(cls, path: Path) -> Chunk:
+        with np.load(path) as data:
+            index, start, stop = (int(x) for x in data["bounds"])
+            criteria: dict[str, dict[str, np.ndarray]] = {}
+            fuel, exceeded, bands = {}, {}, {}
+            for key in data.files:
+                kind, _, rest = key.partition("/")
+                if kind == "criteria":
+                    node, _, name = rest.rpartition("/")
+                    criteria.setdefault(node, {})[name] = data[key]
+                elif kind == "fuel":
+                    fuel[rest] = data[key]
+                elif kind == "exceeded":
+                    exceeded[rest] = data[key]
+                elif kind == "bands":
+                    bands[rest] = data[key]
+            return cls(index, start, stop, data["values"], criteria, fuel, exceeded, bands)
+
+
+# ----------------------------------------------------------------------------- one chunk
+
+
+_WORKER: dict[str, Any] = {}  # per-process cache: plan token → (network, signals, parameters)
+_WORKER_ARCH: dict[str, ArchitectureBase] = {}  # the architecture a worker process was started with
+
+
+def _prepared(arch: ArchitectureBase, plan: Plan) -> tuple[Network, dict[Any, Any], list[Parameter]]:
+    cached = _WORKER.get(plan.token)
+    if cached is None:
+        _WORKER.clear()
+        parameters = uncertain_parameters(arch) if plan.uncertain else []
+        cached = (Network(arch), {}, parameters)
+        _WORKER[plan.token] = cached
+    return cached
+
+
+def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
+    """Solve samples of chunk ``index`` at once and reduce them to criteria (a pure function)."""
+    network, signals, parameters = _prepared(arch, plan)
+    start, stop = plan.bounds(index)
+    size = stop - start
+    values = sample_values(parameters, plan.sampler, plan.seed, plan.samples, start, stop)
+    time_s = arch.time.grid()
+    ctx = SolveContext(time_s, (size,), signal_cache=signals)
+    alphas: dict[str, np.ndarray] = {}
+    deltas: dict[str, np.ndarray] = {}
+    for j, p in enumerate(parameters):
+        (alphas if p.kind == "alpha" else deltas)[p.node] = values[:, j:j + 1]
+    for consumer in sorted(set(alphas) | set(deltas)):
+        ctx.set_flow_uncertainty(consumer, alphas.get(consumer, np.ones((size, 1))),
+                                 deltas.get(consumer, np.zeros((size, 1))))
+    result = solve_network(network, ctx)
+    shape = (size, time_s.size)
+    criteria = {}
+    for name in result.nodes:
+        table = node_criteria(time_s, np.broadcast_to(result.power(name), shape), plan.window_s)
+        criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
+    fuel = {k: np.broadcast_to(v, (size,)).copy() for k, v in result.fuel_kg().items()}
+    exceeded = {}
+    for name, node in network.nodes.items():
+        rating = node.rating_W()
+        if rating is not None:
+            out = np.broadcast_to(result.nodes[name].output_W, shape)
+            exceeded[name] = np.asarray((out > rating).any(axis=-1))
+    bands = {name: np.broadcast_to(result.power(name), shape).astype(np.float32)
+             for name in plan.band_nodes}
+    return Chunk(index, start, stop, values, criteria, fuel, exceeded, bands)
+
+
+# ----------------------------------------------------------------------------- executors
+
+
+def _init_worker(arch: ArchitectureBase) -> None:
+    _WORKER_ARCH["arch"] = arch
+
+
+def _run_in_worker(plan: Plan, index: int) -> Chunk:
+    return run_chunk(_WORKER_ARCH["arch"], plan, index)
+
+
+def _dask_task(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
+    return run_chunk(arch, plan, index)
+
+
+@dataclass
+class Failure:
+    index: int
+    error: str
+    attempts: int
+
+
+class Progress:
+    """A one-line progress bar on a terminal; silent when standard error is not a terminal."""
+
+    def __init__(self, total: int, enabled: bool | None = None):
+        self.total = total
+        self.done = 0
+        self.started = time.perf_counter()
+        self.enabled = sys.stderr.isatty() if enabled is None else enabled
+
+    def update(self, samples: int) -> None:
+        self.done += samples
+        if not self.enabled:
+            return
+        elapsed = time.perf_counter() - self.started
+        frac = self.done / max(self.total, 1)
+        eta = elapsed / frac - elapsed if frac > 0 else 0.0
+        bar = "#" * int(30 * frac)
+        sys.stderr.write(f"\r[{bar:<30}] {self.done}/{self.total} samples, {elapsed:.1f} s, "
+                         f"ETA {eta:.1f} s ")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _serial(arch: ArchitectureBase, plan: Plan, todo: list[int]) -> Iterator[tuple[int, Any]]:
+    for index in todo:
+        try:
+            yield index, run_chunk(arch, plan, index)
+        except Exception as exc:  # reported by the caller, which retries
+            yield index, exc
+
+
+def _processes(arch: ArchitectureBase, plan: Plan, todo: list[int],
+               workers: int) -> Iterator[tuple[int, Any]]:
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+    context = multiprocessing.get_context(method)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_init_worker,
+                             initargs=(arch,)) as pool:
+        pending: dict[Future[Chunk], int] = {pool.submit(_run_in_worker, plan, i): i for i in todo}
+        while pending:
+            finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for future in finished:
+                index = pending.pop(future)
+                try:
+                    yield index, future.result()
+                except Exception as exc:
+                    yield index, exc
+
+
+def _dask(arch: ArchitectureBase, plan: Plan, todo: list[int], scheduler: str,
+          workers: int) -> Iterator[tuple[int, Any]]:
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise PowergraphError("a Dask scheduler needs dask[distributed]: "
+                              "pip install 'powergraph[distributed]'") from None
+    cluster = None
+    if scheduler == "local":
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    else:
+        client = Client(scheduler)
+    try:
+        arch_future = client.scatter(arch, broadcast=True)
+        futures = {client.submit(_dask_task, arch_future, plan, i, pure=False): i for i in todo}
+        for future in as_completed(futures):
+            index = futures[future]
+            try:
+                yield index, future.result()
+            except Exception as exc:
+                yield index, exc
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+# ----------------------------------------------------------------------------- checkpoints
+
+
+def fingerprint(arch: ArchitectureBase, plan: Plan) -> str:
+    """A digest of everything that decides the numbers: the architecture and the plan."""
+    payload = {
+        "architecture": arch.model_dump(mode="json", by_alias=True),
+        "plan": {"samples": plan.samples, "seed": plan.seed, "sampler": plan.sampler,
+                 "window_s": plan.window_s, "chunk_size": plan.chunk_size,
+                 "band_nodes": list(plan.band_nodes), "uncertain": plan.uncertain},
+    }
+    text = json.dumps(payload, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+class Checkpoint:
+    """A folder of finished chunks with a manifest naming the run they belong to."""
+
+    def __init__(self, folder: Path, digest: str, resume: bool):
+        self.folder = folder
+        manifest = folder / "manifest.json"
+        if folder.exists() and any(folder.iterdir()):
+            if not resume:
+                raise PowergraphError(
+                    f"{folder} holds the chunks of an earlier run: add --resume to continue it, "
+                    "or remove the folder")
+            if not manifest.exists() or json.loads(manifest.read_text()).get("digest") != digest:
+                raise PowergraphError(
+                    f"{folder} belongs to a different run (architecture or options changed); "
+                    "remove it to start again")
+        folder.mkdir(parents=True, exist_ok=True)
+        manifest.write_text(json.dumps({"digest": digest}))
+
+    def path(self, index: int) -> Path:
+        return self.folder / f"chunk_{index:06d}.npz"
+
+    def done(self, chunks: int) -> dict[int, Chunk]:
+        found = {}
+        for index in range(chunks):
+            path = self.path(index)
+            if path.exists():
+                try:
+                    found[index] = Chunk.load(path)
+                except Exception:  # a damaged file: run that chunk again
+                    path.unlink(missing_ok=True)
+        return found
+
+
+# ----------------------------------------------------------------------------- the run
+
+
+@dataclass
+class Run:
+    """All samples of a run, in sample order."""
+
+    plan: Plan
+    parameters: list[Parameter]
+    values: np.ndarray
+    criteria: dict[str, dict[str, np.ndarray]]
+    fuel_kg: dict[str, np.ndarray]
+    exceeded: dict[str, np.ndarray]
+    bands: dict[str, np.ndarray]
+    failures: list[Failure] = field(default_factory=list)
+    resumed_chunks: int = 0
+
+
+def _concatenate(chunks: list[Chunk], plan: Plan, parameters: list[Parameter]) -> Run:
+    chunks = sorted(chunks, key=lambda c: c.index)
+    cat = np.concatenate
+    first = chunks[0]
+    return Run(
+        plan=plan, parameters=parameters,
+        values=cat([c.values for c in chunks]),
+        criteria={n: {k: cat([c.criteria[n][k] for c in chunks]) for k in first.criteria[n]}
+                  for n in first.criteria},
+        fuel_kg={k: cat([c.fuel_kg[k] for c in chunks]) for k in first.fuel_kg},
+        exceeded={k: cat([c.exceeded[k] for c in chunks]) for k in first.exceeded},
+        bands={k: cat([c.bands[k] for c in chunks]) for k in first.bands},
+    )
+
+
+def run(arch: ArchitectureBase, plan: Plan, *, workers: int = 1, scheduler: str | None = None,
+        checkpoint: Path | None = None, resume: bool = False, retries: int = 2,
+        progress: bool | None = None,
+        on_chunk: Callable[[Chunk], None] | None = None) -> Run:
+    """Run every chunk of ``plan``; raise :class:`SolverError` if some keep failing."""
+    if plan.samples < 1:
+        raise PowergraphError("samples must be at least 1")
+    parameters = uncertain_parameters(arch) if plan.uncertain else []
+    store = Checkpoint(checkpoint, fingerprint(arch, plan), resume) if checkpoint else None
+    done: dict[int, Chunk] = store.done(plan.chunks) if store else {}
+    resumed = len(done)
+    bar = Progress(plan.samples, progress)
+    bar.update(sum(c.stop - c.start for c in done.values()))
+    attempts: dict[int, int] = {}
+    errors: dict[int, str] = {}
+    todo = [i for i in range(plan.chunks) if i not in done]
+    while todo:
+        if scheduler is not None:
+            stream = _dask(arch, plan, todo, scheduler, workers)
+        elif workers > 1 and len(todo) > 1:
+            stream = _processes(arch, plan, todo, min(workers, len(todo)))
+        else:
+            stream = _serial(arch, plan, todo)
+        retry = []
+        for index, outcome in stream:
+            if isinstance(outcome, Chunk):
+                done[index] = outcome
+                errors.pop(index, None)
+                if store:
+                    outcome.save(store.path(index))
+                if on_chunk:
+                    on_chunk(outcome)
+                bar.update(outcome.stop - outcome.start)
+            else:
+                if isinstance(outcome, PowergraphError):
+                    bar.close()
+                    raise outcome  # a problem of the input: retrying cannot help
+                attempts[index] = attempts.get(index, 0) + 1
+                errors[index] = f"{type(outcome).__name__}: {outcome}"
+                if attempts[index] <= retries:
+                    retry.append(index)
+        todo = sorted(retry)
+    bar.close()
+    if errors:
+        failures = [Failure(i, e, attempts[i]) for i, e in sorted(errors.items())]
+        lines = "; ".join(f"chunk {f.index} (samples {plan.bounds(f.index)[0]}–"
+                          f"{plan.bounds(f.index)[1] - 1}) failed {f.attempts}× with {f.error}"
+                          for f in failures)
+        hint = " (finished chunks are kept: rerun with --resume)" if store else ""
+        raise SolverError(f"{len(failures)} of {plan.chunks} chunks failed: {lines}{hint}")
+    out = _concatenate(list(done.values()), plan, parameters)
+    out.resumed_chunks = resumed
+    return out

@@ -1,0 +1,106 @@
+"""Uncertain parameters of an architecture and their seeded sample designs.
+
+Every consumer with an ``uncertainty:`` block contributes two parameters, α (multiplicative, 1 when
+not given) and ΔI (additive, 0 when not given), drawn once per Monte Carlo sample. Sample ``i`` is
+a pure function of ``(seed, i)`` for the plain random sampler, and of ``(seed, i, samples)`` for
+the space-filling ones (Latin hypercube, Sobol): whatever the chunking, worker count or scheduler,
+sample ``i`` has the same values.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from scipy import stats
+from scipy.stats import qmc
+
+from powergraph.schema.architecture import ArchitectureBase
+from powergraph.schema.uncertainty import Distribution, LogNormal, Normal, TruncNormal, Uniform
+
+Sampler = Literal["random", "lhs", "sobol"]
+SAMPLERS: tuple[str, ...] = ("random", "lhs", "sobol")
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One uncertain scalar: ``kind`` is "alpha" (×) or "delta" (+, in the flow variable's unit)."""
+
+    node: str
+    kind: Literal["alpha", "delta"]
+    distribution: Distribution
+
+    @property
+    def name(self) -> str:
+        return f"{self.node}.{self.kind}"
+
+
+def uncertain_parameters(arch: ArchitectureBase) -> list[Parameter]:
+    """The uncertain parameters of every consumer carrying an uncertainty block, in file order."""
+    out: list[Parameter] = []
+    for name, node in arch.nodes.items():
+        block = getattr(node, "uncertainty", None)
+        if block is None:
+            continue
+        if block.alpha is not None:
+            out.append(Parameter(name, "alpha", block.alpha))
+        if block.delta is not None:
+            out.append(Parameter(name, "delta", block.delta))
+    return out
+
+
+def unit_design(sampler: str, seed: int, samples: int, dimensions: int, start: int,
+                stop: int) -> np.ndarray:
+    """Rows ``start:stop`` of a ``samples × dimensions`` design of uniform numbers in (0, 1).
+
+    ``random``: row i from its own generator seeded with (seed, i), independent of every other
+    row. ``lhs`` and ``sobol`` (scrambled, seeded): the whole design is built from the seed and
+    the sample count, then sliced; cheap next to a solve.
+    """
+    if dimensions == 0:
+        return np.empty((stop - start, 0))
+    if sampler == "random":
+        rows = [np.random.default_rng([seed, i]).random(dimensions) for i in range(start, stop)]
+        design = np.array(rows).reshape(stop - start, dimensions)
+    elif sampler == "lhs":
+        design = qmc.LatinHypercube(d=dimensions, rng=np.random.default_rng(seed)).random(samples)
+        design = design[start:stop]
+    elif sampler == "sobol":
+        engine = qmc.Sobol(d=dimensions, scramble=True, rng=np.random.default_rng(seed))
+        if start > 0:
+            engine.fast_forward(start)
+        with warnings.catch_warnings():  # balance needs powers of 2: the user chose the count
+            warnings.simplefilter("ignore", UserWarning)
+            design = engine.random(stop - start)
+    else:
+        raise ValueError(f"unknown sampler '{sampler}' (choose from {', '.join(SAMPLERS)})")
+    # Keep clear of exactly 0 and 1, where inverse CDFs are infinite.
+    return np.clip(design, 1e-12, 1 - 1e-12)
+
+
+def inverse_cdf(distribution: Distribution, u: np.ndarray) -> np.ndarray:
+    """Values of ``distribution`` at the probabilities ``u`` (inverse transform sampling)."""
+    if isinstance(distribution, Normal):
+        return distribution.mean + distribution.std * stats.norm.ppf(u)
+    if isinstance(distribution, Uniform):
+        return distribution.low + (distribution.high - distribution.low) * u
+    if isinstance(distribution, TruncNormal):
+        if distribution.std == 0:
+            return np.full_like(u, distribution.mean)
+        a = (distribution.low - distribution.mean) / distribution.std
+        b = (distribution.high - distribution.mean) / distribution.std
+        return np.asarray(stats.truncnorm.ppf(u, a, b, loc=distribution.mean,
+                                              scale=distribution.std))
+    if isinstance(distribution, LogNormal):
+        return np.exp(distribution.mu + distribution.sigma * stats.norm.ppf(u))
+    raise TypeError(f"unknown distribution {distribution!r}")
+
+
+def sample_values(parameters: list[Parameter], sampler: str, seed: int, samples: int, start: int,
+                  stop: int) -> np.ndarray:
+    """Parameter values of samples ``start:stop``: an array ``(stop − start) × len(parameters)``."""
+    u = unit_design(sampler, seed, samples, len(parameters), start, stop)
+    columns = [inverse_cdf(p.distribution, u[:, j]) for j, p in enumerate(parameters)]
+    return np.column_stack(columns) if columns else np.empty((stop - start, 0))

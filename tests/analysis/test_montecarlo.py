@@ -1,0 +1,188 @@
+"""Monte Carlo: closed-form statistics, determinism across chunking/workers/schedulers, resume."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import powergraph as pg
+from powergraph.analysis import montecarlo as mc_module
+from powergraph.cli import main
+
+UNCERTAIN = """\
+format: powergraph/1
+name: uncertain
+time: {start_s: 0, stop_s: 10, step_s: 0.1}
+uncertain: true
+nodes:
+  eng: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  gen: {type: generator, from: eng, voltage_V: 270, efficiency: 0.9, rating_W: 2700}
+  bus: {type: bus, from: gen}
+  l1:
+    type: load
+    from: bus
+    profile: {current_A: 10}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.1}
+      delta: {dist: normal, mean: 0.0, std: 1.0}
+  l2:
+    type: load
+    from: bus
+    profile: {power_W: {sine: {amplitude: 100, frequency_Hz: 0.5, offset: 200}}}
+    uncertainty:
+      alpha: {dist: truncnormal, mean: 1.0, std: 0.2, low: 0.9, high: 1.2}
+"""
+
+
+@pytest.fixture
+def arch(write):
+    return pg.load(write(UNCERTAIN))
+
+
+def test_statistics_match_closed_form(arch):
+    mc = pg.monte_carlo(arch, samples=4000, seed=7)
+    # l1: P = V (alpha I + delta): mean V I, std V sqrt((0.1 I)^2 + 1^2)
+    mean, std = 2700.0, 270.0 * math.sqrt(1.0 + 1.0)
+    s = mc.statistics("l1", "average_W")
+    assert s["mean"] == pytest.approx(mean, abs=4 * std / math.sqrt(4000))
+    assert s["std"] == pytest.approx(std, rel=0.05)
+    assert s["p97_5"] == pytest.approx(mean + 1.959964 * std, rel=0.02)
+    # the rating of gen is its output = l1 + l2 power; P(exceed) = P(l1 + l2 > 2700 at some t)
+    alpha2 = mc.parameter_values[:, mc.parameter_names.index("l2.alpha")]
+    assert alpha2.min() >= 0.9 and alpha2.max() <= 1.2
+    l1 = mc.criterion("l1", "average_W")
+    expected = np.mean(l1 + 300 * alpha2 > 2700)  # the maximum of l2 is 300 * alpha
+    assert mc.exceedance_probability()["gen"] == pytest.approx(expected, abs=0.01)
+    # the engine's distribution is the bus's divided by the efficiency
+    np.testing.assert_allclose(mc.criterion("eng", "energy_J"), mc.criterion("bus", "energy_J") / 0.9)
+    fit = mc.normal_fit("l1", "average_W")
+    assert fit.p_value > 1e-3 and fit.std == pytest.approx(std, rel=0.05)
+    _n, running, stderr = mc.convergence("l1", "average_W")
+    assert running[-1] == pytest.approx(s["mean"]) and stderr[-1] == pytest.approx(s["stderr"], rel=1e-6)
+
+
+def test_bands(arch, tmp_path):
+    mc = pg.monte_carlo(arch, samples=2000, seed=3)
+    lower, median, upper = mc.band("bus")
+    assert np.all(lower <= median) and np.all(median <= upper)
+    nominal = pg.solve(arch).power("bus")
+    np.testing.assert_allclose(median, nominal, rtol=0.03)
+    path = tmp_path / "band.csv"
+    mc.write_band_csv(path)
+    lines = path.read_text().splitlines()
+    assert lines[0] == "time_s,node,nominal_W,lower_W,median_W,upper_W"
+    assert len(lines) == 1 + len(mc.run.bands) * 101
+    with pytest.raises(pg.ModelError, match="no band"):
+        mc.band("l1")
+
+
+@pytest.mark.parametrize("sampler", ["random", "lhs", "sobol"])
+def test_same_numbers_whatever_the_chunking(arch, sampler):
+    a = pg.monte_carlo(arch, samples=45, seed=11, sampler=sampler, chunk_size=45)
+    b = pg.monte_carlo(arch, samples=45, seed=11, sampler=sampler, chunk_size=4)
+    np.testing.assert_array_equal(a.parameter_values, b.parameter_values)
+    for node in a.nodes:
+        np.testing.assert_array_equal(a.criterion(node, "peak_W"), b.criterion(node, "peak_W"))
+    c = pg.monte_carlo(arch, samples=45, seed=12, sampler=sampler)
+    assert not np.array_equal(a.parameter_values, c.parameter_values)
+
+
+def test_same_numbers_with_worker_processes(arch):
+    a = pg.monte_carlo(arch, samples=60, seed=5, chunk_size=60)
+    b = pg.monte_carlo(arch, samples=60, seed=5, chunk_size=7, workers=2)
+    for node in a.nodes:
+        for key in ("average_W", "peak_W", "energy_J"):
+            np.testing.assert_array_equal(a.criterion(node, key), b.criterion(node, key))
+    np.testing.assert_array_equal(a.run.bands["bus"], b.run.bands["bus"])
+
+
+def test_same_numbers_on_a_dask_local_cluster(arch):
+    pytest.importorskip("dask.distributed")
+    a = pg.monte_carlo(arch, samples=30, seed=5, chunk_size=30)
+    b = pg.monte_carlo(arch, samples=30, seed=5, chunk_size=4, workers=2, scheduler="local")
+    for node in a.nodes:
+        np.testing.assert_array_equal(a.criterion(node, "peak_W"), b.criterion(node, "peak_W"))
+    np.testing.assert_array_equal(a.fuel_kg(), b.fuel_kg())
+
+
+def test_resume_after_a_kill_gives_the_same_numbers(arch, tmp_path):
+    reference = pg.monte_carlo(arch, samples=50, seed=9, chunk_size=5)
+    folder = tmp_path / "parts"
+    finished = []
+
+    def killed_after_three(chunk):
+        finished.append(chunk.index)
+        if len(finished) == 3:
+            raise KeyboardInterrupt
+
+    plan = mc_module.Plan(samples=50, seed=9, chunk_size=5, band_nodes=("eng", "gen", "bus"))
+    with pytest.raises(KeyboardInterrupt):
+        mc_module.run(arch, plan, checkpoint=folder, on_chunk=killed_after_three)
+    assert len(list(folder.glob("chunk_*.npz"))) == 3
+    with pytest.raises(pg.PowergraphError, match="--resume"):
+        pg.monte_carlo(arch, samples=50, seed=9, chunk_size=5, checkpoint=folder)
+    resumed = pg.monte_carlo(arch, samples=50, seed=9, chunk_size=5, checkpoint=folder, resume=True)
+    assert resumed.run.resumed_chunks == 3
+    for node in reference.nodes:
+        np.testing.assert_array_equal(reference.criterion(node, "peak_W"),
+                                      resumed.criterion(node, "peak_W"))
+    np.testing.assert_array_equal(reference.run.bands["gen"], resumed.run.bands["gen"])
+    with pytest.raises(pg.PowergraphError, match="different run"):
+        pg.monte_carlo(arch, samples=50, seed=10, chunk_size=5, checkpoint=folder, resume=True)
+
+
+def test_failing_chunk_retried_then_reported(arch, monkeypatch):
+    original = mc_module.run_chunk
+    calls: dict[int, int] = {}
+
+    def flaky(a, plan, index):
+        calls[index] = calls.get(index, 0) + 1
+        if index == 2 and calls[index] == 1:
+            raise RuntimeError("worker lost")
+        return original(a, plan, index)
+
+    monkeypatch.setattr(mc_module, "run_chunk", flaky)
+    reference = pg.monte_carlo(arch, samples=20, seed=1, chunk_size=5)
+    assert calls[2] == 2
+    monkeypatch.setattr(mc_module, "run_chunk", original)
+    np.testing.assert_array_equal(reference.criterion("gen", "peak_W"),
+                                  pg.monte_carlo(arch, samples=20, seed=1).criterion("gen", "peak_W"))
+
+    def broken(a, plan, index):
+        if index == 1:
+            raise RuntimeError("always")
+        return original(a, plan, index)
+
+    monkeypatch.setattr(mc_module, "run_chunk", broken)
+    with pytest.raises(pg.SolverError, match=r"chunk 1 \(samples 5–9\) failed 3×"):
+        pg.monte_carlo(arch, samples=20, seed=1, chunk_size=5)
+
+
+def test_nominal_switch(arch):
+    mc = pg.monte_carlo(arch, samples=10, seed=1, uncertain=False)
+    assert mc.summary()["uncertain"] is False
+    assert np.ptp(mc.criterion("gen", "peak_W")) == 0
+
+
+def test_cli_json_and_files(write, tmp_path):
+    path = write(UNCERTAIN)
+    band, out = tmp_path / "band.csv", tmp_path / "samples.csv"
+    result = CliRunner().invoke(main, ["montecarlo", str(path), "--samples", "20", "--seed", "4",
+                                       "--json", "--band", str(band), "--band-node", "gen",
+                                       "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["samples"] == 20 and data["seed"] == 4
+    assert set(data["nodes"]["gen"]) == {"average_W", "peak_W", "energy_J"}
+    assert set(data["nodes"]["gen"]["peak_W"]) >= {"mean", "std", "p2_5", "p50", "p97_5"}
+    assert set(data["fuel_kg"]) == {"total", "eng"}
+    assert {r.split(",")[1] for r in band.read_text().splitlines()[1:]} == {"gen"}
+    assert len(out.read_text().splitlines()) == 21
+    assert not (tmp_path / "samples.csv.parts").exists()
+    workers = CliRunner().invoke(main, ["montecarlo", str(path), "--samples", "20", "--seed", "4",
+                                        "--json", "--workers", "2"])
+    assert json.loads(workers.stdout)["nodes"] == data["nodes"]
