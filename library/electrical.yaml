@@ -4,7 +4,9 @@ presets:
   idg_90kva:
     type: generator
     description: A320-family integrated drive generator, 115 VAC 400 Hz three-phase, 90 kVA
+    kind: ac
     voltage_V: 115
+    frequency_Hz: 400
     rating_W: 90000
     efficiency:
       map:
@@ -12,6 +14,7 @@ presets:
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
     references:
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
+      frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
         A320 family type training material: IDGs 90 kVA each (shared/REFERENCES.md); taken as
         90 kW at unity power factor.
@@ -21,6 +24,7 @@ presets:
   dc_generator_270v:
     type: generator
     description: 270 VDC generator (more-electric, e.g. with an active rectifier)
+    kind: dc
     voltage_V: 270
     rating_W: 40000
     efficiency: 0.9
@@ -31,6 +35,8 @@ presets:
   tru_200a:
     type: converter
     description: transformer-rectifier unit, 115 VAC to 28 VDC, 200 A
+    input: ac
+    output: dc
     voltage_V: 28
     rating_W: 5600
     losses: {fixed_W: 150, proportional: 0.08}

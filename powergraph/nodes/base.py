@@ -26,8 +26,15 @@ Array = np.ndarray
 Effort = dict[str, Array]  # e.g. {"voltage_V": ...} or {"speed_rad_per_s": ...}
 Role = Literal["source", "converter", "consumer"]
 
-MECHANICAL = "mechanical"
-ELECTRICAL = "electrical"
+# Physical domains of ports. The effort each domain carries in the forward pass:
+MECHANICAL = "mechanical"  # shaft: speed_rad_per_s
+ELECTRICAL_AC = "electrical_ac"  # voltage_V (RMS), frequency_Hz
+ELECTRICAL_DC = "electrical_dc"  # voltage_V
+HYDRAULIC = "hydraulic"  # pressure_Pa
+PNEUMATIC = "pneumatic"  # pressure_Pa, temperature_K, specific_work_J_per_kg
+ELECTRICAL = (ELECTRICAL_AC, ELECTRICAL_DC)  # either kind (loads with their own rectifier...)
+DOMAINS = (MECHANICAL, ELECTRICAL_AC, ELECTRICAL_DC, HYDRAULIC, PNEUMATIC)
+SAME_AS_INPUT = "same_as_input"  # output domain of buses, cables, switches
 
 
 @dataclass
@@ -89,8 +96,9 @@ class Node:
     type_name: ClassVar[str]
     Params: ClassVar[type[NodeParams]]
     role: ClassVar[Role]
-    input_domain: ClassVar[str | None] = None
-    output_domain: ClassVar[str | None] = None
+    # Domains of the ports: one, several accepted (a tuple), or SAME_AS_INPUT for an output.
+    input_domain: ClassVar[str | tuple[str, ...] | None] = None
+    output_domain: ClassVar[str | tuple[str, ...] | None] = None
     dynamic: ClassVar[bool] = False
 
     def __init__(self, name: str, params: NodeParams):
@@ -101,12 +109,40 @@ class Node:
     def loc(self) -> Loc:
         return ("nodes", self.name)
 
+    # ------------------------------------------------------------------ ports
+    def input_domains(self) -> tuple[str, ...]:
+        """Domains this node accepts from its feeders (empty for a source)."""
+        domain = self.input_domain
+        return () if domain is None else (domain,) if isinstance(domain, str) else domain
+
+    def output_domains(self, input_domain: str | None) -> tuple[str, ...]:
+        """Domains this node delivers, given the domain it is fed with (empty for a consumer)."""
+        domain = self.output_domain
+        if domain == SAME_AS_INPUT:
+            return () if input_domain is None else (input_domain,)
+        return () if domain is None else (domain,) if isinstance(domain, str) else domain
+
+    def nominal_voltage_V(self, input_voltage_V: float | None) -> float | None:
+        """Nominal output voltage for the graph checks; by default the input's passes through."""
+        return input_voltage_V
+
+    def rated_voltage_V(self) -> float | None:
+        """The supply voltage a consumer is rated for, if it says (checked against its feeder)."""
+        return None
+
+    # ------------------------------------------------------------------ passes
     def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
         """Effort imposed on the consumers; by default the feeder's effort passes through."""
         return upstream
 
     def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
+        """From the power the consumers draw to the power drawn from the feeders."""
         raise NotImplementedError
+
+    def backward_domains(self, ctx: SolveContext, outputs_W: dict[str, Array], total_W: Array,
+                         upstream: Effort) -> Flow:
+        """As :meth:`backward`, with the draws split by output domain (engines: shaft, bleed)."""
+        return self.backward(ctx, total_W, upstream)
 
     def rating_W(self) -> float | None:
         """Rated output power, if the node has one."""
@@ -126,6 +162,14 @@ def register(cls: type[Node]) -> type[Node]:
 def as_array(ctx: SolveContext, value: Array | float) -> Array:
     """``value`` broadcast to the full (samples × time) shape, as a read-only view."""
     return np.broadcast_to(np.asarray(value, dtype=float), ctx.shape)
+
+
+def constant_of(signal: Any) -> float | None:
+    """The value of a constant signal; the offset of a sine; None for tables and CSV columns."""
+    if isinstance(signal, (int, float)):
+        return float(signal)
+    sine = getattr(signal, "sine", None)
+    return float(sine.offset) if sine is not None else None
 
 
 def voltage_of(node: Node, upstream: Effort) -> Array:

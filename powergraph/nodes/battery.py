@@ -13,7 +13,7 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 from scipy.integrate import cumulative_trapezoid, solve_ivp
 
 from powergraph.errors import SolverError
-from powergraph.nodes.base import ELECTRICAL, Effort, Flow, Node, SolveContext, register
+from powergraph.nodes.base import ELECTRICAL_DC, Effort, Flow, Node, SolveContext, register
 from powergraph.nodes.laws.battery import (
     battery_current,
     open_circuit_voltage,
@@ -68,7 +68,7 @@ class Battery(Node):
     type_name = "battery"
     Params = BatteryParams
     role = "source"
-    output_domain = ELECTRICAL
+    output_domain = ELECTRICAL_DC
     dynamic = True
     params: BatteryParams
 

@@ -9,6 +9,8 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from powergraph.nodes.base import (
     ELECTRICAL,
+    ELECTRICAL_AC,
+    ELECTRICAL_DC,
     Effort,
     Flow,
     Node,
@@ -36,19 +38,40 @@ class LoadProfile(Strict):
         return self
 
 
-class LoadParams(ConsumerParams):
+class ElectricalConsumerParams(ConsumerParams):
+    """Fields of every electrical consumer: what supply it takes (checked against its feeder)."""
+
+    supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
+    supply_voltage_V: PositiveFloat | None = Field(
+        None, description="supply voltage it is rated for, V (checked against the feeder's)")
+
+
+class LoadParams(ElectricalConsumerParams):
     type: Literal["load"]
     profile: LoadProfile
 
 
+class ElectricalConsumer(Node):
+    """Base of the electrical consumers: ports from ``supply`` and ``supply_voltage_V``."""
+
+    role = "consumer"
+    input_domain = ELECTRICAL
+    params: ElectricalConsumerParams
+
+    def input_domains(self) -> tuple[str, ...]:
+        supply = self.params.supply
+        return ELECTRICAL if supply == "any" else (ELECTRICAL_AC if supply == "ac" else ELECTRICAL_DC,)
+
+    def rated_voltage_V(self) -> float | None:
+        return self.params.supply_voltage_V
+
+
 @register
-class Load(Node):
+class Load(ElectricalConsumer):
     """P = profile power, or V_feed·I for a current profile. Uncertainty acts on the current."""
 
     type_name = "load"
     Params = LoadParams
-    role = "consumer"
-    input_domain = ELECTRICAL
     params: LoadParams
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
@@ -90,7 +113,7 @@ class EmaProfile(Strict):
     hinge_moment_Nm: Signal = Field(description="hinge moment the actuator must supply, N·m")
 
 
-class EmaParams(ConsumerParams):
+class EmaParams(ElectricalConsumerParams):
     type: Literal["ema"]
     motor: MotorParams
     gear: GearParams
@@ -101,7 +124,7 @@ class EmaParams(ConsumerParams):
 
 
 @register
-class Ema(Node):
+class Ema(ElectricalConsumer):
     """Inverse electro-mechanical actuator: surface angle and hinge moment → electrical power.
 
     Uncertainty acts on the motor current I (the flow variable): I' = α·I + ΔI, with the motor
@@ -110,8 +133,6 @@ class Ema(Node):
 
     type_name = "ema"
     Params = EmaParams
-    role = "consumer"
-    input_domain = ELECTRICAL
     params: EmaParams
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:

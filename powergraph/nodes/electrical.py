@@ -9,11 +9,15 @@ from pydantic import Field
 
 from powergraph.nodes.base import (
     ELECTRICAL,
+    ELECTRICAL_AC,
+    ELECTRICAL_DC,
     MECHANICAL,
+    SAME_AS_INPUT,
     Effort,
     Flow,
     Node,
     SolveContext,
+    constant_of,
     register,
 )
 from powergraph.nodes.losses import input_power
@@ -22,14 +26,22 @@ from powergraph.schema.nodes import FedParams
 from powergraph.schema.signals import Signal
 
 
+KIND = {"ac": ELECTRICAL_AC, "dc": ELECTRICAL_DC}
+
+
 class GeneratorParams(FedParams, EfficiencyParams):
     type: Literal["generator"]
-    voltage_V: Signal = Field(description="output voltage, V (RMS for AC)")
+    voltage_V: Signal = Field(description="output voltage, V (RMS line-to-neutral for AC)")
+    kind: Literal["ac", "dc"] = Field("ac", description="alternating or direct current output")
+    frequency_Hz: Signal | None = Field(None, description="AC frequency, Hz (e.g. 400, or 360-800 wild)")
 
 
 class ConverterParams(FedParams, EfficiencyParams):
     type: Literal["converter"]
     voltage_V: Signal = Field(description="output voltage, V")
+    input: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
+    output: Literal["ac", "dc"] = Field("dc", description="kind of current it delivers")
+    frequency_Hz: Signal | None = Field(None, description="AC output frequency, Hz")
 
 
 class BusParams(FedParams):
@@ -41,8 +53,15 @@ class _VoltageSource(Node):
 
     params: GeneratorParams | ConverterParams
 
+    def nominal_voltage_V(self, input_voltage_V: float | None) -> float | None:
+        return constant_of(self.params.voltage_V)
+
     def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
-        return {"voltage_V": ctx.signal((*self.loc, "voltage_V"), self.params.voltage_V).value}
+        effort = {"voltage_V": ctx.signal((*self.loc, "voltage_V"), self.params.voltage_V).value}
+        if self.params.frequency_Hz is not None:
+            effort["frequency_Hz"] = ctx.signal((*self.loc, "frequency_Hz"),
+                                                self.params.frequency_Hz).value
+        return effort
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         flow = input_power(self.params, output_W)
@@ -60,6 +79,10 @@ class Generator(_VoltageSource):
     role = "converter"
     input_domain = MECHANICAL
     output_domain = ELECTRICAL
+    params: GeneratorParams
+
+    def output_domains(self, input_domain: str | None) -> tuple[str, ...]:
+        return (KIND[self.params.kind],)
 
 
 @register
@@ -71,6 +94,13 @@ class Converter(_VoltageSource):
     role = "converter"
     input_domain = ELECTRICAL
     output_domain = ELECTRICAL
+    params: ConverterParams
+
+    def input_domains(self) -> tuple[str, ...]:
+        return ELECTRICAL if self.params.input == "any" else (KIND[self.params.input],)
+
+    def output_domains(self, input_domain: str | None) -> tuple[str, ...]:
+        return (KIND[self.params.output],)
 
 
 @register
@@ -81,7 +111,7 @@ class Bus(Node):
     Params = BusParams
     role = "converter"
     input_domain = ELECTRICAL
-    output_domain = ELECTRICAL
+    output_domain = SAME_AS_INPUT
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         variables = {}

@@ -11,6 +11,7 @@ from typing import Any
 from pydantic import ConfigDict, Field, field_validator
 
 from powergraph.schema.base import Strict
+from powergraph.schema.signals import Signal
 from powergraph.schema.uncertainty import Uncertainty
 
 NODE_NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
@@ -31,28 +32,36 @@ class NodeParams(Strict):
 
 
 class FedParams(NodeParams):
-    """A node with feeders: ``from: gen`` or ``from: {gen_1: 0.5, gen_2: 0.5}``."""
+    """A node with feeders: ``from: gen`` or ``from: {gen_1: 0.5, gen_2: 0.5}``.
 
-    feeders: str | dict[str, float] = Field(
-        alias="from", description="feeding node, or {feeder: share} with shares summing to 1")
+    A share may be a signal (reconfiguration over time: APU generator on ground, engine
+    generators in flight, a failed generator's load taken by the other); the shares must sum to 1
+    at every time.
+    """
+
+    feeders: str | dict[str, Signal] = Field(
+        alias="from", description="feeding node, or {feeder: share} with shares summing to 1 "
+                                  "(a share may be a signal, for reconfigurations over time)")
 
     @field_validator("feeders")
     @classmethod
-    def _shares(cls, value: str | dict[str, float]) -> str | dict[str, float]:
+    def _shares(cls, value: str | dict[str, Any]) -> str | dict[str, Any]:
         if isinstance(value, dict):
             if not value:
                 raise ValueError("give at least one feeder")
-            for name, share in value.items():
-                if not share > 0:
-                    raise ValueError(f"the share of '{name}' is {share}; shares must be > 0")
-            total = sum(value.values())
-            if abs(total - 1.0) > SHARE_TOLERANCE:
-                raise ValueError(f"the shares sum to {total:g}; they must sum to 1")
+            constant = {k: v for k, v in value.items() if isinstance(v, (int, float))}
+            for name, share in constant.items():
+                if not 0 <= share <= 1:
+                    raise ValueError(f"the share of '{name}' is {share}; shares lie in [0, 1]")
+            if len(constant) == len(value):
+                total = sum(constant.values())
+                if abs(total - 1.0) > SHARE_TOLERANCE:
+                    raise ValueError(f"the shares sum to {total:g}; they must sum to 1")
         return value
 
     @property
-    def shares(self) -> dict[str, float]:
-        """Feeder name → share of this node's input power."""
+    def shares(self) -> dict[str, Any]:
+        """Feeder name → share of this node's input power (a number or a signal)."""
         if isinstance(self.feeders, str):
             return {self.feeders: 1.0}
         return dict(self.feeders)

@@ -39,6 +39,9 @@ class SourceMap:
         loc = tuple(loc)
         for end in range(len(loc), -1, -1):
             prefix = loc[:end]
+            key, value = self.keys.get(prefix), self.values.get(prefix)
+            if key and value and key[0] == value[0] and value[1] > key[1]:
+                return key  # a block value starting on the next line: point at its key
             first, second = (self.keys, self.values) if prefer_key else (self.values, self.keys)
             if prefix in first:
                 return first[prefix]

@@ -22,6 +22,7 @@ from powergraph.solver.result import NodeResult, Result, Violation
 
 Array = np.ndarray
 RATIO_TOLERANCE = 1e-12
+SHARE_TOLERANCE = 1e-6
 
 
 class Network:
@@ -35,8 +36,36 @@ class Network:
         self.order: list[str] = list(nx.lexicographical_topological_sort(self.graph))
         self.feeders = {n: sorted(self.graph.predecessors(n)) for n in self.order}
         self.consumers = {n: sorted(self.graph.successors(n)) for n in self.order}
-        self.shares = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
-                       for n in self.order}
+        self.share_specs = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
+                            for n in self.order}
+        self.edge_domain = {e: self.graph.edges[e].get("domain", "") for e in self.graph.edges}
+        self.shares: dict[str, dict[str, Any]] = {}
+
+    def evaluate_shares(self, ctx: SolveContext) -> None:
+        """Shares as numbers or arrays over time; time-varying ones must sum to 1 everywhere."""
+        self.shares = {}
+        for name, specs in self.share_specs.items():
+            values: dict[str, Any] = {}
+            for feeder, spec in specs.items():
+                if isinstance(spec, (int, float)):
+                    values[feeder] = float(spec)
+                else:
+                    loc = (*self.nodes[name].loc, "from", feeder)
+                    share = np.asarray(ctx.signal(loc, spec).value)
+                    if np.any(share < -SHARE_TOLERANCE) or np.any(share > 1 + SHARE_TOLERANCE):
+                        k = int(np.argmax((share < -SHARE_TOLERANCE) | (share > 1 + SHARE_TOLERANCE)))
+                        raise ModelError(f"the share is {share[k]:g} at t = {ctx.time_s[k]:g} s; "
+                                         "shares lie in [0, 1]", loc)
+                    values[feeder] = share
+            if any(isinstance(v, np.ndarray) for v in values.values()):
+                total = sum(values.values())
+                bad = np.abs(np.asarray(total) - 1.0) > SHARE_TOLERANCE
+                if np.any(bad):
+                    k = int(np.argmax(bad))
+                    raise ModelError(f"the shares sum to {np.asarray(total)[k]:g} at "
+                                     f"t = {ctx.time_s[k]:g} s; they must sum to 1 at every time",
+                                     (*self.nodes[name].loc, "from"))
+            self.shares[name] = values
 
     def efforts(self, ctx: SolveContext) -> dict[str, Effort]:
         """Forward pass: the effort each node receives from its (first) feeder."""
@@ -55,14 +84,19 @@ class Network:
         out = _Pass()
         for name in reversed(self.order):
             node = self.nodes[name]
-            draws = [out.edges[(name, c)] for c in self.consumers[name]]
+            consumers = self.consumers[name]
+            draws = [out.edges[(name, c)] for c in consumers]
             output = _sum(draws, zero)
             try:
                 if node.dynamic:
                     flow: Flow = node.integrate(  # type: ignore[attr-defined]
                         ctx, output, received[name], limit=first_pass)
                 else:
-                    flow = node.backward(ctx, output, received[name])
+                    by_domain: dict[str, list[Array]] = {}
+                    for consumer, draw in zip(consumers, draws, strict=True):
+                        by_domain.setdefault(self.edge_domain[(name, consumer)], []).append(draw)
+                    outputs = {d: _sum(v, zero) for d, v in by_domain.items()}
+                    flow = node.backward_domains(ctx, outputs, output, received[name])
             except ValueError as exc:  # a law refusing its inputs: say which node
                 raise ModelError(str(exc), node.loc) from exc
             out.flows[name] = flow
@@ -77,7 +111,8 @@ class Network:
         limited = [f for f in shares if f in limits]
         if not limited:
             for feeder, share in shares.items():
-                out.edges[(feeder, name)] = input_W if share == 1.0 else share * input_W
+                out.edges[(feeder, name)] = (input_W if isinstance(share, float) and share == 1.0
+                                             else share * input_W)
             return
         deficit: Array | float = 0.0
         for feeder in limited:
@@ -85,12 +120,15 @@ class Network:
             out.edges[(feeder, name)] = wanted * limits[feeder]
             deficit = deficit + wanted * (1.0 - limits[feeder])
         free = [f for f in shares if f not in limits]
-        free_total = sum(shares[f] for f in free)
-        for feeder in free:
-            out.edges[(feeder, name)] = (shares[feeder] * input_W
-                                         + deficit * (shares[feeder] / free_total))
-        if not free:
-            out.unserved[name] = np.asarray(deficit)
+        free_total = sum((shares[f] for f in free), 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for feeder in free:
+                part = np.where(free_total > 0, shares[feeder] / free_total, 0.0)
+                out.edges[(feeder, name)] = shares[feeder] * input_W + deficit * part
+        # where no free feeder carries a share, the deficit is not served
+        unserved = deficit * (np.asarray(free_total) <= 0)
+        if np.any(unserved != 0):
+            out.unserved[name] = np.asarray(unserved)
 
 
 class _Pass:
@@ -114,6 +152,7 @@ def _sum(arrays: list[Array], zero: Array) -> Array:
 
 def solve_network(network: Network, ctx: SolveContext) -> Result:
     """Solve a prepared network on the context's grid and sample shape."""
+    network.evaluate_shares(ctx)
     received = network.efforts(ctx)
     first = network.backward(ctx, received, {}, first_pass=True)
     limits = {name: flow.supply_ratio for name, flow in first.flows.items()

@@ -13,7 +13,7 @@ name: battery on a bus
 time: {start_s: 0, stop_s: 600, step_s: 0.5}
 nodes:
   eng: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
-  gen: {type: generator, from: eng, voltage_V: 28, efficiency: 0.9}
+  gen: {type: generator, from: eng, kind: dc, voltage_V: 28, efficiency: 0.9}
   bat:
     type: battery
     voltage_V: 28

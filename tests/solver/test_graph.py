@@ -66,3 +66,26 @@ def test_graph_has_shares_on_edges(write):
     graph = build_graph(arch)
     assert set(graph.edges) == {("eng", "gen"), ("gen", "bus"), ("bus", "l1")}
     assert graph.edges["bus", "l1"]["share"] == 1.0
+
+
+def test_ac_into_dc_consumer_refused(write):
+    text = BASIC.replace("profile: {power_W: 1000}", "supply: dc, profile: {power_W: 1000}")
+    (p,) = graph_problems(write, text)
+    assert p.loc == ("nodes", "l1", "from") and "DC electrical" in p.message and "AC" in p.message
+
+
+def test_rated_voltage_checked(write):
+    text = BASIC.replace("profile: {power_W: 1000}", "supply_voltage_V: 28, profile: {power_W: 1000}")
+    (p,) = graph_problems(write, text)
+    assert "rated for 28 V" in p.message and "270 V" in p.message and p.line == 8
+    fixed = text.replace("  l1: {type: load, from: bus,",
+                         "  tru: {type: converter, from: bus, voltage_V: 28, efficiency: 0.9}\n"
+                         "  l1: {type: load, from: tru,")
+    assert pg.load(write(fixed, "fixed.yaml"))
+
+
+def test_mixed_kinds_on_one_bus_refused(write):
+    text = BASIC + ("  gen_dc: {type: generator, from: eng, kind: dc, voltage_V: 270, efficiency: 0.9}\n"
+                    "  bus2: {type: bus, from: {gen: 0.5, gen_dc: 0.5}}\n")
+    (p,) = graph_problems(write, text)
+    assert "different kinds" in p.message

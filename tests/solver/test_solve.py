@@ -115,3 +115,39 @@ def test_current_profile_uses_feeding_voltage(write):
     result = pg.solve(arch)
     np.testing.assert_allclose(result.power("l1"), 3 * 270.0)
     np.testing.assert_allclose(result.variable("l1", "current_A"), 3.0)
+
+
+RECONFIGURATION = """\
+format: powergraph/1
+name: reconfiguration
+time: {start_s: 0, stop_s: 100, step_s: 1}
+nodes:
+  eng_1: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  eng_2: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  gen_1: {type: generator, from: eng_1, voltage_V: 115, efficiency: 0.8}
+  gen_2: {type: generator, from: eng_2, voltage_V: 115, efficiency: 0.8}
+  ac_bus:
+    type: bus
+    from:
+      gen_1: {table: {time_s: [0, 50, 51, 100], value: [0.5, 0.5, 0.0, 0.0]}, interpolation: linear}
+      gen_2: {table: {time_s: [0, 50, 51, 100], value: [0.5, 0.5, 1.0, 1.0]}, interpolation: linear}
+  galley: {type: load, from: ac_bus, profile: {power_W: 8000}}
+"""
+
+
+def test_time_varying_shares_reconfigure(write):
+    result = pg.solve(pg.load(write(RECONFIGURATION)))
+    t = result.time
+    np.testing.assert_allclose(result.power("gen_1")[t <= 50], 4000 / 0.8)
+    np.testing.assert_allclose(result.power("gen_1")[t >= 51], 0.0)
+    np.testing.assert_allclose(result.power("gen_2")[t >= 51], 8000 / 0.8)
+    assert np.abs(result.energy_balance_W()).max() < 1e-9
+
+
+def test_time_varying_shares_must_sum_to_one(write):
+    text = RECONFIGURATION.replace("value: [0.5, 0.5, 1.0, 1.0]", "value: [0.5, 0.5, 0.9, 0.9]")
+    arch = pg.load(write(text))
+    with pytest.raises(pg.InputError) as info:
+        pg.solve(arch)
+    (p,) = info.value.problems
+    assert p.loc == ("nodes", "ac_bus", "from") and "t = 51 s" in p.message and p.line == 11
