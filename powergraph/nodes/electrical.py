@@ -25,7 +25,6 @@ from powergraph.schema.efficiency import EfficiencyParams
 from powergraph.schema.nodes import FedParams
 from powergraph.schema.signals import Signal
 
-
 KIND = {"ac": ELECTRICAL_AC, "dc": ELECTRICAL_DC}
 
 
