@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import cProfile
+import functools
 import gc
 import io
 import os
@@ -47,17 +48,27 @@ import powergraph as pg  # noqa: E402
 from benchmarks.generate import generate_architecture  # noqa: E402
 
 
-def best_of(repeat: int, func: Callable[[], Any]) -> tuple[float, Any]:
-    """The smallest wall time of ``repeat`` calls of ``func`` [s], and the last call's value."""
-    best = float("inf")
+def best_of(repeat: int, func: Callable[[], Any]) -> tuple[float, float, int, Any]:
+    """Best and first wall time of ``repeat`` calls of ``func`` [s], the minor page faults of
+    the best call, and the last call's value.
+
+    The first call of a stage in a process pays for fresh memory (page faults), as a one-shot
+    CLI run does; later calls reuse freed memory where the allocator kept it.
+    """
+    best, first, faults = float("inf"), float("nan"), 0
     value = None
-    for _ in range(repeat):
+    for k in range(repeat):
         value = None  # free the previous result before the next run
         gc.collect()
+        f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
         start = time.perf_counter()
         value = func()
-        best = min(best, time.perf_counter() - start)
-    return best, value
+        elapsed = time.perf_counter() - start
+        if k == 0:
+            first = elapsed
+        if elapsed < best:
+            best, faults = elapsed, resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0
+    return best, first, faults, value
 
 
 def run_once(cmd: list[str], env: dict[str, str]) -> tuple[float, int, str]:
@@ -82,11 +93,14 @@ def profile_solve(arch: Any, top: int, window_s: float) -> str:
     return out.getvalue()
 
 
-def _table(rows: list[tuple[str, str, str]]) -> str:
-    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+def _table(rows: list[tuple[str, ...]]) -> str:
+    """Plain text table: first column left-aligned, numbers right-aligned, last column free."""
+    cols = len(rows[0])
+    widths = [max(len(r[i]) for r in rows) for i in range(cols)]
     lines = []
-    for k, row in enumerate(rows):
-        lines.append(f"{row[0]:<{widths[0]}}  {row[1]:>{widths[1]}}  {row[2]:<{widths[2]}}".rstrip())
+    for k, r in enumerate(rows):
+        cells = [r[0].ljust(widths[0])] + [r[i].rjust(widths[i]) for i in range(1, cols - 1)]
+        lines.append("  ".join([*cells, r[-1]]).rstrip())
         if k == 0:
             lines.append("  ".join("-" * w for w in widths))
     return "\n".join(lines)
@@ -116,22 +130,23 @@ def main(argv: list[str] | None = None) -> int:
         path = folder / f"arch_{args.nodes}.yaml"
         path.write_text(text, encoding="utf-8")
 
-        t_load, arch = best_of(repeat, lambda: pg.load(path))
+        t_load, f_load, pf_load, arch = best_of(repeat, lambda: pg.load(path))
         points = arch.time.points
         nodes = len(arch.nodes)
-        t_solve, result = best_of(repeat, lambda: pg.solve(arch))
-        t_criteria, _ = best_of(repeat, lambda: result.criteria(window_s=args.window))
+        t_solve, f_solve, pf_solve, result = best_of(repeat, lambda: pg.solve(arch))
+        criteria_of_result = functools.partial(result.criteria, window_s=args.window)
+        t_criteria, f_criteria, pf_criteria, _ = best_of(repeat, criteria_of_result)
         residual = float(np.max(np.abs(result.energy_balance_W())))
         violations = len(result.violations)
-        del result
+        del result, criteria_of_result  # free the arrays before the combined timing
 
         def solve_and_criteria() -> Any:
             return pg.solve(arch).criteria(window_s=args.window)
 
-        t_both, criteria = best_of(repeat, solve_and_criteria)
+        t_both, f_both, pf_both, criteria = best_of(repeat, solve_and_criteria)
         rss_MiB = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
-        cli_rows: list[tuple[str, str, str]] = []
+        cli_rows: list[tuple[str, ...]] = []
         if not args.no_cli:
             env = dict(os.environ)
             env["PYTHONPATH"] = os.pathsep.join(
@@ -139,21 +154,24 @@ def main(argv: list[str] | None = None) -> int:
             t_cli, rc, err = run_once(
                 [sys.executable, "-m", "powergraph.cli", "solve", str(path), "--json",
                  "--window", str(args.window)], env)
-            cli_rows.append(("cli solve --json (once)", f"{t_cli:.3f}",
+            cli_rows.append(("cli solve --json (once)", f"{t_cli:.3f}", "", "",
                              "ok" if rc == 0 else f"exit {rc}: {err}"))
             t_import, rc, err = run_once([sys.executable, "-c", "import powergraph"], env)
             t_bare, _, _ = run_once([sys.executable, "-c", "pass"], env)
-            cli_rows.append(("python3 -c 'import powergraph'", f"{t_import:.3f}",
+            cli_rows.append(("python3 -c 'import powergraph'", f"{t_import:.3f}", "", "",
                              f"interpreter alone {t_bare:.3f} s" if rc == 0 else f"exit {rc}: {err}"))
 
         steps = nodes * points
-        rows = [
-            ("stage", "seconds", "note"),
-            ("generate (YAML text)", f"{t_generate:.3f}", f"{len(text) / 1024:.0f} KiB"),
-            ("pg.load", f"{t_load:.3f}", f"best of {repeat}"),
-            ("pg.solve", f"{t_solve:.3f}", f"best of {repeat}"),
-            (f"result.criteria(window_s={args.window:g})", f"{t_criteria:.3f}", f"best of {repeat}"),
-            ("solve + criteria", f"{t_both:.3f}", f"best of {repeat}"),
+        def row(stage: str, best: float, first: float, faults: int) -> tuple[str, ...]:
+            return (stage, f"{best:.3f}", f"{first:.3f}", f"{faults:,}", f"best of {repeat}")
+
+        rows: list[tuple[str, ...]] = [
+            ("stage", "best s", "first s", "page faults", "note"),
+            ("generate (YAML text)", f"{t_generate:.3f}", "", "", f"{len(text) / 1024:.0f} KiB"),
+            row("pg.load", t_load, f_load, pf_load),
+            row("pg.solve", t_solve, f_solve, pf_solve),
+            row(f"result.criteria(window_s={args.window:g})", t_criteria, f_criteria, pf_criteria),
+            row("solve + criteria", t_both, f_both, pf_both),
             *cli_rows,
         ]
         print(f"powergraph benchmark: {nodes} nodes x {points} points "
@@ -167,6 +185,7 @@ def main(argv: list[str] | None = None) -> int:
         print()
         print(f"node-steps per second (solve + criteria): {steps / t_both:,.0f}")
         print(f"per node and point: {t_both / steps * 1e9:.1f} ns; per node: {t_both / nodes * 1e3:.2f} ms")
+        print(f"node-steps per second, first (cold) solve + criteria: {steps / f_both:,.0f}")
         print(f"energy-balance residual max: {residual:.3e} W")
         print(f"violations reported: {violations}")
         print(f"peak resident memory of this process: {rss_MiB:,.0f} MiB")

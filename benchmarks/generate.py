@@ -19,8 +19,11 @@ The architecture mimics a more-electric twin/tri/quad-engine aircraft:
 Usage::
 
     PYTHONPATH=. python3 benchmarks/generate.py [OUT.yaml] [--nodes N] [--stop S] [--step S]
+        [--ac-dc auto|yes|no]
 
-The output is deterministic: the same arguments give the same bytes (fixed seed).
+The output is deterministic: the same arguments give the same bytes (fixed seed). The AC/DC port
+fields (generator ``kind``, converter ``input``/``output``, consumer ``supply``) are written only
+when the installed schema has them (``--ac-dc auto``, the default).
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ import json
 import math
 import random
 import re
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -122,11 +126,13 @@ class _Signals:
         self.stop = stop_s
         self.span = stop_s - start_s
 
-    def times(self, count: int, start: float | None = None, stop: float | None = None) -> list[float]:
-        """``count`` strictly increasing sample times from ``start`` to ``stop`` (ends exact)."""
+    def times(self, count: int, start: float | None = None, stop: float | None = None,
+              min_spacing_s: float = 1.0) -> list[float]:
+        """Up to ``count`` strictly increasing sample times from ``start`` to ``stop`` (ends
+        exact), at least ``min_spacing_s`` apart (short grids get fewer samples)."""
         a = self.start if start is None else start
         b = self.stop if stop is None else stop
-        count = max(2, count)
+        count = max(2, min(count, int((b - a) / min_spacing_s) + 1))
         out = [round(a + (b - a) * k / (count - 1), 3) for k in range(count)]
         out[0], out[-1] = a, b
         # rounding to ms may merge points on very short spans: keep them strictly increasing
@@ -161,7 +167,7 @@ class _Signals:
                     stop: float | None = None) -> tuple[list[float], list[float]]:
         """A smooth bounded random walk (for cubic position tables): |value| <= amplitude."""
         rng = self.rng
-        times = self.times(count, start, stop)
+        times = self.times(count, start, stop, min_spacing_s=2.0)
         values, v, x = [], 0.0, 0.0
         for _ in times:
             v = 0.7 * v + rng.gauss(0.0, 0.25 * amplitude)
@@ -253,7 +259,7 @@ def _load(rng: random.Random, sig: _Signals, feeder: str, voltage_V: float,
         if flavour == "partial":  # a table over part of the flight, held outside it
             a = sig.start + 0.05 * sig.span
             b = sig.start + 0.8 * sig.span
-            t = sig.times(count, a, b)
+            t = sig.times(len(v), a, b, min_spacing_s=1e-3)
             signal = {"table": {"time_s": t, "value": v}, "interpolation": "linear",
                       "extrapolation": "hold"}
         else:
@@ -266,6 +272,26 @@ def _load(rng: random.Random, sig: _Signals, feeder: str, voltage_V: float,
     return body
 
 
+def ac_dc_fields_supported() -> bool:
+    """Whether this powergraph's schema has the AC/DC port fields (generator ``kind``, converter
+    ``input``/``output``, consumer ``supply``): they are written only when the schema takes them
+    (``extra="forbid"`` would refuse them otherwise)."""
+    root = str(Path(__file__).resolve().parent.parent)
+    if root not in sys.path:  # run as a script from anywhere: use this checkout's powergraph
+        sys.path.insert(0, root)
+    try:
+        import powergraph  # noqa: F401  (registers the node types)
+        from powergraph.schema.nodes import PARAM_MODELS
+    except Exception:  # generating without powergraph importable: the INTERFACE.md fields only
+        return False
+
+    def has(node_type: str, field: str) -> bool:
+        model = PARAM_MODELS.get(node_type)
+        return model is not None and field in model.model_fields
+    return (has("generator", "kind") and has("converter", "input") and has("converter", "output")
+            and has("ema", "supply") and has("load", "supply"))
+
+
 def _engine_count(n_nodes: int) -> int:
     if n_nodes < 60:
         return 2
@@ -274,9 +300,10 @@ def _engine_count(n_nodes: int) -> int:
     return 4
 
 
-def _infrastructure(n_eng: int, rng: random.Random, sig: _Signals
+def _infrastructure(n_eng: int, rng: random.Random, sig: _Signals, ac_dc: bool, scale: float
                     ) -> tuple[dict[str, dict[str, Any]], dict[str, list[str]], dict[str, float]]:
-    """Sources, gearboxes, generators, converters and buses.
+    """Sources, gearboxes, generators, converters and buses; ratings times ``scale`` (>= 1, for
+    architectures with many consumers per engine).
 
     Returns the nodes, the buses per voltage class ("hv", "ac", "lv") and each bus's voltage.
     """
@@ -297,9 +324,12 @@ def _infrastructure(n_eng: int, rng: random.Random, sig: _Signals
                                         "proportional": _r(rng.uniform(0.01, 0.03), 3),
                                         "quadratic_per_W": _r(rng.uniform(2e-8, 8e-8), 3)}}
         nodes[f"gen_ac_{i}"] = {"type": "generator", "from": f"agb_{i}", "voltage_V": 115.0,
-                                "rating_W": 150000.0, "efficiency": {"map": AC_MAP}}
+                                "rating_W": _r(150000.0 * scale), "efficiency": {"map": AC_MAP}}
         dc: dict[str, Any] = {"type": "generator", "from": f"agb_{i}", "voltage_V": 270.0,
-                              "rating_W": 150000.0}
+                              "rating_W": _r(150000.0 * scale)}
+        if ac_dc:
+            nodes[f"gen_ac_{i}"]["kind"] = "ac"
+            dc["kind"] = "dc"
         if i % 2:
             dc["efficiency"] = 0.9
         else:
@@ -308,9 +338,11 @@ def _infrastructure(n_eng: int, rng: random.Random, sig: _Signals
         nodes[f"ac_bus_{i}"] = {"type": "bus", "from": f"gen_ac_{i}"}
         nodes[f"hvdc_bus_{i}"] = {"type": "bus", "from": f"gen_dc_{i}"}
         nodes[f"tru_{i}"] = {"type": "converter", "from": f"ac_bus_{i}", "voltage_V": 28.0,
-                             "rating_W": 10000.0,
+                             "rating_W": _r(10000.0 * scale),
                              "losses": {"fixed_W": 150.0, "proportional": 0.08,
                                         "quadratic_per_W": 2e-6}}
+        if ac_dc:
+            nodes[f"tru_{i}"].update({"input": "ac", "output": "dc"})
         nodes[f"dc28_bus_{i}"] = {"type": "bus", "from": f"tru_{i}"}
         buses["ac"].append(f"ac_bus_{i}")
         buses["hv"].append(f"hvdc_bus_{i}")
@@ -323,7 +355,10 @@ def _infrastructure(n_eng: int, rng: random.Random, sig: _Signals
                          "losses": {"fixed_W": 60.0, "proportional": 0.04, "quadratic_per_W": 5e-6}}
     nodes["dc28_ess_bus"] = {"type": "bus", "from": "ess_dcdc"}
     nodes["inverter"] = {"type": "converter", "from": "hvdc_ess_bus", "voltage_V": 115.0,
-                         "rating_W": 30000.0, "efficiency": {"map": INVERTER_MAP}}
+                         "rating_W": _r(30000.0 * scale), "efficiency": {"map": INVERTER_MAP}}
+    if ac_dc:
+        nodes["ess_dcdc"].update({"input": "dc", "output": "dc"})
+        nodes["inverter"].update({"input": "dc", "output": "ac"})
     nodes["ac_emer_bus"] = {"type": "bus", "from": "inverter"}
     buses["ac"] += ["ac_ess_bus", "ac_emer_bus"]
     buses["hv"].append("hvdc_ess_bus")
@@ -333,7 +368,8 @@ def _infrastructure(n_eng: int, rng: random.Random, sig: _Signals
     return nodes, buses, volts
 
 
-def generate_architecture(n_nodes: int = 240, stop_s: float = 7200.0, step_s: float = 0.1) -> str:
+def generate_architecture(n_nodes: int = 240, stop_s: float = 7200.0, step_s: float = 0.1,
+                          *, ac_dc: bool | None = None) -> str:
     """The YAML text (format powergraph/1) of a deterministic architecture of exactly ``n_nodes``.
 
     Parameters
@@ -342,12 +378,20 @@ def generate_architecture(n_nodes: int = 240, stop_s: float = 7200.0, step_s: fl
         Total number of nodes (sources, converters, buses and consumers); at least 24.
     stop_s, step_s : float
         The time grid ``0 .. stop_s`` by ``step_s`` [s] (7200 s at 0.1 s: 72 001 points).
+    ac_dc : bool, optional
+        Write the AC/DC port fields (generator ``kind``, converter ``input``/``output``, EMA
+        ``supply: dc``). Default: when the installed schema has them
+        (:func:`ac_dc_fields_supported`). The same arguments and schema give the same text.
     """
+    if ac_dc is None:
+        ac_dc = ac_dc_fields_supported()
     rng = random.Random(SEED)
     start_s = 0.0
     sig = _Signals(rng, start_s, float(stop_s))
     n_eng = _engine_count(n_nodes)
-    nodes, buses, volts = _infrastructure(n_eng, rng, sig)
+    # ratings sized for ~70 consumers per engine; more consumers per engine: larger machines
+    scale = max(1.0, (n_nodes - 8 * n_eng - 6) / n_eng / 70.0)
+    nodes, buses, volts = _infrastructure(n_eng, rng, sig, ac_dc, scale)
     base = len(nodes)
     free = n_nodes - base
     if free < 2:
@@ -369,11 +413,15 @@ def generate_architecture(n_nodes: int = 240, stop_s: float = 7200.0, step_s: fl
     for k in range(n_ema):
         feeder = buses["hv"][k % len(buses["hv"])]
         nodes[f"ema_{k + 1:03d}"] = _ema(rng, sig, feeder, k)
+        if ac_dc:
+            nodes[f"ema_{k + 1:03d}"]["supply"] = "dc"
     for k in range(n_load):
         draw = rng.random()
         cls = "ac" if draw < 0.45 else "lv" if draw < 0.8 else "hv"
         feeder = rng.choice(buses[cls])
         nodes[f"load_{k + 1:03d}"] = _load(rng, sig, feeder, volts[feeder], k)
+        if ac_dc:
+            nodes[f"load_{k + 1:03d}"]["supply"] = "ac" if cls == "ac" else "dc"
     assert len(nodes) == n_nodes, (len(nodes), n_nodes)
 
     points = round((stop_s - start_s) / step_s) + 1
@@ -398,8 +446,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--nodes", type=int, default=240)
     parser.add_argument("--stop", type=float, default=7200.0, help="stop time, s")
     parser.add_argument("--step", type=float, default=0.1, help="time step, s")
+    parser.add_argument("--ac-dc", choices=("auto", "yes", "no"), default="auto",
+                        help="write the AC/DC port fields (default: when the schema has them)")
     args = parser.parse_args(argv)
-    text = generate_architecture(args.nodes, args.stop, args.step)
+    ac_dc = None if args.ac_dc == "auto" else args.ac_dc == "yes"
+    text = generate_architecture(args.nodes, args.stop, args.step, ac_dc=ac_dc)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(text, encoding="utf-8")

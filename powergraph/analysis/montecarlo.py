@@ -135,7 +135,7 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     size = stop - start
     values = sample_values(parameters, plan.sampler, plan.seed, plan.samples, start, stop)
     time_s = arch.time.grid()
-    ctx = SolveContext(time_s, (size,), signal_cache=signals)
+    ctx = SolveContext(time_s, (size,), signal_cache=signals, mission=arch.mission)
     alphas: dict[str, np.ndarray] = {}
     deltas: dict[str, np.ndarray] = {}
     for j, p in enumerate(parameters):

@@ -18,7 +18,7 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
     criteria = result.criteria(window_s=window_s)
     return {
         "architecture": arch.name,
-        "time": {"start_s": arch.time.start_s, "stop_s": arch.time.stop_s,
+        "time": {"start_s": arch.time.start_s, "stop_s": arch.time.stop,
                  "step_s": arch.time.step_s, "points": arch.time.points},
         "window_s": window_s,
         "nodes": {name: {k: float(criteria[name][k]) for k in CRITERIA_KEYS}

@@ -14,11 +14,17 @@ Arrays have time on the last axis; leading axes are Monte Carlo samples (``ctx.s
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar, Literal, NamedTuple
 
 import numpy as np
 
 from powergraph.errors import Loc, ModelError
+from powergraph.nodes.laws.atmosphere import (
+    isa_pressure_Pa,
+    isa_temperature_K,
+    total_pressure_Pa,
+    total_temperature_K,
+)
 from powergraph.nodes.signals import SignalValue, evaluate
 from powergraph.schema.nodes import NodeParams, register_params
 
@@ -53,11 +59,24 @@ class Flow:
     supply_ratio: Array | None = None  # dynamic sources: the fraction of the demand they can meet
 
 
+class Ambient(NamedTuple):
+    """Flight conditions on the time grid (arrays over time)."""
+
+    altitude_m: Array
+    mach: Array
+    temperature_K: Array  # ISA static
+    pressure_Pa: Array  # ISA static
+    total_temperature_K: Array
+    total_pressure_Pa: Array
+
+
 class SolveContext:
     """The time grid, sample shape and signal evaluation shared by all nodes of one solve."""
 
     def __init__(self, time_s: Array, sample_shape: tuple[int, ...] = (),
-                 signal_cache: dict[Loc, SignalValue] | None = None):
+                 signal_cache: dict[Loc, SignalValue] | None = None, mission: Any = None):
+        self.mission = mission  # powergraph.schema.mission.Mission, or None (sea level, static)
+        self._ambient: Ambient | None = None
         self.time_s = time_s
         self.sample_shape = sample_shape
         self.shape = (*sample_shape, time_s.size)
@@ -76,6 +95,22 @@ class SolveContext:
             raise ModelError(exc.message, (*loc, *exc.loc)) from None
         self._signals[loc] = value
         return value
+
+    def ambient(self) -> Ambient:
+        """Flight conditions over time: the mission's altitude and Mach, ISA static and total
+        temperature and pressure (sea level at rest without a mission)."""
+        if self._ambient is None:
+            t = self.time_s
+            if self.mission is not None:
+                altitude = self.mission.profile("altitude_m", t, float(t[0]))
+                mach = self.mission.profile("mach", t, float(t[0]))
+            else:
+                altitude, mach = np.zeros(t.shape), np.zeros(t.shape)
+            temperature, pressure = isa_temperature_K(altitude), isa_pressure_Pa(altitude)
+            self._ambient = Ambient(altitude, mach, temperature, pressure,
+                                    total_temperature_K(temperature, mach),
+                                    total_pressure_Pa(pressure, mach))
+        return self._ambient
 
     def set_flow_uncertainty(self, node: str, alpha: Array, delta: Array) -> None:
         """Per-sample α and ΔI for a consumer's flow variable, shaped ``(*sample_shape, 1)``."""
@@ -100,6 +135,9 @@ class Node:
     input_domain: ClassVar[str | tuple[str, ...] | None] = None
     output_domain: ClassVar[str | tuple[str, ...] | None] = None
     dynamic: ClassVar[bool] = False
+    # The variable that is "the power of the node" when it is not the power drawn (sources:
+    # delivered); e.g. an engine's shaft power offtake, its bleed being reported apart.
+    power_variable: ClassVar[str | None] = None
 
     def __init__(self, name: str, params: NodeParams):
         self.name = name

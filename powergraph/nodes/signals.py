@@ -40,6 +40,7 @@ from scipy.signal import lfilter
 from powergraph.errors import ModelError
 from powergraph.schema.signals import (
     CsvSignal,
+    PhaseSignal,
     Signal,
     SineSignal,
     TableSignal,
@@ -258,7 +259,41 @@ def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
     if isinstance(signal, (TableSignal, CsvSignal)):
         times, values = _data(signal)
         return _interpolate(times, values, signal.interpolation, signal.extrapolation, t)
+    if isinstance(signal, PhaseSignal):
+        return _by_phase(signal, t)
     raise TypeError(f"not a signal: {signal!r}")
+
+
+def _by_phase(signal: PhaseSignal, t: np.ndarray) -> SignalValue:
+    """Phase values joined by quintic smoothsteps S(x) = 6x⁵ − 15x⁴ + 10x³ of ``transition_s``.
+
+    u(t) = v₀ + Σᵢ (vᵢ − vᵢ₋₁)·S((t − bᵢ)/w + ½), bᵢ the start of phase i, w the transition
+    length; S is clamped to [0, 1], so u is C2 with u', u'' from S', S''. With w = 0, steps.
+    """
+    if not signal.phases:
+        raise ModelError("a {phase: ...} signal needs a mission (add 'mission:' to the "
+                         "architecture)", loc=("phase",))
+    try:
+        values = signal.values()
+    except ValueError as exc:
+        raise ModelError(str(exc), loc=("phase",)) from None
+    value = np.full(t.shape, values[0])
+    d1 = np.zeros(t.shape)
+    d2 = np.zeros(t.shape)
+    width = signal.transition_s
+    for (_, start, _), before, after in zip(signal.phases[1:], values, values[1:], strict=False):
+        jump = after - before
+        if jump == 0:
+            continue
+        if width == 0:
+            value += jump * (t >= start)
+            continue
+        x = np.clip((t - start) / width + 0.5, 0.0, 1.0)
+        inside = (x > 0) & (x < 1)
+        value += jump * x**3 * (x * (6 * x - 15) + 10)
+        d1 += np.where(inside, jump * 30 * x**2 * (x - 1) ** 2 / width, 0.0)
+        d2 += np.where(inside, jump * 60 * x * (x - 1) * (2 * x - 1) / width**2, 0.0)
+    return SignalValue(value, d1, d2)
 
 
 def _interpolate(

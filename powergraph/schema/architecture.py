@@ -16,6 +16,7 @@ from pydantic import (
 )
 
 from powergraph.schema.base import Strict
+from powergraph.schema.mission import Mission
 from powergraph.schema.nodes import NODE_NAME_PATTERN, PARAM_MODELS, NodeParams
 
 FORMAT = "powergraph/1"
@@ -26,11 +27,13 @@ class TimeGrid(Strict):
     """The simulated interval and output grid: t_k = start_s + k·step_s up to stop_s."""
 
     start_s: float = 0.0
-    stop_s: float
+    stop_s: float | None = Field(None, description="end of the flight, s (default: the mission's end)")
     step_s: PositiveFloat
 
     @model_validator(mode="after")
     def _check(self) -> TimeGrid:
+        if self.stop_s is None:
+            return self  # the architecture fills it from its mission
         if not self.stop_s > self.start_s:
             raise ValueError(f"stop_s ({self.stop_s}) must be greater than start_s ({self.start_s})")
         intervals = (self.stop_s - self.start_s) / self.step_s
@@ -43,8 +46,14 @@ class TimeGrid(Strict):
         return self
 
     @property
+    def stop(self) -> float:
+        if self.stop_s is None:
+            raise ValueError("time.stop_s is not set")
+        return self.stop_s
+
+    @property
     def points(self) -> int:
-        return round((self.stop_s - self.start_s) / self.step_s) + 1
+        return round((self.stop - self.start_s) / self.step_s) + 1
 
     def grid(self) -> np.ndarray:
         """The time grid, s."""
@@ -64,12 +73,28 @@ class ArchitectureBase(Strict):
     library: list[str] = Field(
         default_factory=list, description="extra preset library folders or files, relative to this file")
     time: TimeGrid
+    mission: Mission | None = Field(
+        None, description="flight phases (inline, or a mission file path relative to this file)")
     uncertain: bool = Field(False, description="turn every uncertainty block on")
 
     _source: Any = PrivateAttr(default=None)
     _path: Any = PrivateAttr(default=None)
 
     nodes: dict[str, NodeParams]
+
+    @model_validator(mode="after")
+    def _stop_from_mission(self) -> ArchitectureBase:
+        if self.time.stop_s is None:
+            if self.mission is None:
+                raise ValueError("give time.stop_s, or a mission whose phases set the end")
+            self.time = TimeGrid(start_s=self.time.start_s,
+                                 stop_s=self.time.start_s + self.mission.duration_s,
+                                 step_s=self.time.step_s)
+        return self
+
+    def phases(self) -> list[tuple[str, float, float]]:
+        """(name, start_s, stop_s) of the mission's phases (empty without a mission)."""
+        return self.mission.boundaries(self.time.start_s) if self.mission else []
 
     @property
     def source(self) -> Any:

@@ -12,9 +12,16 @@ from pydantic import BaseModel
 
 from powergraph.errors import Loc, Problem
 from powergraph.schema.architecture import ArchitectureBase
-from powergraph.schema.signals import CsvSignal, SineSignal, TableSignal, coverage_problem
+from powergraph.schema.hints import did_you_mean
+from powergraph.schema.signals import (
+    CsvSignal,
+    PhaseSignal,
+    SineSignal,
+    TableSignal,
+    coverage_problem,
+)
 
-SIGNAL_TYPES = (SineSignal, TableSignal, CsvSignal)
+SIGNAL_TYPES = (SineSignal, TableSignal, CsvSignal, PhaseSignal)
 
 
 def iter_signals(model: BaseModel, loc: Loc = ()) -> Iterator[tuple[Loc, Any]]:
@@ -43,13 +50,45 @@ def check_signal_coverage(arch: ArchitectureBase) -> list[Problem]:
     problems = []
     for name, node in arch.nodes.items():
         for loc, signal in iter_signals(node, ("nodes", name)):
-            message = coverage_problem(signal, arch.time.start_s, arch.time.stop_s)
+            message = coverage_problem(signal, arch.time.start_s, arch.time.stop)
             if message:
                 problems.append(arch.source.problem(message, loc) if arch.source else
                                 Problem(message, loc))
     return problems
 
 
+def _problem(arch: ArchitectureBase, message: str, loc: Loc) -> Problem:
+    return arch.source.problem(message, loc) if arch.source else Problem(message, loc)
+
+
+def bind_phases(arch: ArchitectureBase) -> list[Problem]:
+    """Attach the mission's phases to every ``{phase: ...}`` signal; unknown phases are problems."""
+    phases = arch.phases()
+    names = [name for name, _, _ in phases]
+    problems = []
+    for name, node in arch.nodes.items():
+        for loc, signal in iter_signals(node, ("nodes", name)):
+            if not isinstance(signal, PhaseSignal):
+                continue
+            if not phases:
+                problems.append(_problem(arch, "a {phase: ...} signal needs a mission: add "
+                                               "'mission:' to the architecture", loc))
+                continue
+            for phase in signal.phase:
+                if phase not in names:
+                    problems.append(_problem(
+                        arch, f"no phase '{phase}' in the mission{did_you_mean(phase, names)} "
+                              f"(phases: {', '.join(names)})", (*loc, "phase", phase)))
+            if signal.default is None:
+                missing = [n for n in names if n not in signal.phase]
+                if missing:
+                    problems.append(_problem(
+                        arch, f"no value for phase(s) {', '.join(missing)}: list them or give "
+                              "'default'", (*loc, "phase")))
+            signal.bind(phases)
+    return problems
+
+
 def check_architecture(arch: ArchitectureBase) -> list[Problem]:
-    """All schema-level consistency checks."""
-    return check_signal_coverage(arch)
+    """All schema-level consistency checks (and binding of phase signals to the mission)."""
+    return check_signal_coverage(arch) + bind_phases(arch)

@@ -57,6 +57,26 @@ def _resolve_paths(data: Any, base_dir: Path) -> None:
             _resolve_paths(value, base_dir)
 
 
+def _read_mission(data: dict[str, Any], smap: SourceMap, path: Path) -> None:
+    """Replace ``mission: file.yaml`` by the file's phases, keeping their positions."""
+    from powergraph.schema.mission import MISSION_FORMAT
+
+    where = smap.locate(("mission",)) or (str(path), 1, 1)
+    mission_path = (path.parent / data["mission"]).resolve()
+    if not mission_path.is_file():
+        raise SchemaError([Problem(f"mission file not found: {mission_path}", ("mission",), *where)])
+    mission, mission_smap = read_yaml(mission_path)
+    if not isinstance(mission, dict) or mission.get("format") != MISSION_FORMAT:
+        pos = mission_smap.locate(("format",)) or (str(mission_path), 1, 1)
+        raise SchemaError([Problem(f"a mission file starts with 'format: {MISSION_FORMAT}'",
+                                   ("format",), *pos)])
+    mission.pop("format")
+    data["mission"] = mission
+    smap.drop(("mission",))
+    smap.update(mission_smap.moved((), ("mission",)))
+    smap.keys[("mission",)] = where
+
+
 def _replaces(key: Any, old: Any, new: Any) -> bool:
     """True when ``new`` must replace ``old`` whole instead of merging into it."""
     if key == "from":
@@ -92,6 +112,8 @@ def _load_raw(path: Path, chain: list[Path]) -> tuple[dict[str, Any], SourceMap,
         raise SchemaError([Problem("an architecture file is a mapping (format:, name:, nodes: ...)",
                                    (), *pos)])
     _resolve_paths(data.get("nodes"), path.parent)
+    if isinstance(data.get("mission"), str):
+        _read_mission(data, smap, path)
     if isinstance(data.get("library"), list):
         data["library"] = [str((path.parent / e).resolve()) if isinstance(e, str) else e
                            for e in data["library"]]

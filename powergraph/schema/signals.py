@@ -68,6 +68,7 @@ __all__ = [
     "Extrapolation",
     "Filter",
     "Interpolation",
+    "PhaseSignal",
     "Signal",
     "SineSignal",
     "SineSpec",
@@ -78,10 +79,10 @@ __all__ = [
 ]
 
 #: The tags pydantic inserts in error locations right after a signal field.
-SIGNAL_TAGS: tuple[str, ...] = ("constant", "sine", "table", "csv")
+SIGNAL_TAGS: tuple[str, ...] = ("constant", "sine", "table", "csv", "phase")
 
 #: The one message for an input that is none of the signal forms.
-SIGNAL_FORM_MESSAGE = "a signal is a number, {sine: ...}, {table: ...} or {csv: ...}"
+SIGNAL_FORM_MESSAGE = "a signal is a number, {sine: ...}, {table: ...}, {csv: ...} or {phase: ...}"
 
 Interpolation = Literal["linear", "cubic", "hold"]
 """Between samples: ``linear``; ``cubic`` (not-a-knot C2 spline, the default); ``hold`` (previous
@@ -315,11 +316,45 @@ class CsvSignal(Strict):
     __hash__ = None  # type: ignore[assignment]
 
 
-_FORMS = ("sine", "table", "csv")
+class PhaseSignal(Strict):
+    """A value per mission phase: ``{phase: {taxi_out: 1200, cruise: 5000}, default: 0}``.
+
+    Phases not listed take ``default`` (required unless every phase is listed). With
+    ``transition_s`` > 0 each change is a C2 quintic smoothstep of that length centred on the
+    phase boundary, so the signal is twice differentiable; otherwise it steps.
+    """
+
+    phase: dict[str, FiniteFloat] = Field(min_length=1)
+    default: FiniteFloat | None = None
+    transition_s: float = Field(0.0, ge=0)
+    filter: Filter | None = None
+    _phases: list[tuple[str, float, float]] = PrivateAttr(default_factory=list)
+
+    def bind(self, phases: list[tuple[str, float, float]]) -> None:
+        """Attach the mission's ``(name, start_s, stop_s)`` phases (done when loading)."""
+        self._phases = list(phases)
+
+    @property
+    def phases(self) -> list[tuple[str, float, float]]:
+        return self._phases
+
+    def values(self) -> list[float]:
+        """The value of each bound phase, in mission order."""
+        out = []
+        for name, _, _ in self._phases:
+            value = self.phase.get(name, self.default)
+            if value is None:
+                raise ValueError(f"no value for phase '{name}'; list it or give 'default'")
+            out.append(float(value))
+        return out
+
+
+_FORMS = ("sine", "table", "csv", "phase")
 _FORM_CLASSES: tuple[tuple[type[Strict], str], ...] = (
     (SineSignal, "sine"),
     (TableSignal, "table"),
     (CsvSignal, "csv"),
+    (PhaseSignal, "phase"),
 )
 
 
@@ -370,7 +405,8 @@ Signal = Annotated[
     Annotated[FiniteFloat, Tag("constant")]
     | Annotated[SineSignal, Tag("sine")]
     | Annotated[TableSignal, Tag("table")]
-    | Annotated[CsvSignal, Tag("csv")],
+    | Annotated[CsvSignal, Tag("csv")]
+    | Annotated[PhaseSignal, Tag("phase")],
     Discriminator(
         _signal_tag,
         custom_error_type="signal_form",

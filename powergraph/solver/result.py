@@ -29,10 +29,14 @@ class NodeResult:
     loss_W: Array
     dissipated_W: Array
     variables: dict[str, Array] = field(default_factory=dict)
+    power_variable: str | None = None
 
     @property
     def power_W(self) -> Array:
-        """The power of the node: drawn from its feeders; delivered, for a source."""
+        """The power of the node: drawn from its feeders; delivered, for a source (an engine:
+        its shaft power offtake)."""
+        if self.power_variable is not None:
+            return self.variables[self.power_variable]
         return self.output_W if self.role == "source" else self.input_W
 
 

@@ -175,6 +175,7 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
             loss_W=np.broadcast_to(flow.loss_W, shape),
             dissipated_W=np.broadcast_to(flow.dissipated_W, shape),
             variables=dict(flow.variables),
+            power_variable=node.power_variable,
         )
     result = Result(
         architecture=network.arch.name, time=ctx.time_s, nodes=nodes,
@@ -242,5 +243,5 @@ def solve(arch: ArchitectureBase, *, sample_shape: tuple[int, ...] = (),
         For a located problem found while evaluating (e.g. a table not covering the grid).
     """
     network = Network(arch)
-    ctx = context or SolveContext(arch.time.grid(), sample_shape)
+    ctx = context or SolveContext(arch.time.grid(), sample_shape, mission=arch.mission)
     return solve_network(network, ctx)

@@ -56,7 +56,7 @@ def harness(type_name: str) -> dict[str, Any]:
     nodes: dict[str, Any] = {}
     if cls.role == "source":
         nodes["x"] = node
-        if cls.output_domain == MECHANICAL:
+        if MECHANICAL in np.atleast_1d(cls.output_domain):
             nodes |= {"g": gen | {"from": "x"}, "c": load | {"from": "g"}}
         else:
             nodes["c"] = load | {"from": "x", "profile": {"power_W": 100}}

@@ -1,0 +1,1 @@
+"""Runnable speed benchmarks of powergraph (not tests): see README.md."""
