@@ -116,6 +116,9 @@ class SolveContext:
         """Per-sample α and ΔI for a consumer's flow variable, shaped ``(*sample_shape, 1)``."""
         self._flow_scales[node] = (alpha, delta)
 
+    def has_flow_uncertainty(self, node: str) -> bool:
+        return node in self._flow_scales
+
     def uncertain_flow(self, node: str, flow: Array) -> Array:
         """α·I + ΔI for an uncertain consumer; the flow itself otherwise."""
         scale = self._flow_scales.get(node)

@@ -10,7 +10,6 @@ from typing import Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
-from scipy.integrate import cumulative_trapezoid, solve_ivp
 
 from powergraph.errors import SolverError
 from powergraph.nodes.base import ELECTRICAL_DC, Effort, Flow, Node, SolveContext, register
@@ -97,6 +96,8 @@ class Battery(Node):
         which fraction of the demand it met; without, it delivers the demand and any SOC limit
         crossing shows in the SOC trajectory (reported by the solver).
         """
+        from scipy.integrate import cumulative_trapezoid, solve_ivp  # slow to import: lazily
+
         p = self.params
         t = ctx.time_s
         demand = np.broadcast_to(output_W, ctx.shape).reshape(-1, t.size)

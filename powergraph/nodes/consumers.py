@@ -78,21 +78,21 @@ class Load(ElectricalConsumer):
         profile = self.params.profile
         loc = (*self.loc, "profile")
         voltage = upstream.get("voltage_V")
+        uncertain = ctx.has_flow_uncertainty(self.name)
+        current: np.ndarray | None
         if profile.current_A is not None:
             voltage = voltage_of(self, upstream)
-            current = ctx.signal((*loc, "current_A"), profile.current_A).value
-            current = ctx.uncertain_flow(self.name, current)
-            power = as_array(ctx, voltage * current)
+            current = ctx.uncertain_flow(
+                self.name, ctx.signal((*loc, "current_A"), profile.current_A).value)
+            power = voltage * current
         else:
             power = ctx.signal((*loc, "power_W"), profile.power_W).value
-            if voltage is not None:
-                current = ctx.uncertain_flow(self.name, power / voltage)
-                power = as_array(ctx, voltage * current)
-            else:
-                current = None
-                power = as_array(ctx, power)
+            current = None if voltage is None else power / voltage
+            if uncertain and current is not None and voltage is not None:
+                current = ctx.uncertain_flow(self.name, current)
+                power = voltage * current
         variables = {"current_A": as_array(ctx, current)} if current is not None else {}
-        return Flow(power, variables=variables)
+        return Flow(as_array(ctx, power), variables=variables)
 
 
 class MotorParams(Strict):

@@ -30,12 +30,10 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import NamedTuple
+from collections.abc import Callable, Iterator
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.interpolate import CubicSpline
-from scipy.signal import lfilter
 
 from powergraph.errors import ModelError
 from powergraph.schema.signals import (
@@ -65,7 +63,7 @@ POINTS_PER_PERIOD = 100
 _UNIFORM_RTOL = 1e-6
 
 
-class SignalValue(NamedTuple):
+class SignalValue:
     """A signal and its first two time derivatives on a time grid.
 
     Attributes
@@ -77,12 +75,50 @@ class SignalValue(NamedTuple):
     d2 : numpy.ndarray
         d²u/dt², in the unit of the signal per second squared [1/s²].
 
-    For constant signals the three arrays are read-only broadcast views: do not write into them.
+    The derivatives are computed on first access when the evaluation gave a way to do so (most
+    consumers only need the value). For constant signals the arrays are read-only broadcast
+    views; never write into any of them (evaluations are shared between nodes and samples).
     """
 
-    value: np.ndarray
-    d1: np.ndarray
-    d2: np.ndarray
+    __slots__ = ("_d1", "_d2", "_later", "value")
+
+    def __init__(self, value: np.ndarray, d1: np.ndarray | None = None,
+                 d2: np.ndarray | None = None,
+                 later: Callable[[], tuple[np.ndarray, np.ndarray]] | None = None):
+        if (d1 is None or d2 is None) and later is None:
+            raise ValueError("give d1 and d2, or a function computing them")
+        self.value = value
+        self._d1, self._d2, self._later = d1, d2, later
+
+    def _derive(self) -> None:
+        assert self._later is not None
+        self._d1, self._d2 = self._later()
+        self._later = None
+
+    @property
+    def d1(self) -> np.ndarray:
+        if self._d1 is None:
+            self._derive()
+        assert self._d1 is not None
+        return self._d1
+
+    @property
+    def d2(self) -> np.ndarray:
+        if self._d2 is None:
+            self._derive()
+        assert self._d2 is not None
+        return self._d2
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        yield self.value
+        yield self.d1
+        yield self.d2
+
+    def __len__(self) -> int:
+        return 3
+
+    def __getitem__(self, index: int) -> np.ndarray:
+        return (self.value, self.d1, self.d2)[index]
 
 
 def evaluate(signal: Signal, t: ArrayLike) -> SignalValue:
@@ -165,7 +201,15 @@ def critically_damped_lowpass(
     y, dy, ddy : numpy.ndarray
         The filtered signal, its first [1/s] and second [1/s²] time derivatives, shaped like ``u``.
     """
-    u = np.asarray(u, dtype=float)
+    return _lowpass(np.asarray(u, dtype=float), step_s, cutoff_Hz, 1)
+
+
+def _lowpass(u: np.ndarray, step_s: float, cutoff_Hz: float,
+             every: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`critically_damped_lowpass`, returning every ``every``-th sample only (the
+    recursions run on all samples; the outputs and derivatives are formed on the kept ones)."""
+    from scipy.signal import lfilter  # imported here: scipy.signal is slow to import
+
     if not step_s > 0 or not cutoff_Hz > 0:
         raise ValueError(f"step_s and cutoff_Hz must be > 0, got {step_s!r} and {cutoff_Hz!r}")
     omega = 2.0 * math.pi * cutoff_Hz
@@ -178,8 +222,11 @@ def critically_damped_lowpass(
     du = u - u0
     w = lfilter([g1, g0], [1.0, -p], du, axis=-1)
     v = c1 * du
-    v[..., 1:] += c0 * du[..., :-1] + (x * p) * w[..., :-1]
+    v[..., 1:] += c0 * du[..., :-1]
+    v[..., 1:] += (x * p) * w[..., :-1]
     y = lfilter([1.0], [1.0, -p], v, axis=-1)
+    if every > 1:
+        du, w, y = du[..., ::every], w[..., ::every], y[..., ::every]
     dy = omega * (w - y)
     ddy = omega**2 * (du - y) - 2.0 * omega * dy
     return y + u0, dy, ddy
@@ -251,11 +298,11 @@ def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
         angle = omega * t + spec.phase_rad
         sin = np.sin(angle)
         amplitude = spec.amplitude
-        return SignalValue(
-            spec.offset + amplitude * sin,
-            (amplitude * omega) * np.cos(angle),
-            (-amplitude * omega**2) * sin,
-        )
+
+        def sine_derivatives() -> tuple[np.ndarray, np.ndarray]:
+            return (amplitude * omega) * np.cos(angle), (-amplitude * omega**2) * sin
+
+        return SignalValue(spec.offset + amplitude * sin, later=sine_derivatives)
     if isinstance(signal, (TableSignal, CsvSignal)):
         times, values = _data(signal)
         return _interpolate(times, values, signal.interpolation, signal.extrapolation, t)
@@ -301,28 +348,46 @@ def _interpolate(
 ) -> SignalValue:
     """Interpolate samples at ``t``; "error" extrapolation (checked before) acts as "hold"."""
     extend = extrapolation == "extend"
-    inside = (t >= times[0]) & (t <= times[-1])
+
+    def outside() -> np.ndarray:
+        return (t < times[0]) | (t > times[-1])
+
     if interpolation == "cubic":
+        from scipy.interpolate import CubicSpline  # imported here: keeps `import powergraph` fast
+
         spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
         where = t if extend else np.clip(t, times[0], times[-1])
-        value, d1, d2 = spline(where), spline(where, 1), spline(where, 2)
-        if not extend:
-            d1[~inside] = 0.0
-            d2[~inside] = 0.0
-        return SignalValue(value, d1, d2)
+
+        def spline_derivatives() -> tuple[np.ndarray, np.ndarray]:
+            d1, d2 = spline(where, 1), spline(where, 2)
+            if not extend:
+                d1[outside()] = 0.0
+                d2[outside()] = 0.0
+            return d1, d2
+
+        return SignalValue(spline(where), later=spline_derivatives)
     if interpolation == "linear":
         slopes = np.diff(values) / np.diff(times)
-        segment = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 2)
-        d1 = slopes[segment]
+
+        def segments() -> np.ndarray:
+            return np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 2)
+
+        def linear_derivatives() -> tuple[np.ndarray, np.ndarray]:
+            d1 = slopes[segments()]
+            if not extend:
+                d1[outside()] = 0.0
+            return d1, np.zeros_like(t)
+
         if extend:
-            value = values[segment] + d1 * (t - times[segment])
+            segment = segments()
+            value = values[segment] + slopes[segment] * (t - times[segment])
         else:
             value = np.interp(t, times, values)
-            d1[~inside] = 0.0
-        return SignalValue(value, d1, np.zeros_like(t))
+        return SignalValue(value, later=linear_derivatives)
     if interpolation == "hold":
         sample = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 1)
-        return SignalValue(values[sample], np.zeros_like(t), np.zeros_like(t))
+        zero = np.broadcast_to(np.float64(0.0), t.shape)
+        return SignalValue(values[sample], zero, zero)
     raise ValueError(f"unknown interpolation {interpolation!r}")
 
 
@@ -336,12 +401,17 @@ def _raw_value(signal: Signal, t: np.ndarray) -> np.ndarray:
     if isinstance(signal, (TableSignal, CsvSignal)) and signal.interpolation != "linear":
         times, values = _data(signal)
         if signal.interpolation == "cubic":
+            from scipy.interpolate import CubicSpline  # imported here: keeps `import powergraph` fast
+
             spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
             return spline(
                 t if signal.extrapolation == "extend" else np.clip(t, times[0], times[-1])
             )
         sample = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 1)
         return values[sample]
+    if isinstance(signal, (TableSignal, CsvSignal)) and signal.extrapolation != "extend":
+        times, values = _data(signal)
+        return np.interp(t, times, values)  # linear, held outside: no slopes needed here
     return np.asarray(_raw(signal, t).value, dtype=float)
 
 
@@ -370,8 +440,8 @@ def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:
         fine = np.linspace(t[0], t[-1], intervals * refine + 1)
         fine[::refine] = t
         u = _raw_value(signal, fine)
-        y, dy, ddy = critically_damped_lowpass(u, span / (intervals * refine), cutoff_Hz)
-        return SignalValue(y[::refine].copy(), dy[::refine].copy(), ddy[::refine].copy())
+        y, dy, ddy = _lowpass(u, span / (intervals * refine), cutoff_Hz, refine)
+        return SignalValue(y, dy, ddy)
     count = min(math.ceil(span / target * (1.0 - 1e-9)) + 1, max(FINE_GRID_CAP, t.size))
     fine = np.linspace(t[0], t[-1], count)
     h = span / (count - 1)

@@ -69,7 +69,10 @@ class SourceMap:
         return out
 
 
-class _Loader(yaml.SafeLoader):
+_BASE_LOADER: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser when present
+
+
+class _Loader(_BASE_LOADER):
     """SafeLoader that also reads ``1e3`` and ``2E-5`` as floats (YAML 1.2, as engineers write)."""
 
 

@@ -89,7 +89,9 @@ class Result:
 
     @property
     def engines(self) -> list[str]:
-        return [n for n, r in self.nodes.items() if r.type == "engine"]
+        """The fuel-burning sources (engines, APUs): those reporting ``fuel_kg_per_s``."""
+        return [n for n, r in self.nodes.items()
+                if r.role == "source" and "fuel_kg_per_s" in r.variables]
 
     @property
     def sources(self) -> list[str]:
@@ -100,7 +102,7 @@ class Result:
         return self.variable(engine, "fuel_kg_per_s")
 
     def fuel_kg(self) -> dict[str, Any]:
-        """Extra fuel burnt per engine and in total over the flight, kg (trapezoid rule)."""
+        """Extra fuel burnt per engine (and APU) and in total over the flight, kg (trapezoid rule)."""
         out: dict[str, Any] = {}
         for engine in self.engines:
             flow = np.broadcast_to(self.fuel_flow_kg_per_s(engine), (*self.sample_shape,

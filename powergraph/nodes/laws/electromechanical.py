@@ -118,6 +118,9 @@ def _time_derivative(y: FloatArray, time_s: FloatArray) -> FloatArray:
     """dy/dt along the last axis on the (possibly non-uniform) grid ``time_s``."""
     n = time_s.shape[-1]
     if n >= 3:
+        steps = np.diff(time_s)
+        if np.ptp(steps) <= 1e-9 * steps[0]:  # uniform grid: the scalar step is much faster
+            return np.gradient(y, float(steps.mean()), axis=-1, edge_order=2)
         return np.gradient(y, time_s, axis=-1, edge_order=2)
     if n == 2:
         return np.gradient(y, time_s, axis=-1, edge_order=1)
@@ -302,7 +305,10 @@ def ema_inverse(
     flow = constant_efficiency(p_m, eta_pe, bidirectional=regeneration)
 
     def full(x: ArrayLike) -> FloatArray:
-        return np.array(np.broadcast_to(np.asarray(x, dtype=float), shape))
+        a = np.asarray(x, dtype=float)
+        if a.shape == shape and a.flags.writeable:
+            return a  # already a full array of its own: no copy
+        return np.array(np.broadcast_to(a, shape))
 
     return EmaState(
         surface_torque_Nm=full(tau_s),
