@@ -17,7 +17,7 @@ from pydantic import (
 
 from powergraph.schema.base import Strict
 from powergraph.schema.mission import Mission
-from powergraph.schema.nodes import NODE_NAME_PATTERN, PARAM_MODELS, NodeParams
+from powergraph.schema.nodes import PARAM_MODELS, QUALIFIED_NAME_PATTERN, NodeParams
 
 FORMAT = "powergraph/1"
 MAX_POINTS = 50_000_000
@@ -60,7 +60,7 @@ class TimeGrid(Strict):
         return self.start_s + self.step_s * np.arange(self.points, dtype=float)
 
 
-NodeName = Annotated[str, StringConstraints(pattern=NODE_NAME_PATTERN)]
+NodeName = Annotated[str, StringConstraints(pattern=QUALIFIED_NAME_PATTERN)]
 
 
 class ArchitectureBase(Strict):

@@ -35,6 +35,24 @@ class Preset:
     file: str
 
 
+@dataclass(frozen=True)
+class System:
+    """A reusable sub-graph: named input ports and nodes that draw from them or each other."""
+
+    name: str
+    description: str
+    inputs: tuple[str, ...]
+    nodes: dict[str, Any]
+    source: SourceMap  # positions rooted at the system body
+    file: str
+
+
+@dataclass(frozen=True)
+class Library:
+    presets: dict[str, Preset]
+    systems: dict[str, System]
+
+
 def builtin_library_dir() -> Path:
     """The shipped ``library/`` folder (inside the wheel, or at the repository root)."""
     here = Path(__file__).resolve().parent.parent
@@ -54,7 +72,8 @@ def library_files(entries: list[Path]) -> list[Path]:
 
 
 @cache
-def _read_library_file(path: str, mtime: float) -> tuple[tuple[str, Preset], ...]:
+def _read_library_file(path: str, mtime: float) -> tuple[tuple[tuple[str, Preset], ...],
+                                                         tuple[tuple[str, System], ...]]:
     data, smap = read_yaml(path)
     problems: list[Problem] = []
 
@@ -78,17 +97,43 @@ def _read_library_file(path: str, mtime: float) -> tuple[tuple[str, Preset], ...
                 bad(f"preset '{name}' must be a mapping with a 'type'", ("presets", name))
                 continue
             out.append((str(name), Preset(str(name), body, smap.moved(("presets", name), ()), path)))
+    systems: list[tuple[str, System]] = []
+    raw_systems = data.get("systems", {})
+    if not isinstance(raw_systems, dict):
+        bad("'systems' must be a mapping of name → {inputs, nodes}", ("systems",))
+        raw_systems = {}
+    for name, body in raw_systems.items():
+        loc = ("systems", name)
+        if not isinstance(body, dict) or not isinstance(body.get("nodes"), dict) or not body["nodes"]:
+            bad(f"system '{name}' must be a mapping with 'nodes:' (and 'inputs:')", loc)
+            continue
+        extra = set(body) - {"description", "inputs", "nodes"}
+        for key in sorted(extra, key=str):
+            bad(f"unknown key '{key}' in system '{name}' (expected description, inputs, nodes)",
+                (*loc, key))
+        inputs = body.get("inputs", [])
+        if not isinstance(inputs, list) or not all(isinstance(i, str) for i in inputs):
+            bad("'inputs' lists the names of the system's input ports", (*loc, "inputs"))
+            continue
+        clash = set(inputs) & set(body["nodes"])
+        if clash:
+            bad(f"names used both as input port and node: {', '.join(sorted(clash))}", loc)
+            continue
+        systems.append((str(name), System(str(name), str(body.get("description", "")),
+                                          tuple(inputs), body["nodes"], smap.moved(loc, ()), path)))
     if problems:
         raise SchemaError(problems)
-    return tuple(out)
+    return tuple(out), tuple(systems)
 
 
-def load_presets(entries: list[Path]) -> dict[str, Preset]:
-    """Every preset in the given library folders/files, by name; a name defined twice is an error."""
+def load_library(entries: list[Path]) -> Library:
+    """Every preset and system in the given library folders/files; a name given twice is an error."""
     presets: dict[str, Preset] = {}
+    systems: dict[str, System] = {}
     problems: list[Problem] = []
     for file in library_files(entries):
-        for name, preset in _read_library_file(str(file), file.stat().st_mtime):
+        file_presets, file_systems = _read_library_file(str(file), file.stat().st_mtime)
+        for name, preset in file_presets:
             if name in presets:
                 pos = preset.source.locate(()) or (preset.file, 1, 1)
                 problems.append(Problem(
@@ -96,6 +141,19 @@ def load_presets(entries: list[Path]) -> dict[str, Preset]:
                     *pos))
                 continue
             presets[name] = preset
+        for name, system in file_systems:
+            if name in systems:
+                pos = system.source.locate(()) or (system.file, 1, 1)
+                problems.append(Problem(
+                    f"system '{name}' is already defined in {systems[name].file}", ("systems", name),
+                    *pos))
+                continue
+            systems[name] = system
     if problems:
         raise SchemaError(problems)
-    return presets
+    return Library(presets, systems)
+
+
+def load_presets(entries: list[Path]) -> dict[str, Preset]:
+    """Every preset in the given library folders/files, by name."""
+    return load_library(entries).presets

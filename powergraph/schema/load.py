@@ -7,6 +7,7 @@ Steps: read YAML with positions → resolve file paths relative to the file that
 from __future__ import annotations
 
 import copy
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -17,8 +18,8 @@ from powergraph.errors import InputError, Loc, Problem, SchemaError
 from powergraph.schema.architecture import ArchitectureBase, TimeGrid, architecture_model
 from powergraph.schema.checks import check_architecture
 from powergraph.schema.hints import did_you_mean
-from powergraph.schema.library import Preset, builtin_library_dir, load_presets
-from powergraph.schema.nodes import PARAM_MODELS
+from powergraph.schema.library import Preset, System, builtin_library_dir, load_library
+from powergraph.schema.nodes import NODE_NAME_PATTERN, PARAM_MODELS
 from powergraph.schema.yamlload import SourceMap, read_yaml
 
 SIGNAL_FORMS = frozenset({"sine", "table", "csv"})
@@ -35,6 +36,7 @@ class Source:
     smap: SourceMap
     files: list[str] = field(default_factory=list)  # the file and every base it extends
     presets: dict[str, list[str]] = field(default_factory=dict)  # node → preset chain
+    systems: dict[str, str] = field(default_factory=dict)  # instance → system name
 
     def problem(self, message: str, loc: Loc, *, prefer_key: bool = False) -> Problem:
         """A :class:`Problem` at ``loc`` (or its closest located parent)."""
@@ -171,6 +173,129 @@ def _merge_architectures(base: dict[str, Any], base_smap: SourceMap, over: dict[
             if (key,) in over_smap.keys:
                 smap.keys[(key,)] = over_smap.keys[(key,)]
     return merged, smap
+
+
+# --------------------------------------------------------------------------- systems
+
+INSTANCE_KEYS = ("system", "description", "inputs", "set", "replace")
+MAX_SYSTEM_DEPTH = 8
+
+
+def _check_names(source: Source) -> list[Problem]:
+    """Node names written in files are identifiers (instances' nodes get dotted names)."""
+    nodes = source.data.get("nodes")
+    if not isinstance(nodes, dict):
+        return []
+    return [source.problem(f"node name '{name}' is not an identifier: use letters, digits and "
+                           "underscores, not starting with a digit", ("nodes", name),
+                           prefer_key=True)
+            for name in nodes if not (isinstance(name, str) and re.fullmatch(NODE_NAME_PATTERN, name))]
+
+
+def _expand_systems(source: Source, systems: dict[str, System], depth: int = 0) -> None:
+    """Replace each ``{system: NAME, inputs: {...}, set: {...}, replace: {...}}`` entry by the
+    system's nodes, named ``<instance>.<node>``, their ports wired to the given feeders."""
+    nodes = source.data.get("nodes")
+    if not isinstance(nodes, dict) or not any(
+            isinstance(n, dict) and "system" in n for n in nodes.values()):
+        return
+    if depth > MAX_SYSTEM_DEPTH:
+        raise SchemaError([source.problem("systems nest too deeply (a system containing itself?)",
+                                          ("nodes",))])
+    problems: list[Problem] = []
+    expanded: dict[str, Any] = {}
+    for name, node in nodes.items():
+        if not (isinstance(node, dict) and "system" in node):
+            expanded[name] = node
+            continue
+        loc = ("nodes", name)
+        problems.extend(source.problem(
+            f"unknown field '{key}' in a system instance{did_you_mean(str(key), INSTANCE_KEYS)} "
+            f"(allowed: {', '.join(INSTANCE_KEYS)})", (*loc, key), prefer_key=True)
+            for key in node if key not in INSTANCE_KEYS)
+        system = systems.get(node["system"]) if isinstance(node["system"], str) else None
+        if system is None:
+            problems.append(source.problem(
+                f"unknown system '{node['system']}'{did_you_mean(str(node['system']), systems)}"
+                f" (systems: {', '.join(sorted(systems)) or 'none in the library'})",
+                (*loc, "system")))
+            continue
+        inputs = node.get("inputs") or {}
+        settings = node.get("set") or {}
+        replace = node.get("replace") or {}
+        for key, value in (("inputs", inputs), ("set", settings), ("replace", replace)):
+            if not isinstance(value, dict):
+                problems.append(source.problem(f"'{key}' is a mapping", (*loc, key)))
+        if problems:
+            continue
+        for port in system.inputs:
+            if port not in inputs:
+                problems.append(source.problem(
+                    f"system '{system.name}' needs its input '{port}': add inputs: {{{port}: "
+                    "<feeding node>}", (*loc, "inputs"), prefer_key=True))
+        for port in inputs:
+            if port not in system.inputs:
+                problems.append(source.problem(
+                    f"system '{system.name}' has no input '{port}'"
+                    f"{did_you_mean(str(port), system.inputs)} (inputs: {', '.join(system.inputs)})",
+                    (*loc, "inputs", port), prefer_key=True))
+        for sub in settings:
+            if sub not in system.nodes:
+                problems.append(source.problem(
+                    f"system '{system.name}' has no node '{sub}'{did_you_mean(str(sub), system.nodes)}",
+                    (*loc, "set", sub), prefer_key=True))
+        if problems:
+            continue
+
+        def rename(feeder: Any, system: System = system, inputs: dict[str, Any] = inputs,
+                   name: str = name) -> Any:
+            if isinstance(feeder, str) and feeder in system.inputs:
+                return inputs[feeder]
+            if isinstance(feeder, str) and feeder in system.nodes:
+                return f"{name}.{feeder}"
+            return feeder
+
+        for sub, body in system.nodes.items():
+            full = f"{name}.{sub}"
+            new_loc = ("nodes", full)
+            body = copy.deepcopy(body) if isinstance(body, dict) else body
+            smap = system.source.moved(("nodes", sub), new_loc)
+            if isinstance(body, dict):
+                if isinstance(body.get("from"), str):
+                    body["from"] = rename(body["from"])
+                elif isinstance(body.get("from"), dict):
+                    body["from"] = {rename(k): v for k, v in body["from"].items()}
+                    for k in list(smap.values):  # positions follow the renamed feeders
+                        if k[:3] == (*new_loc, "from") and len(k) > 3:
+                            smap.values[(*new_loc, "from", rename(k[3]), *k[4:])] = smap.values[k]
+                if body.get("type") in replace:
+                    body["type"] = replace[body["type"]]
+                    smap.values[(*new_loc, "type")] = source.smap.values.get(
+                        (*loc, "replace", body["type"]), source.smap.locate((*loc, "replace"))
+                        or (source.file, 1, 1))
+                override = settings.get(sub)
+                if isinstance(override, dict):
+                    own = source.smap.moved((*loc, "set", sub), new_loc)
+                    if "type" in override and override["type"] != body.get("type"):
+                        body = copy.deepcopy(override)
+                        smap = own
+                    else:
+                        deep_merge(body, override, new_loc, smap, own)
+                    if isinstance(body.get("from"), str):
+                        body["from"] = rename(body["from"])
+            smap.keys.setdefault(new_loc, source.smap.keys.get(loc, (source.file, 1, 1)))
+            source.smap.update(smap)
+            if full in nodes or full in expanded:
+                problems.append(source.problem(f"node '{full}' of system instance '{name}' "
+                                               "clashes with another node", loc))
+            expanded[full] = body
+        source.smap.drop(loc)
+        source.smap.keys[loc] = source.smap.keys.get(loc, (source.file, 1, 1))
+        source.systems[name] = system.name
+    if problems:
+        raise SchemaError(problems)
+    source.data["nodes"] = expanded
+    _expand_systems(source, systems, depth + 1)  # systems made of systems
 
 
 # --------------------------------------------------------------------------- presets
@@ -340,7 +465,12 @@ def read_source(path: str | Path) -> Source:
     libraries = [builtin_library_dir()]
     if isinstance(data.get("library"), list):
         libraries += [Path(e) for e in data["library"] if isinstance(e, str)]
-    presets = load_presets(libraries)
+    library = load_library(libraries)
+    presets = library.presets
+    problems = _check_names(source)
+    if problems:
+        raise SchemaError(problems)
+    _expand_systems(source, library.systems)
     _apply_presets(source, presets)
     source.presets_available = presets  # type: ignore[attr-defined]
     return source

@@ -15,6 +15,8 @@ from powergraph.schema.signals import Signal
 from powergraph.schema.uncertainty import Uncertainty
 
 NODE_NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
+# Nodes of system instances are named <instance>.<node> (possibly nested).
+QUALIFIED_NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$"
 SHARE_TOLERANCE = 1e-6
 
 PARAM_MODELS: dict[str, type[NodeParams]] = {}
