@@ -38,6 +38,7 @@ from numpy.typing import ArrayLike
 from powergraph.errors import ModelError
 from powergraph.schema.signals import (
     CsvSignal,
+    FlightControlSignal,
     PhaseSignal,
     Signal,
     SineSignal,
@@ -308,7 +309,33 @@ def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
         return _interpolate(times, values, signal.interpolation, signal.extrapolation, t)
     if isinstance(signal, PhaseSignal):
         return _by_phase(signal, t)
+    if isinstance(signal, FlightControlSignal):
+        return _flight_controls(signal, t)
     raise TypeError(f"not a signal: {signal!r}")
+
+
+def _flight_controls(signal: FlightControlSignal, t: np.ndarray) -> SignalValue:
+    """A generated whole-flight surface history (:mod:`powergraph.nodes.laws.flight_controls`)."""
+    from powergraph.nodes.laws.atmosphere import isa_pressure_Pa
+    from powergraph.nodes.laws.flight_controls import (
+        dynamic_pressure_Pa,
+        hinge_moment,
+        surface_history,
+    )
+
+    mission = signal.mission
+    if mission is None:
+        raise ModelError("a {flight_controls: ...} signal needs a mission (add 'mission:')",
+                         loc=("flight_controls",))
+    spec = signal.flight_controls
+    phases = mission.boundaries(signal.start_s)
+    angle = surface_history(t, phases, spec.surface, spec.seed, spec.scale)
+    if spec.output == "position_rad":
+        return SignalValue(*angle)
+    q = dynamic_pressure_Pa(isa_pressure_Pa(mission.profile("altitude_m", t, signal.start_s)),
+                            mission.profile("mach", t, signal.start_s))
+    return SignalValue(*hinge_moment(angle, q, spec.hinge_stiffness_Nm_per_rad,
+                                     spec.hinge_bias_Nm, t))
 
 
 def _by_phase(signal: PhaseSignal, t: np.ndarray) -> SignalValue:

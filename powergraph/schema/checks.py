@@ -15,13 +15,14 @@ from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.hints import did_you_mean
 from powergraph.schema.signals import (
     CsvSignal,
+    FlightControlSignal,
     PhaseSignal,
     SineSignal,
     TableSignal,
     coverage_problem,
 )
 
-SIGNAL_TYPES = (SineSignal, TableSignal, CsvSignal, PhaseSignal)
+SIGNAL_TYPES = (SineSignal, TableSignal, CsvSignal, PhaseSignal, FlightControlSignal)
 
 
 def iter_signals(model: BaseModel, loc: Loc = ()) -> Iterator[tuple[Loc, Any]]:
@@ -68,6 +69,12 @@ def bind_phases(arch: ArchitectureBase) -> list[Problem]:
     problems = []
     for name, node in arch.nodes.items():
         for loc, signal in iter_signals(node, ("nodes", name)):
+            if isinstance(signal, FlightControlSignal):
+                if arch.mission is None:
+                    problems.append(_problem(arch, "a {flight_controls: ...} signal needs a "
+                                                   "mission: add 'mission:' to the architecture", loc))
+                signal.bind(arch.mission, arch.time.start_s)
+                continue
             if not isinstance(signal, PhaseSignal):
                 continue
             if not phases:

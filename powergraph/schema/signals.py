@@ -67,6 +67,7 @@ __all__ = [
     "CsvSignal",
     "Extrapolation",
     "Filter",
+    "FlightControlSignal",
     "Interpolation",
     "PhaseSignal",
     "Signal",
@@ -79,10 +80,11 @@ __all__ = [
 ]
 
 #: The tags pydantic inserts in error locations right after a signal field.
-SIGNAL_TAGS: tuple[str, ...] = ("constant", "sine", "table", "csv", "phase")
+SIGNAL_TAGS: tuple[str, ...] = ("constant", "sine", "table", "csv", "phase", "flight_controls")
 
 #: The one message for an input that is none of the signal forms.
-SIGNAL_FORM_MESSAGE = "a signal is a number, {sine: ...}, {table: ...}, {csv: ...} or {phase: ...}"
+SIGNAL_FORM_MESSAGE = ("a signal is a number, {sine: ...}, {table: ...}, {csv: ...}, {phase: ...} "
+                       "or {flight_controls: ...}")
 
 Interpolation = Literal["linear", "cubic", "hold"]
 """Between samples: ``linear``; ``cubic`` (not-a-knot C2 spline, the default); ``hold`` (previous
@@ -349,12 +351,47 @@ class PhaseSignal(Strict):
         return out
 
 
-_FORMS = ("sine", "table", "csv", "phase")
+class FlightControlSpec(Strict):
+    """A generated control-surface history (see :mod:`powergraph.nodes.laws.flight_controls`)."""
+
+    surface: Literal["aileron", "elevator", "rudder", "spoiler"]
+    seed: int = 0
+    scale: float = Field(1.0, description="multiplies the history (e.g. -1 for the other wing)")
+    output: Literal["position_rad", "hinge_moment_Nm"] = "position_rad"
+    hinge_stiffness_Nm_per_rad: float = Field(
+        0.0, description="aerodynamic hinge stiffness at the reference dynamic pressure, N·m/rad")
+    hinge_bias_Nm: float = Field(0.0, description="hinge moment at zero angle at q_ref, N·m")
+
+
+class FlightControlSignal(Strict):
+    """``{flight_controls: {surface: aileron, seed: 3}}``: a whole-flight surface history made
+    deterministically from the mission's phases (manoeuvres plus turbulence corrections)."""
+
+    flight_controls: FlightControlSpec
+    filter: Filter | None = None
+    _mission: Any = PrivateAttr(default=None)
+    _start_s: float = PrivateAttr(default=0.0)
+
+    def bind(self, mission: Any, start_s: float) -> None:
+        """Attach the architecture's mission (done when loading)."""
+        self._mission, self._start_s = mission, start_s
+
+    @property
+    def mission(self) -> Any:
+        return self._mission
+
+    @property
+    def start_s(self) -> float:
+        return self._start_s
+
+
+_FORMS = ("sine", "table", "csv", "phase", "flight_controls")
 _FORM_CLASSES: tuple[tuple[type[Strict], str], ...] = (
     (SineSignal, "sine"),
     (TableSignal, "table"),
     (CsvSignal, "csv"),
     (PhaseSignal, "phase"),
+    (FlightControlSignal, "flight_controls"),
 )
 
 
@@ -406,7 +443,8 @@ Signal = Annotated[
     | Annotated[SineSignal, Tag("sine")]
     | Annotated[TableSignal, Tag("table")]
     | Annotated[CsvSignal, Tag("csv")]
-    | Annotated[PhaseSignal, Tag("phase")],
+    | Annotated[PhaseSignal, Tag("phase")]
+    | Annotated[FlightControlSignal, Tag("flight_controls")],
     Discriminator(
         _signal_tag,
         custom_error_type="signal_form",

@@ -259,7 +259,7 @@ def test_json_schema(tmp_path):
     jsonschema = pytest.importorskip("jsonschema")
     schema = Load.model_json_schema()
     forms = schema["properties"]["power_W"]["oneOf"]
-    assert len(forms) == 5  # number, sine, table, csv, phase
+    assert len(forms) == 6  # number, sine, table, csv, phase, flight_controls
     assert {"type": "number"} in forms
     validator = jsonschema.Draft202012Validator(schema)
     path = write(tmp_path / "p.csv", "time_s,p\n0,1\n1,2\n")
