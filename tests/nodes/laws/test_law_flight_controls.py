@@ -25,7 +25,7 @@ def phases():
 @pytest.mark.parametrize("surface", ["aileron", "elevator", "rudder", "spoiler"])
 def test_deterministic_and_twice_differentiable(phases, surface):
     t = np.arange(0.0, 7920.0 + 1e-9, 0.01)
-    a, d1, d2 = surface_history(t, phases, surface, seed=4)
+    a, _, _ = surface_history(t, phases, surface, seed=4)
     b, _, _ = surface_history(t, phases, surface, seed=4)
     np.testing.assert_array_equal(a, b)
     assert not np.array_equal(a, surface_history(t, phases, surface, seed=5)[0])
