@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from powergraph import nodes as _nodes  # noqa: F401  (registers the node types)
+from powergraph.analysis.study import sweep, variant
 from powergraph.errors import (
     GraphError,
     InputError,
@@ -49,6 +50,8 @@ __all__ = [
     "load",
     "monte_carlo",
     "solve",
+    "sweep",
+    "variant",
 ]
 
 

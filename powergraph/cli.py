@@ -103,18 +103,22 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
 @click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print the criteria as JSON")
-@click.option("--out", type=click.Path(dir_okay=False), help="write every node's power over time (CSV)")
+@click.option("--out", type=click.Path(dir_okay=False),
+              help="write the time series and criteria: .csv, .parquet or .nc, by extension")
+@click.option("--everything", is_flag=True,
+              help="with a .csv --out: every quantity (losses, currents...), not only each power")
 @guarded
-def solve(file: str, window_s: float, as_json: bool, out: str | None) -> None:
+def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool) -> None:
     """Nominal inverse run: per-node criteria and fuel."""
     import powergraph as pg
-    from powergraph.analysis.report import criteria_table, write_timeseries
+    from powergraph.analysis.export import export
+    from powergraph.analysis.report import criteria_table
 
     arch = pg.load(file)
     result = pg.solve(arch)
     summary = _solve_json(arch, result, window_s)
     if out:
-        write_timeseries(result, Path(out))
+        export(result, Path(out), window_s, everything)
     if as_json:
         click.echo(json.dumps(summary, indent=2))
     else:
@@ -138,6 +142,54 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool) -> None:
         click.echo(json.dumps({"runs": runs}, indent=2))
     else:
         click.echo(comparison_table(runs))
+
+
+def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
+    import yaml
+
+    parameters: dict[str, list[Any]] = {}
+    for item in values:
+        path, sep, listed = item.partition("=")
+        if not sep or not path or not listed:
+            raise click.BadParameter(f"'{item}': write PATH=V1,V2,... e.g. nodes.gen.efficiency=0.9,0.95",
+                                     param_hint="--set")
+        parameters[path.strip()] = [yaml.safe_load(v) for v in listed.split(",")]
+    return parameters
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--set", "settings", multiple=True, required=True,
+              help="PATH=V1,V2,...: a parameter and its values (repeatable)")
+@click.option("--listed", is_flag=True,
+              help="take the i-th value of every --set together (default: every combination)")
+@click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
+              help="window T of the moving-average peak power, s")
+@click.option("--json", "as_json", is_flag=True, help="print the cases as JSON records")
+@click.option("--out", type=click.Path(dir_okay=False), help="write the table: .csv or .parquet")
+@guarded
+def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, as_json: bool,
+          out: str | None) -> None:
+    """Parameter sweep: one solve per case, one row per case."""
+    import powergraph as pg
+    from powergraph.analysis.report import sweep_table
+    from powergraph.analysis.study import sweep_records
+
+    arch = pg.load(file)
+    records = sweep_records(arch, _parse_set(settings), mode="listed" if listed else "factorial",
+                            window_s=window_s)
+    if out:
+        import pandas as pd
+
+        frame = pd.DataFrame.from_records(records)
+        if out.endswith(".parquet"):
+            frame.to_parquet(out, index=False)
+        else:
+            frame.to_csv(out, index=False)
+    if as_json:
+        click.echo(json.dumps({"cases": records}, indent=2))
+    else:
+        click.echo(sweep_table(records, list(_parse_set(settings))))
 
 
 def _montecarlo_table(summary: dict[str, Any], level: float) -> str:

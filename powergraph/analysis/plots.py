@@ -206,7 +206,8 @@ def _style(ax: Axes) -> None:
 # ----------------------------------------------------------------------------- power over time
 
 
-def node_power(result: Result, node: str, window_s: float = 1.0) -> Figure:
+def node_power(result: Result, node: str, window_s: float = 1.0,
+               phases: Sequence[tuple[str, float, float]] | None = None) -> Figure:
     """A node's power P(t), its moving average P̄_T(t), and lines at its average and peak power.
 
     The paper's figures 9 and 10: the peak P̂_T is the largest moving average over the window T
@@ -220,6 +221,8 @@ def node_power(result: Result, node: str, window_s: float = 1.0) -> Figure:
         Node name.
     window_s : float
         Moving-average window T [s].
+    phases : sequence of (name, start_s, stop_s), optional
+        Flight phases drawn as shaded, labelled spans (e.g. ``arch.phases()``).
     """
     result = _nominal(result, "node_power")
     _check_node(node, result.nodes)
@@ -255,11 +258,14 @@ def node_power(result: Result, node: str, window_s: float = 1.0) -> Figure:
     ax.set_xlim(t[0] / tscale, t[-1] / tscale)
     ax.set_xlabel(f"time [{tunit}]")
     ax.set_ylabel(f"power [{unit}]")
-    low, high = ax.get_ylim()
-    ax.set_ylim(min(low, 0.0), max(high, 0.0))
+    lo = min(0.0, float(np.min(p)), float(np.min(filtered))) / scale
+    hi = max(0.0, float(np.max(p)), peak) / scale
+    span = (hi - lo) or abs(hi) or 1.0
+    ax.set_ylim(lo - (0.04 * span if lo < 0 else 0.0), hi + 0.1 * span)
     fig.suptitle(f"Power of {node} ({result.nodes[node].type}) — {result.architecture}")
     _style(ax)
     _legend_above(ax, ncols=4)
+    _phases(fig, ax, phases, tscale)
     return fig
 
 
@@ -300,7 +306,7 @@ def power_by_domain(
         Node → group name, e.g. ``{"galley": "cabin", "lights": "cabin"}``. A converter mapped to
         a group adds its losses to that group.
     phases : sequence of (name, start_s, stop_s), optional
-        Flight phases drawn as shaded, labelled spans.
+        Flight phases drawn as shaded, labelled spans (e.g. ``arch.phases()`` of a mission).
     """
     result = _nominal(result, "power_by_domain")
     t = result.time
@@ -345,12 +351,10 @@ def power_by_domain(
         ax.fill_between(ts, sources[s] / scale, top[s] / scale, facecolor="none",
                         edgecolor="#333333", hatch="xx", linewidth=0, label="unserved demand",
                         gid="unserved")
-    names = ", ".join(result.sources)
     delivered = float(np.trapezoid(sources, t))
     dunit, dscale = energy_unit(abs(delivered))
     ax.plot(ts, sources[s] / scale, color="black", linewidth=1.1, gid="sources",
-            label=f"sources total: {names} ({_fmt(delivered / dscale, dunit)})")
-    _phases(ax, phases, tscale)
+            label=f"sources total ({_fmt(delivered / dscale, dunit)})")
     ax.set_xlim(t[0] / tscale, t[-1] / tscale)
     ax.set_ylim(bottom=min(0.0, float(np.min(stack)) / scale * 1.05 if order else 0.0))
     ax.set_xlabel(f"time [{tunit}]")
@@ -360,13 +364,18 @@ def power_by_domain(
     handles, labels = ax.get_legend_handles_labels()
     ax.legend(handles[::-1], labels[::-1], loc="upper left", bbox_to_anchor=(1.01, 1.0),
               frameon=False, fontsize=8.5, title="energy over the flight", title_fontsize=8.5)
+    _phases(fig, ax, phases, tscale)
     return fig
 
 
-def _phases(ax: Axes, phases: Sequence[tuple[str, float, float]] | None, tscale: float) -> None:
+def _phases(fig: Figure, ax: Axes, phases: Sequence[tuple[str, float, float]] | None,
+            tscale: float) -> None:
+    """Shaded spans with their names; names too wide for their span turn upright or, when they
+    would still overlap a neighbour, are left out (the span stays)."""
     if not phases:
         return
     trans = ax.get_xaxis_transform()
+    labels = []
     for i, phase in enumerate(phases):
         try:
             name, start, stop = phase
@@ -380,10 +389,33 @@ def _phases(ax: Axes, phases: Sequence[tuple[str, float, float]] | None, tscale:
         ax.axvspan(start / tscale, stop / tscale, color="#000000", alpha=0.04 if i % 2 else 0.09,
                    linewidth=0, zorder=0, gid=f"phase:{name}")
         ax.axvline(start / tscale, color="#999999", linewidth=0.6, linestyle=":", zorder=0.5)
-        ax.text((start + stop) / 2 / tscale, 0.985, str(name), transform=trans, ha="center",
-                va="top", fontsize=8, color="#444444", clip_on=True,
-                bbox={"boxstyle": "round,pad=0.15", "facecolor": "white", "alpha": 0.7,
-                      "linewidth": 0})
+        text = ax.text((start + stop) / 2 / tscale, 0.985, str(name), transform=trans,
+                       ha="center", va="top", fontsize=8, color="#444444", clip_on=True,
+                       zorder=5, gid=f"phase_label:{name}",
+                       bbox={"boxstyle": "round,pad=0.15", "facecolor": "white", "alpha": 0.7,
+                             "linewidth": 0})
+        labels.append((text, start / tscale, stop / tscale))
+    _fit_labels(fig, ax, labels)
+
+
+def _fit_labels(fig: Figure, ax: Axes, labels: list[Any]) -> None:
+    fig.draw_without_rendering()  # lays the figure out: text extents in display units
+    changed = False
+    for text, start, stop in labels:
+        (x0, _), (x1, _) = ax.transData.transform([(start, 0.0), (stop, 0.0)])
+        if text.get_window_extent().width > 0.95 * abs(x1 - x0):
+            text.set_rotation(90)
+            text.set_fontsize(7.5)
+            changed = True
+    if changed:
+        fig.draw_without_rendering()
+    shown = None
+    for text, _, _ in labels:
+        box = text.get_window_extent()
+        if shown is not None and box.x0 < shown.x1 + 1:
+            text.set_visible(False)
+        else:
+            shown = box
 
 
 # ----------------------------------------------------------------------------- layered layout
@@ -799,7 +831,7 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
             label = f"losses {n[1:]}\n{_fmt(value[n] / scale, unit)}"
         else:
             label = f"$\\bf{{{_tex(n)}}}$\n{_fmt(value[n] / scale, unit)}"
-            if n in fuel and types[n] == "engine":
+            if n in result.engines:
                 label += f"\nfuel +{_fuel(float(fuel[n]))}"
         right = layout.layer_of[n] == last or not layout.succ[n]
         ax.text(x[n] + bar + 0.03 if right or layout.layer_of[n] == 0 else x[n] - 0.03,

@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.result import Result
@@ -89,11 +86,16 @@ def comparison_table(runs: list[dict[str, Any]]) -> str:
     return _table(header, rows, "<" + ">" * len(names))
 
 
-def write_timeseries(result: Result, path: Path) -> None:
-    """Every node's power over time as CSV: ``time_s,<node>_W,...`` (nominal runs)."""
-    names = list(result.nodes)
-    columns = [result.time] + [np.broadcast_to(result.power(n), result.time.shape) for n in names]
-    data = np.column_stack(columns)
-    header = ",".join(["time_s", *(f"{n}_W" for n in names)])
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savetxt(path, data, delimiter=",", header=header, comments="", fmt="%.9g")
+def sweep_table(records: list[dict[str, Any]], parameters: list[str]) -> str:
+    """A sweep's cases with the sources' peak power and the fuel."""
+    if not records:
+        return "no cases"
+    engines = [k[len("fuel_kg."):] for k in records[0] if k.startswith("fuel_kg.")
+               and k != "fuel_kg.total"]
+    header = [*parameters, *(f"{e} peak W" for e in engines), "extra fuel kg", "violations"]
+    rows = []
+    for r in records:
+        rows.append([str(r[p]) for p in parameters]
+                    + [f"{r.get(f'{e}.peak_W', float('nan')):,.1f}" for e in engines]
+                    + [f"{r['fuel_kg.total']:.5g}", str(r["violations"])])
+    return _table(header, rows, "<" * len(parameters) + ">" * (len(engines) + 2))

@@ -1,6 +1,15 @@
 """Physics: pure laws (:mod:`powergraph.nodes.laws`) and one thin class per node type."""
 
-from powergraph.nodes import battery, consumers, electrical, engine, gearbox  # noqa: F401  (registers)
+from powergraph.nodes import (  # noqa: F401  (registers)
+    apu,
+    battery,
+    consumers,
+    electrical,
+    engine,
+    gearbox,
+    hydraulic,
+    pneumatic,
+)
 from powergraph.nodes.base import NODE_TYPES, Flow, Node, SolveContext, register
 
 __all__ = ["NODE_TYPES", "Flow", "Node", "SolveContext", "register"]

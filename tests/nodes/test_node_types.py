@@ -16,7 +16,7 @@ import yaml
 
 import powergraph as pg
 from powergraph.nodes import NODE_TYPES
-from powergraph.nodes.base import ELECTRICAL, MECHANICAL, SolveContext
+from powergraph.nodes.base import ELECTRICAL, HYDRAULIC, MECHANICAL, PNEUMATIC, SolveContext
 from powergraph.schema.jsonschema import architecture_json_schema
 from powergraph.schema.library import builtin_library_dir, load_presets
 from powergraph.solver.solve import Network, solve_network
@@ -34,6 +34,26 @@ EXTRA: dict[str, dict[str, Any]] = {
     "ema": {"profile": {"position_rad": SINE,
                         "hinge_moment_Nm": {"sine": {"amplitude": 800, "frequency_Hz": 0.5,
                                                      "offset": 100}}}},
+    "engine_pump": {},
+    "motor_pump": {},
+    "ptu": {},
+    "hydraulic_system": {},
+    "servo_actuator": {"profile": {"position_rad": SINE,
+                                   "hinge_moment_Nm": {"sine": {"amplitude": 800,
+                                                                "frequency_Hz": 0.5}}}},
+    "eha": {"profile": {"position_rad": SINE,
+                        "hinge_moment_Nm": {"sine": {"amplitude": 800, "frequency_Hz": 0.5}}}},
+    "landing_gear": {"profile": {"command": {"table": {"time_s": [0, 2, 13, 20],
+                                                       "value": [0, 1, 0, 0]},
+                                             "interpolation": "hold"}}},
+    "brakes": {"profile": {"command": {"sine": {"amplitude": 0.5, "frequency_Hz": 0.2,
+                                                "offset": 0.5}}}},
+    "precooler": {},
+    "bleed_valve": {},
+    "ecs_pack": {"mass_flow_kg_per_s": {"sine": {"amplitude": 0.1, "frequency_Hz": 0.2,
+                                                 "offset": 0.5}}},
+    "wing_anti_ice": {"active": {"sine": {"amplitude": 0.5, "frequency_Hz": 0.2, "offset": 0.5}}},
+    "apu": {},
 }
 
 PRESETS = load_presets([builtin_library_dir()])
@@ -53,6 +73,12 @@ def harness(type_name: str) -> dict[str, Any]:
     eng = {"type": "engine", "shaft_sfc_kg_per_kWh": 0.15, "speed_rad_per_s": 1200}
     gen = {"type": "generator", "voltage_V": 270, "efficiency": 0.9}
     load = {"type": "load", "profile": {"power_W": 1500}}
+    # hydraulic ports: fed by an engine-driven pump, loaded by a leaking brake circuit
+    pump = {"type": "engine_pump", "pressure_Pa": 2.07e7, "displacement_m3_per_rad": 1e-5,
+            "volumetric_efficiency": 0.95, "mechanical_efficiency": 0.9}
+    sink = {"type": "brakes", "volume_m3": 1e-3, "leakage_m3_per_s": 1e-4,
+            "profile": {"command": 0.0}}
+    hydraulic_out = cls.output_domain == HYDRAULIC or cls.input_domain == HYDRAULIC
     nodes: dict[str, Any] = {}
     if cls.role == "source":
         nodes["x"] = node
@@ -66,13 +92,25 @@ def harness(type_name: str) -> dict[str, Any]:
         if cls.input_domain == ELECTRICAL:
             nodes["g"] = gen | {"from": "e"}
             feeder = "g"
+        elif cls.input_domain == HYDRAULIC:
+            nodes["g"] = pump | {"from": "e"}
+            feeder = "g"
         nodes["x"] = node | {"from": feeder}
         if cls.output_domain == MECHANICAL:
             nodes |= {"g2": gen | {"from": "x"}, "c": load | {"from": "g2"}}
+        elif hydraulic_out:
+            nodes["c"] = sink | {"from": "x"}
         else:
             nodes["c"] = load | {"from": "x"}
     else:
-        nodes |= {"e": eng, "g": gen | {"from": "e"}, "x": node | {"from": "g"}}
+        feed = pump if cls.input_domain == HYDRAULIC else gen
+        nodes |= {"e": eng, "g": feed | {"from": "e"}, "x": node | {"from": "g"}}
+    if PNEUMATIC in (cls.input_domain, cls.output_domain):
+        # pneumatic ports: bleed air from the engine's bleed port, drawn by an ECS pack
+        bleed = {"bleed_pressure_Pa": 4e5, "bleed_temperature_K": 600, "bleed_fuel_ratio": 0.0194}
+        nodes = {"e": eng | bleed, "x": node | {"from": "e"}}
+        if cls.role == "converter":
+            nodes["c"] = {"type": "ecs_pack", "mass_flow_kg_per_s": 0.5, "from": "x"}
     return {"format": "powergraph/1", "name": f"harness for {type_name}",
             "time": {"start_s": 0, "stop_s": 20, "step_s": 0.01}, "nodes": nodes}
 

@@ -1,0 +1,54 @@
+format: powergraph-library/1
+description: >
+  Bleed-air (pneumatic) system of an A320-class airliner: precooler, pressure-regulating valve and
+  ducts, air-conditioning packs and hot-air wing anti-ice. The power on a pneumatic edge is the
+  enthalpy flow above ambient, m_dot * c_p * (T - T_ambient); the engine (or APU) turns the bleed
+  mass flow into fuel with its bleed_fuel_ratio.
+presets:
+  a320_precooler:
+    type: precooler
+    description: >
+      Engine precooler (bleed-air / fan-air heat exchanger) with its fan-air valve, regulating the
+      bleed delivered to the aircraft to about 200 degC, with its hot-side pressure loss
+    outlet_temperature_K: 473.15
+    pressure_drop_Pa: 10000
+    references:
+      outlet_temperature_K: >
+        engineering estimate: A320-class bleed regulated to about 200 degC (473 K) after the
+        precooler
+      pressure_drop_Pa: engineering estimate (about 0.1 bar hot-side loss)
+  a320_prv:
+    type: bleed_valve
+    description: >
+      Pressure-regulating (and shut-off) valve of an engine bleed system; an ideal regulator that
+      cannot raise the pressure above its inlet's
+    outlet_pressure_Pa: 280000
+    references:
+      outlet_pressure_Pa: engineering estimate (A320-class regulated bleed about 2.5-3 bar)
+  bleed_duct:
+    type: bleed_valve
+    description: Bleed duct from the pylon to the packs (pressure loss only, isenthalpic)
+    pressure_ratio: 0.95
+    references:
+      pressure_ratio: engineering estimate (about 5 % pressure loss along the ducts)
+  a320_ecs_pack:
+    type: ecs_pack
+    description: >
+      A320-class air-conditioning pack (air cycle machine) in normal flow; give a schedule of
+      mass_flow_kg_per_s by phase for a flight
+    mass_flow_kg_per_s: 0.5
+    min_supply_pressure_Pa: 180000
+    references:
+      mass_flow_kg_per_s: >
+        engineering estimate: A320-class pack flow about 0.4-0.6 kg/s per pack (two packs). Cross
+        check: 14 CFR 25.831(a) asks at least 0.55 lb/min (0.0042 kg/s) of fresh air per
+        occupant, i.e. about 0.35 kg/s per pack for 170 occupants and two packs
+      min_supply_pressure_Pa: engineering estimate (pack inlet pressure the air cycle machine needs)
+  a320_wing_anti_ice:
+    type: wing_anti_ice
+    description: >
+      Hot-air wing anti-ice of an A320-class aircraft, both wings (piccolo tubes in the outer
+      slats); give the switch `active` (e.g. by phase) in the architecture
+    mass_flow_kg_per_s: 0.5
+    references:
+      mass_flow_kg_per_s: engineering estimate (about 0.2-0.3 kg/s per wing, two wings)

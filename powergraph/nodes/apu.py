@@ -1,0 +1,149 @@
+"""``apu``: auxiliary power unit, a source of shaft power and load-compressor bleed air that burns
+its own fuel."""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar, Literal
+
+import numpy as np
+from pydantic import Field, field_validator
+
+from powergraph.errors import ModelError
+from powergraph.nodes.base import (
+    MECHANICAL,
+    PNEUMATIC,
+    Array,
+    Effort,
+    Flow,
+    Node,
+    SolveContext,
+    as_array,
+    register,
+)
+from powergraph.nodes.laws.engine import fuel_flow_kg_per_s
+from powergraph.nodes.laws.pneumatic import mass_flow_kg_per_s, specific_work_J_per_kg
+from powergraph.schema.nodes import NodeParams
+from powergraph.schema.signals import Signal
+
+RUNNING_TOLERANCE_W = 1e-9  # power an APU may deliver while shut down (round-off)
+
+
+class ApuParams(NodeParams):
+    type: Literal["apu"]
+    shaft_sfc_kg_per_kWh: Signal = Field(
+        description="fuel per shaft energy delivered above the running base, kg/kWh")
+    bleed_fuel_ratio: Signal = Field(
+        0.0, description="fuel mass flow per load-compressor bleed mass flow, (kg/s)/(kg/s)")
+    base_fuel_kg_per_s: Signal = Field(
+        0.0, description="fuel flow while running unloaded, kg/s (charged as running·base)")
+    running: Signal = Field(
+        1.0, description="0 (shut down) / 1 (running), in [0, 1]: e.g. {phase: {taxi_out: 1, "
+                         "taxi_in: 1}, default: 0}")
+    speed_rad_per_s: Signal | None = Field(
+        None, description="output shaft (generator pad) speed, rad/s")
+    bleed_pressure_Pa: Signal | None = Field(
+        None, description="load-compressor delivery pressure (absolute), Pa; needed when bleed "
+                          "air is drawn")
+    bleed_temperature_K: Signal | None = Field(
+        None, description="load-compressor delivery temperature, K; needed when bleed air is drawn")
+
+    @field_validator("shaft_sfc_kg_per_kWh", "bleed_fuel_ratio", "base_fuel_kg_per_s")
+    @classmethod
+    def _non_negative(cls, value: Any) -> Any:
+        if isinstance(value, (int, float)) and value < 0:
+            raise ValueError(f"a fuel figure must be >= 0, not {value}")
+        return value
+
+    @field_validator("running")
+    @classmethod
+    def _switch(cls, value: Any) -> Any:
+        if isinstance(value, (int, float)) and not 0 <= value <= 1:
+            raise ValueError(f"running lies in [0, 1] (0 shut down, 1 running), not {value}")
+        return value
+
+
+@register
+class Apu(Node):
+    """APU fuel ṁ_f = running·ṁ_base + sfc·P_shaft/3.6e6 + r_b·ṁ_bleed (its own burn, kg/s).
+
+    Two output ports like the engine: the shaft (mechanical, for the APU generator) and the load
+    compressor's bleed port (pneumatic, power ṁ·c_p·(T_bleed − T_ambient), so ṁ_bleed = P / w).
+    Unlike the engine's extra fuel, this is the APU's whole fuel flow: the base while running
+    plus the load-dependent part. Drawing power while it is shut down (running = 0) is an error
+    located at ``running``: feed its consumers from another source then (time-varying shares).
+    The node's power is its shaft power, its bleed being reported apart (as for the engine).
+    """
+
+    type_name = "apu"
+    Params = ApuParams
+    role = "source"
+    output_domain = (MECHANICAL, PNEUMATIC)
+    power_variable: ClassVar[str | None] = "shaft_power_W"
+    params: ApuParams
+
+    def _signal(self, ctx: SolveContext, key: str) -> Array:
+        return ctx.signal((*self.loc, key), getattr(self.params, key)).value
+
+    def _bleed(self, ctx: SolveContext) -> Effort:
+        p = self.params
+        if p.bleed_pressure_Pa is None or p.bleed_temperature_K is None:
+            return {}
+        temperature = self._signal(ctx, "bleed_temperature_K")
+        try:
+            work = specific_work_J_per_kg(temperature, ctx.ambient().temperature_K)
+        except ValueError as exc:
+            raise ModelError(str(exc), (*self.loc, "bleed_temperature_K")) from None
+        return {"pressure_Pa": self._signal(ctx, "bleed_pressure_Pa"), "temperature_K": temperature,
+                "specific_work_J_per_kg": work}
+
+    def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
+        effort = self._bleed(ctx)
+        if self.params.speed_rad_per_s is not None:
+            effort["speed_rad_per_s"] = self._signal(ctx, "speed_rad_per_s")
+        return effort
+
+    def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
+        return self.backward_domains(ctx, {MECHANICAL: output_W}, output_W, upstream)
+
+    def backward_domains(self, ctx: SolveContext, outputs_W: dict[str, Array], total_W: Array,
+                         upstream: Effort) -> Flow:
+        zero = np.broadcast_to(0.0, ctx.shape)
+        shaft = outputs_W.get(MECHANICAL, zero)
+        bleed_power = outputs_W.get(PNEUMATIC)
+        running = self._signal(ctx, "running")
+        if np.any((np.asarray(running) < 0) | (np.asarray(running) > 1)):
+            raise ModelError("running lies in [0, 1] (0 shut down, 1 running)",
+                             (*self.loc, "running"))
+        variables: dict[str, Array] = {"shaft_power_W": as_array(ctx, shaft),
+                                       "running": as_array(ctx, running)}
+        bleed_flow: Array | float = 0.0
+        if bleed_power is not None:
+            bleed = self._bleed(ctx)
+            if not bleed:
+                raise ModelError("bleed air is drawn from this APU: give bleed_pressure_Pa and "
+                                 "bleed_temperature_K", self.loc)
+            bleed_flow = mass_flow_kg_per_s(bleed_power, bleed["specific_work_J_per_kg"])
+            variables["bleed_power_W"] = as_array(ctx, bleed_power)
+            variables["bleed_kg_per_s"] = as_array(ctx, bleed_flow)
+        off = np.broadcast_to(np.asarray(running) <= 0, ctx.shape)
+        drawn = np.abs(as_array(ctx, total_W)) > RUNNING_TOLERANCE_W
+        if np.any(off & drawn):
+            k = np.unravel_index(int(np.argmax(off & drawn)), ctx.shape)
+            raise ModelError(f"the APU delivers {float(as_array(ctx, total_W)[k]):.4g} W at "
+                             f"t = {float(ctx.time_s[k[-1]]):g} s while shut down (running = 0); "
+                             "feed its consumers from another source then", (*self.loc, "running"))
+        base = self._signal(ctx, "base_fuel_kg_per_s")
+        if np.any(np.asarray(base) < 0):
+            raise ModelError("base_fuel_kg_per_s must be >= 0", (*self.loc, "base_fuel_kg_per_s"))
+        try:
+            fuel = running * base + fuel_flow_kg_per_s(
+                shaft, self._signal(ctx, "shaft_sfc_kg_per_kWh"), bleed_flow,
+                self._signal(ctx, "bleed_fuel_ratio"))
+        except ValueError as exc:
+            raise ModelError(str(exc), self.loc) from None
+        variables["fuel_kg_per_s"] = as_array(ctx, fuel)
+        if self.params.speed_rad_per_s is not None:
+            speed = self._signal(ctx, "speed_rad_per_s")
+            with np.errstate(divide="ignore", invalid="ignore"):
+                variables["torque_Nm"] = as_array(ctx, np.where(speed != 0, shaft / speed, 0.0))
+        return Flow(input_W=total_W, variables=variables)

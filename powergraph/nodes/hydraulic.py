@@ -1,0 +1,535 @@
+"""Hydraulic nodes: pumps, power transfer unit, systems and hydraulic consumers.
+
+The hydraulic effort is the supply pressure ``pressure_Pa`` (gauge, above the return line), set by
+the pumps (and optionally a PTU) and passed through ``hydraulic_system`` buses; the power on a
+hydraulic edge is P = p·Q. The physics are the pure laws of :mod:`powergraph.nodes.laws.hydraulic`.
+
+=================  =======================  =====================================================
+type               in → out                 model
+=================  =======================  =====================================================
+engine_pump        mechanical → hydraulic   P_in = P/(η_v·η_m) + P_0; displacement check D·ω
+motor_pump         electrical → hydraulic   P_in = P/(η_v·η_m·η_mot) + P_0
+ptu                hydraulic → hydraulic    efficiency or losses (like a converter)
+hydraulic_system   hydraulic → hydraulic    lossless bus + constant leakage p·Q_leak
+servo_actuator     hydraulic consumer       Q = A·|r·φ̇| + Q_leak, P = p·Q; load-pressure report
+eha                electrical consumer      ΔP = τ_s/(A·r), P_h = ΔP·(A·r·φ̇ + C_l·ΔP), signed
+landing_gear       hydraulic consumer       Q = V·|ẋ| + Q_leak from a position or up/down command
+brakes             hydraulic consumer       Q = V·max(ċ, 0) + Q_leak
+=================  =======================  =====================================================
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat, field_validator, model_validator
+
+from powergraph.errors import ModelError
+from powergraph.nodes.base import (
+    ELECTRICAL,
+    ELECTRICAL_AC,
+    ELECTRICAL_DC,
+    HYDRAULIC,
+    MECHANICAL,
+    SAME_AS_INPUT,
+    Array,
+    Effort,
+    Flow,
+    Node,
+    SolveContext,
+    as_array,
+    register,
+)
+from powergraph.nodes.consumers import ElectricalConsumer, ElectricalConsumerParams
+from powergraph.nodes.laws.hydraulic import (
+    PumpFlow,
+    brake_flow,
+    eha_inverse,
+    gear_motion,
+    hydraulic_flow,
+    hydraulic_power,
+    leakage_power,
+    pump_flow_limit,
+    pump_input_power,
+    servo_actuator_inverse,
+    swept_volume_flow,
+)
+from powergraph.nodes.losses import input_power
+from powergraph.schema.base import Strict
+from powergraph.schema.efficiency import EfficiencyParams
+from powergraph.schema.nodes import ConsumerParams, FedParams
+from powergraph.schema.signals import Signal
+
+
+def pressure_of(node: Node, upstream: Effort) -> Array:
+    """The supply pressure, or a located error when the feeder imposes none."""
+    if "pressure_Pa" not in upstream:
+        raise ModelError("this node needs a supply pressure, but its feeder sets none", node.loc)
+    return upstream["pressure_Pa"]
+
+
+def _imposed_pressure(node: Node, ctx: SolveContext, signal: Signal) -> Effort:
+    """The pressure a pump or PTU imposes, refused (at its field) where it is not positive."""
+    loc = (*node.loc, "pressure_Pa")
+    pressure = ctx.signal(loc, signal).value
+    bad = ~(pressure > 0)
+    if np.any(bad):
+        k = int(np.argmax(np.broadcast_to(bad, ctx.time_s.shape)))
+        value = float(np.broadcast_to(pressure, ctx.time_s.shape)[k])
+        raise ModelError(f"the pressure is {value:g} Pa at t = {ctx.time_s[k]:g} s; "
+                         "a supply pressure must be > 0", loc)
+    return {"pressure_Pa": pressure}
+
+
+def _positive_constant(value: Signal | None) -> Signal | None:
+    if isinstance(value, (int, float)) and not value > 0:
+        raise ValueError(f"the pressure must be > 0 Pa, got {value:g}")
+    return value
+
+
+def _flag(mask: Array) -> Array:
+    """A boolean report as a float array (1 where the limit is exceeded, 0 elsewhere)."""
+    return np.asarray(mask, dtype=float)
+
+
+# ---------------------------------------------------------------------------------------- pumps
+
+
+class _PumpParams(FedParams):
+    pressure_Pa: Signal = Field(description="regulated outlet pressure, Pa (e.g. 20.7e6 = 3000 psi)")
+    volumetric_efficiency: float = Field(
+        gt=0, le=1, description="η_v: delivered / displaced flow (internal leakage), in (0, 1]")
+    mechanical_efficiency: float = Field(
+        gt=0, le=1, description="η_m: hydro-mechanical efficiency of the pump, in (0, 1]")
+    fixed_loss_W: NonNegativeFloat = Field(
+        0.0, description="load-independent loss (churning, case drain at zero delivery), W")
+    rating_W: PositiveFloat | None = Field(None, description="rated hydraulic output power, W")
+
+    _pressure = field_validator("pressure_Pa")(_positive_constant)
+
+
+class EnginePumpParams(_PumpParams):
+    type: Literal["engine_pump"]
+    displacement_m3_per_rad: PositiveFloat = Field(
+        description="maximum displacement per shaft radian, m³/rad (per revolution / 2π)")
+    max_speed_rad_per_s: PositiveFloat | None = Field(
+        None, description="highest allowed shaft speed, rad/s (reported when exceeded)")
+
+
+class _Pump(Node):
+    """Common part of the pumps: the regulated pressure is the output effort."""
+
+    role = "converter"
+    output_domain = HYDRAULIC
+    params: EnginePumpParams | MotorPumpParams
+
+    def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
+        return _imposed_pressure(self, ctx, self.params.pressure_Pa)
+
+    def _flow(self, ctx: SolveContext, output_W: Array,
+              motor_efficiency: float) -> tuple[PumpFlow, dict[str, Array]]:
+        p = self.params
+        pressure = self.output_effort(ctx, {})["pressure_Pa"]
+        flow = pump_input_power(output_W, pressure, p.volumetric_efficiency,
+                                p.mechanical_efficiency, motor_efficiency, p.fixed_loss_W)
+        variables = {"flow_m3_per_s": as_array(ctx, flow.flow_m3_per_s),
+                     "displaced_flow_m3_per_s": as_array(ctx, flow.displaced_flow_m3_per_s)}
+        return flow, variables
+
+
+@register
+class EnginePump(_Pump):
+    """Engine-driven pump at regulated pressure: P_shaft = p·Q/(η_v·η_m) + P_0.
+
+    Delivered flow Q = P_out/p, displaced flow Q_d = Q/η_v. Where the feeder sets a shaft speed ω
+    the displacement limit Q_d ≤ D·ω is checked and reported in the variables
+    ``flow_capacity_m3_per_s``, ``flow_excess_m3_per_s`` and ``flow_limit_exceeded`` (1 where
+    exceeded), with ``shaft_torque_Nm``; ``speed_limit_exceeded`` flags ω > ``max_speed_rad_per_s``.
+    The demand is still delivered (inverse model): these are reports, like ratings.
+    """
+
+    type_name = "engine_pump"
+    Params = EnginePumpParams
+    input_domain = MECHANICAL
+    params: EnginePumpParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        flow, variables = self._flow(ctx, output_W, 1.0)
+        speed = upstream.get("speed_rad_per_s")
+        if speed is not None:
+            limit = pump_flow_limit(flow.displaced_flow_m3_per_s, p.displacement_m3_per_rad, speed)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                torque = np.where(speed != 0, flow.input_W / speed, 0.0)
+            variables |= {
+                "speed_rad_per_s": as_array(ctx, speed),
+                "shaft_torque_Nm": as_array(ctx, torque),
+                "flow_capacity_m3_per_s": as_array(ctx, limit.capacity_m3_per_s),
+                "flow_excess_m3_per_s": as_array(ctx, limit.excess_m3_per_s),
+                "flow_limit_exceeded": as_array(ctx, _flag(limit.excess_m3_per_s > 0)),
+            }
+            if p.max_speed_rad_per_s is not None:
+                variables["speed_limit_exceeded"] = as_array(
+                    ctx, _flag(np.abs(speed) > p.max_speed_rad_per_s))
+        return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
+
+
+class MotorPumpParams(_PumpParams):
+    type: Literal["motor_pump"]
+    motor_efficiency: float = Field(
+        gt=0, le=1, description="η_mot: electric motor (and drive) efficiency, in (0, 1]")
+    max_flow_m3_per_s: PositiveFloat | None = Field(
+        None, description="rated delivered flow, m³/s (reported when exceeded)")
+    supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
+    supply_voltage_V: PositiveFloat | None = Field(
+        None, description="supply voltage it is rated for, V (checked against the feeder's)")
+
+
+@register
+class MotorPump(_Pump):
+    """Electric motor pump (AC or DC) at regulated pressure: P_el = p·Q/(η_v·η_m·η_mot) + P_0.
+
+    Reports ``flow_m3_per_s``, ``current_A`` (supply current at the feeding voltage) and, with
+    ``max_flow_m3_per_s``, ``flow_excess_m3_per_s`` and ``flow_limit_exceeded``.
+    """
+
+    type_name = "motor_pump"
+    Params = MotorPumpParams
+    input_domain = ELECTRICAL
+    params: MotorPumpParams
+
+    def input_domains(self) -> tuple[str, ...]:
+        supply = self.params.supply
+        return ELECTRICAL if supply == "any" else (ELECTRICAL_AC if supply == "ac" else ELECTRICAL_DC,)
+
+    def rated_voltage_V(self) -> float | None:
+        return self.params.supply_voltage_V
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        flow, variables = self._flow(ctx, output_W, p.motor_efficiency)
+        if p.max_flow_m3_per_s is not None:
+            excess = np.maximum(flow.flow_m3_per_s - p.max_flow_m3_per_s, 0.0)
+            variables |= {"flow_excess_m3_per_s": as_array(ctx, excess),
+                          "flow_limit_exceeded": as_array(ctx, _flag(excess > 0))}
+        if "voltage_V" in upstream:
+            variables["current_A"] = as_array(ctx, flow.input_W / upstream["voltage_V"])
+        return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
+
+
+# ------------------------------------------------------------------------------- PTU and systems
+
+
+class PtuParams(FedParams, EfficiencyParams):
+    type: Literal["ptu"]
+    pressure_Pa: Signal | None = Field(
+        None, description="pressure it delivers into the receiving system, Pa "
+                          "(default: the feeding system's pressure)")
+
+    _pressure = field_validator("pressure_Pa")(_positive_constant)
+
+
+@register
+class Ptu(Node):
+    """Power transfer unit (hydraulic motor driving a pump) between two systems: P_in = P_out/η.
+
+    Any efficiency or loss law of a converter applies (``bidirectional`` lets power flow back).
+    Variables: ``flow_m3_per_s`` delivered into the receiving system (P_out/p_out) and
+    ``input_flow_m3_per_s`` drawn from the feeding system (P_in/p_in).
+    """
+
+    type_name = "ptu"
+    Params = PtuParams
+    role = "converter"
+    input_domain = HYDRAULIC
+    output_domain = HYDRAULIC
+    params: PtuParams
+
+    def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
+        if self.params.pressure_Pa is None:
+            return upstream
+        return _imposed_pressure(self, ctx, self.params.pressure_Pa)
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        flow = input_power(self.params, output_W)
+        variables = {}
+        out = self.output_effort(ctx, upstream)
+        if "pressure_Pa" in out:
+            variables["flow_m3_per_s"] = as_array(ctx, hydraulic_flow(output_W, out["pressure_Pa"]))
+        if "pressure_Pa" in upstream:
+            variables["input_flow_m3_per_s"] = as_array(
+                ctx, hydraulic_flow(flow.input_W, upstream["pressure_Pa"]))
+        return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
+
+
+class HydraulicSystemParams(FedParams):
+    type: Literal["hydraulic_system"]
+    leakage_m3_per_s: NonNegativeFloat = Field(
+        0.0, description="internal leakage of the system (valves, actuators at rest), m³/s")
+
+
+@register
+class HydraulicSystem(Node):
+    """Hydraulic system (green, blue, yellow...): sums its consumers like a bus, pressure passes.
+
+    It may be fed by several pumps with shares. ``leakage_m3_per_s`` is a constant draw at system
+    pressure, P_leak = p·Q_leak, reported as the node's loss. Variables: ``flow_m3_per_s`` (total
+    flow from the pumps) and ``consumer_flow_m3_per_s``.
+    """
+
+    type_name = "hydraulic_system"
+    Params = HydraulicSystemParams
+    role = "converter"
+    input_domain = HYDRAULIC
+    output_domain = SAME_AS_INPUT
+    params: HydraulicSystemParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        leakage = self.params.leakage_m3_per_s
+        if leakage == 0.0 and "pressure_Pa" not in upstream:
+            return Flow(output_W)
+        pressure = pressure_of(self, upstream)
+        loss = as_array(ctx, leakage_power(pressure, leakage))
+        input_W = output_W + loss
+        variables = {"flow_m3_per_s": as_array(ctx, hydraulic_flow(input_W, pressure)),
+                     "consumer_flow_m3_per_s": as_array(ctx, hydraulic_flow(output_W, pressure))}
+        return Flow(input_W, loss, variables=variables)
+
+
+# ------------------------------------------------------------------------------------ consumers
+
+
+class ActuatorProfile(Strict):
+    position_rad: Signal = Field(description="surface angle φ(t), rad")
+    hinge_moment_Nm: Signal = Field(description="hinge moment the actuator must supply, N·m")
+
+
+class ServoActuatorParams(ConsumerParams):
+    type: Literal["servo_actuator"]
+    piston_area_m2: PositiveFloat = Field(description="effective piston area (balanced), m²")
+    lever_arm_m: PositiveFloat = Field(description="lever arm of the rod about the hinge, m")
+    leakage_m3_per_s: NonNegativeFloat = Field(
+        0.0, description="internal and servo-valve quiescent leakage at supply pressure, m³/s")
+    surface_inertia_kgm2: NonNegativeFloat = 0.0
+    profile: ActuatorProfile
+
+
+@register
+class ServoActuator(Node):
+    """Valve-controlled hydraulic actuator, inverse: Q = A·|r·φ̇| + Q_leak, P = p_supply·Q.
+
+    The servo valve meters the flow at supply pressure whether the hinge moment opposes or aids
+    the motion (the aiding load's energy is throttled in the valve, not returned), so the power
+    depends on the rod speed, not on the load. The load needs the pressure difference
+    ΔP = |τ_s|/(A·r), τ_s = J_s·φ̈ + τ_load; ``load_pressure_Pa``, ``pressure_margin_Pa``
+    (p_supply − ΔP) and ``pressure_limit_exceeded`` (1 where ΔP > p_supply: the actuator would
+    stall) report it. Uncertainty acts on the flow: Q' = α·Q + ΔQ, P = p·Q'.
+    """
+
+    type_name = "servo_actuator"
+    Params = ServoActuatorParams
+    role = "consumer"
+    input_domain = HYDRAULIC
+    params: ServoActuatorParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        loc = (*self.loc, "profile")
+        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
+        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        state = servo_actuator_inverse(
+            phi.d1, phi.d2, moment, pressure_of(self, upstream),
+            piston_area_m2=p.piston_area_m2, lever_arm_m=p.lever_arm_m,
+            leakage_m3_per_s=p.leakage_m3_per_s, surface_inertia_kgm2=p.surface_inertia_kgm2,
+            flow_transform=lambda flow: ctx.uncertain_flow(self.name, flow),
+        )
+        variables = {
+            "flow_m3_per_s": as_array(ctx, state.flow_m3_per_s),
+            "rod_speed_m_per_s": as_array(ctx, state.rod_speed_m_per_s),
+            "rod_force_N": as_array(ctx, state.rod_force_N),
+            "load_pressure_Pa": as_array(ctx, state.load_pressure_Pa),
+            "pressure_margin_Pa": as_array(ctx, state.pressure_margin_Pa),
+            "pressure_limit_exceeded": as_array(ctx, _flag(state.pressure_margin_Pa < 0)),
+            "surface_power_W": as_array(ctx, state.surface_power_W),
+            "heat_W": as_array(ctx, state.heat_W),
+        }
+        return Flow(as_array(ctx, state.input_power_W), variables=variables)
+
+
+class EhaParams(ElectricalConsumerParams):
+    type: Literal["eha"]
+    piston_area_m2: PositiveFloat = Field(description="effective piston area (balanced), m²")
+    lever_arm_m: PositiveFloat = Field(description="lever arm of the rod about the hinge, m")
+    leakage_m3_per_s_per_Pa: NonNegativeFloat = Field(
+        0.0, description="laminar leakage coefficient (cross-port and pump), m³/(s·Pa)")
+    surface_inertia_kgm2: NonNegativeFloat = 0.0
+    pump_efficiency: float = Field(gt=0, le=1, description="η_p: pump efficiency, in (0, 1]")
+    motor_efficiency: float = Field(gt=0, le=1, description="η_mot: motor efficiency, in (0, 1]")
+    electronics_efficiency: float = Field(
+        gt=0, le=1, description="η_pe: power-electronics efficiency, in (0, 1]")
+    regeneration: bool = Field(False, description="return back-driven power to the network")
+    max_pressure_Pa: PositiveFloat | None = Field(
+        None, description="relief / rated pump pressure, Pa (the margin is reported)")
+    pump_displacement_m3_per_rad: PositiveFloat | None = Field(
+        None, description="pump displacement per radian, m³/rad (reports the motor speed)")
+    profile: ActuatorProfile
+
+
+@register
+class Eha(ElectricalConsumer):
+    """Electro-hydrostatic actuator, inverse: motor + fixed-displacement pump + piston.
+
+    ΔP = τ_s/(A·r), Q_p = A·r·φ̇ + C_l·ΔP, P_h = ΔP·Q_p (signed: the load may drive the pump),
+    P_shaft = P_h/η_p or P_h·η_p, P_in = P_shaft/(η_mot·η_pe), or P_shaft·η_mot·η_pe when
+    regenerating (``regeneration: true``; burnt in the drive otherwise, ``braking_W``).
+    Uncertainty acts on the supply current at the feeding voltage (the flow variable of an
+    electrical consumer): I = P_in/V, I' = α·I + ΔI, P_in' = V·I'; the hydraulic variables stay
+    nominal. ``pressure_margin_Pa`` = max_pressure − |ΔP| when ``max_pressure_Pa`` is given.
+    """
+
+    type_name = "eha"
+    Params = EhaParams
+    params: EhaParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        loc = (*self.loc, "profile")
+        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
+        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        state = eha_inverse(
+            phi.d1, phi.d2, moment, piston_area_m2=p.piston_area_m2, lever_arm_m=p.lever_arm_m,
+            pump_efficiency=p.pump_efficiency, motor_efficiency=p.motor_efficiency,
+            electronics_efficiency=p.electronics_efficiency,
+            leakage_m3_per_s_per_Pa=p.leakage_m3_per_s_per_Pa,
+            surface_inertia_kgm2=p.surface_inertia_kgm2, regeneration=p.regeneration,
+        )
+        power = as_array(ctx, state.input_power_W)
+        variables = {
+            "pump_pressure_Pa": as_array(ctx, state.pump_pressure_Pa),
+            "pump_flow_m3_per_s": as_array(ctx, state.pump_flow_m3_per_s),
+            "hydraulic_power_W": as_array(ctx, state.hydraulic_power_W),
+            "pump_shaft_power_W": as_array(ctx, state.shaft_power_W),
+            "surface_power_W": as_array(ctx, state.surface_power_W),
+            "braking_W": as_array(ctx, state.dissipated_W),
+        }
+        if "voltage_V" in upstream:
+            voltage = upstream["voltage_V"]
+            current = power / voltage
+            uncertain = ctx.uncertain_flow(self.name, current)
+            if uncertain is not current:  # an uncertain run: the power follows the current
+                current, power = uncertain, as_array(ctx, voltage * uncertain)
+            variables["current_A"] = as_array(ctx, current)
+        if p.max_pressure_Pa is not None:
+            margin = p.max_pressure_Pa - np.abs(state.pump_pressure_Pa)
+            variables["pressure_margin_Pa"] = as_array(ctx, margin)
+            variables["pressure_limit_exceeded"] = as_array(ctx, _flag(margin < 0))
+        if p.pump_displacement_m3_per_rad is not None:
+            variables["pump_speed_rad_per_s"] = as_array(
+                ctx, state.pump_flow_m3_per_s / p.pump_displacement_m3_per_rad)
+        return Flow(power, variables=variables)
+
+
+class GearProfile(Strict):
+    """Exactly one of ``position`` (stroke fraction 0..1) and ``command`` (up ≥ 0.5, down < 0.5)."""
+
+    position: Signal | None = Field(
+        None, description="gear position, 0 = down and locked, 1 = up and locked (its rate sets "
+                          "the flow; use linear tables)")
+    command: Signal | None = Field(
+        None, description="gear lever: 1 = up, 0 = down (e.g. a 'hold' table); the gear then "
+                          "moves in retraction_time_s / extension_time_s")
+
+    @model_validator(mode="after")
+    def _one(self) -> GearProfile:
+        if (self.position is None) == (self.command is None):
+            raise ValueError("give exactly one of 'position' and 'command'")
+        return self
+
+
+class LandingGearParams(ConsumerParams):
+    type: Literal["landing_gear"]
+    swept_volume_m3: PositiveFloat = Field(
+        description="volume drawn over one full retraction or extension (actuators, doors, locks), m³")
+    retraction_time_s: PositiveFloat | None = Field(None, description="full retraction time, s")
+    extension_time_s: PositiveFloat | None = Field(None, description="full extension time, s")
+    leakage_m3_per_s: NonNegativeFloat = Field(0.0, description="selector-valve leakage, m³/s")
+    profile: GearProfile
+
+    @model_validator(mode="after")
+    def _times(self) -> LandingGearParams:
+        if self.profile.command is not None and (self.retraction_time_s is None
+                                                 or self.extension_time_s is None):
+            raise ValueError("a 'command' profile needs 'retraction_time_s' and 'extension_time_s'")
+        return self
+
+
+@register
+class LandingGear(Node):
+    """Landing-gear retraction/extension as flow demand: Q = V·|ẋ| + Q_leak, P = p_supply·Q.
+
+    x is the stroke fraction (0 = down and locked, 1 = up and locked). With ``profile.position``
+    its rate comes from the signal; with ``profile.command`` (up ≥ 0.5, down < 0.5, e.g. a hold
+    table) the gear moves at the constant rate 1/``retraction_time_s`` or 1/``extension_time_s``
+    from the grid time at which the command changes, so each full motion draws the swept volume V.
+    Uncertainty acts on the flow. Variables: ``position``, ``flow_m3_per_s``.
+    """
+
+    type_name = "landing_gear"
+    Params = LandingGearParams
+    role = "consumer"
+    input_domain = HYDRAULIC
+    params: LandingGearParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        loc = (*self.loc, "profile")
+        if p.profile.position is not None:
+            signal = ctx.signal((*loc, "position"), p.profile.position)
+            position, rate = signal.value, signal.d1
+        else:
+            assert p.retraction_time_s is not None and p.extension_time_s is not None
+            command = ctx.signal((*loc, "command"), p.profile.command).value
+            position, rate = gear_motion(ctx.time_s, command, p.retraction_time_s,
+                                         p.extension_time_s)
+        flow = swept_volume_flow(rate, p.swept_volume_m3, p.leakage_m3_per_s)
+        flow = ctx.uncertain_flow(self.name, flow)
+        power = hydraulic_power(pressure_of(self, upstream), flow)
+        variables = {"position": as_array(ctx, position), "flow_m3_per_s": as_array(ctx, flow)}
+        return Flow(as_array(ctx, power), variables=variables)
+
+
+class BrakeProfile(Strict):
+    command: Signal = Field(
+        description="brake application 0..1 (fraction of a full application); use linear tables "
+                    "or a filter: a step has no rate and draws no flow")
+
+
+class BrakesParams(ConsumerParams):
+    type: Literal["brakes"]
+    volume_m3: PositiveFloat = Field(description="fluid volume of one full application, m³")
+    leakage_m3_per_s: NonNegativeFloat = Field(0.0, description="brake-valve leakage, m³/s")
+    profile: BrakeProfile
+
+
+@register
+class Brakes(Node):
+    """Hydraulic wheel brakes: Q = V·max(ċ, 0) + Q_leak, P = p_supply·Q.
+
+    c is the application (0 = released, 1 = full); applying fills the brake pistons from the
+    supply, releasing dumps to the return and draws nothing. Uncertainty acts on the flow.
+    """
+
+    type_name = "brakes"
+    Params = BrakesParams
+    role = "consumer"
+    input_domain = HYDRAULIC
+    params: BrakesParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        command = ctx.signal((*self.loc, "profile", "command"), p.profile.command)
+        flow = brake_flow(command.d1, p.volume_m3, p.leakage_m3_per_s)
+        flow = ctx.uncertain_flow(self.name, flow)
+        power = hydraulic_power(pressure_of(self, upstream), flow)
+        return Flow(as_array(ctx, power), variables={"flow_m3_per_s": as_array(ctx, flow)})

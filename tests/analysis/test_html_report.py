@@ -1,0 +1,158 @@
+"""The HTML report: one self-contained page with the tables, violations and embedded figures."""
+
+from __future__ import annotations
+
+import base64
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("matplotlib")
+
+import powergraph as pg
+from powergraph.analysis.html_report import render_report, write_report
+
+ROOT = Path(__file__).resolve().parents[2]
+EMA_DEMO = ROOT / "architectures" / "ema_demo.yaml"
+
+TWO_FEEDERS = """\
+format: powergraph/1
+name: two feeders <&>
+time: {start_s: 0, stop_s: 20, step_s: 0.05}
+nodes:
+  eng_1: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  eng_2: {type: engine, shaft_sfc_kg_per_kWh: 0.17, speed_rad_per_s: 1000}
+  gbx: {type: gearbox, from: eng_2, ratio: 0.5, losses: {fixed_W: 50, quadratic_per_W: 1.0e-6}}
+  gen_1: {type: generator, from: eng_1, voltage_V: 115, efficiency: 0.8}
+  gen_2: {type: generator, from: gbx, voltage_V: 115, rating_W: 3000, efficiency: 0.9}
+  ac_bus: {type: bus, from: {gen_1: 0.25, gen_2: 0.75}}
+  tru: {type: converter, from: ac_bus, voltage_V: 28, losses: {fixed_W: 100, proportional: 0.1}}
+  dc_bus: {type: bus, from: tru}
+  galley: {type: load, from: ac_bus, profile: {power_W: {table: {time_s: [0, 10, 20], value: [1000, 5000, 2000]}, interpolation: linear}}}
+  avionics: {type: load, from: dc_bus, profile: {current_A: 40}}
+  lights: {type: load, from: dc_bus, profile: {power_W: {sine: {amplitude: 200, frequency_Hz: 0.5, offset: 500}}}}
+"""
+
+
+class Page(HTMLParser):
+    """Every tag with its attributes, and the visible text."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.tags: list[tuple[str, dict[str, str | None]]] = []
+        self.text: list[str] = []
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+
+    def handle_data(self, data):
+        self.text.append(data)
+
+
+def parse(html: str) -> Page:
+    page = Page()
+    page.feed(html)
+    return page
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    path = tmp_path_factory.mktemp("report") / "two.yaml"
+    path.write_text(TWO_FEEDERS)
+    ema, two = pg.load(EMA_DEMO), pg.load(path)
+    return [(ema, pg.solve(ema)), (two, pg.solve(two))]
+
+
+@pytest.fixture(scope="module")
+def mc():
+    return pg.monte_carlo(pg.load(EMA_DEMO), samples=30, seed=1, uncertain=True)
+
+
+@pytest.fixture(scope="module")
+def page(runs, mc):
+    return render_report(runs, window_s=1.0, montecarlo=mc)
+
+
+def test_self_contained(page):
+    doc = parse(page)
+    assert page.startswith("<!DOCTYPE html>")
+    for tag, attrs in doc.tags:
+        for key in ("src", "href", "srcset", "data", "action"):
+            value = attrs.get(key)
+            if value is not None:
+                assert value.startswith(("data:", "#")), (tag, key, value[:60])
+        assert tag not in ("link", "script", "iframe", "object", "embed")
+    assert "http" not in page  # no URL at all, not even in CSS
+    assert "@import" not in page and "url(" not in page
+    assert any(tag == "style" for tag, _ in doc.tags)
+
+
+def test_images_decode_as_png(page):
+    doc = parse(page)
+    images = [attrs for tag, attrs in doc.tags if tag == "img"]
+    # per architecture: graph, sankey, by-domain and the sources' and consumers' power;
+    # per Monte Carlo run: histograms, convergence, band
+    assert len(images) >= 2 * 3 + 2 + 4 + 3
+    for attrs in images:
+        src = attrs["src"]
+        assert src is not None and src.startswith("data:image/png;base64,")
+        data = base64.b64decode(src.split(",", 1)[1], validate=True)
+        assert data[:8] == b"\x89PNG\r\n\x1a\n"
+        width = int.from_bytes(data[16:20], "big")
+        assert attrs["width"] == str(width)
+        assert attrs["alt"]
+
+
+def test_tables_hold_every_node_and_criterion(page, runs):
+    text = "\n".join(parse(page).text)
+    for arch, result in runs:
+        assert arch.name in text
+        criteria = result.criteria(window_s=1.0)
+        for name, c in criteria.items():
+            assert name in text
+            for key in ("average_W", "peak_W", "max_W", "min_W"):
+                assert f"{c[key]:,.1f}" in text, (name, key)
+            assert f"{c['energy_J'] / 1e3:,.2f}" in text
+        for engine, kg in result.fuel_kg().items():
+            assert f"{kg:.4g}" in text, engine
+
+
+def test_comparison_and_escaping(page, runs):
+    assert 'id="comparison"' in page and ">Comparison</h2>" in page
+    assert "two feeders &lt;&amp;&gt;" in page and "two feeders <&>" not in page
+    fuel = [r.fuel_kg()["total"] for _, r in runs]
+    assert f"{(fuel[1] - fuel[0]) / fuel[0]:+.1%}" in page
+    single = render_report(runs[:1], figures=False)
+    assert 'id="comparison"' not in single and "<img" not in single
+
+
+def test_violations_listed(page, runs):
+    _, result = runs[1]
+    assert [v.node for v in result.violations] == ["gen_2"]
+    doc_text = "\n".join(parse(page).text)
+    assert result.violations[0].message in doc_text
+    assert "No limit exceeded" in doc_text  # the EMA demo
+
+
+def test_montecarlo_section(page, mc):
+    assert 'id="mc-1"' in page and "Monte Carlo — EMA demo" in page
+    text = "\n".join(parse(page).text)
+    st = mc.statistics("aileron", "peak_W")
+    for key in ("mean", "std", "p2_5", "p50", "p97_5"):
+        assert f"{st[key]:,.2f}" in text
+    assert "aileron.alpha" in text and "30 samples" in text
+
+
+def test_write_report_and_errors(runs, tmp_path):
+    path = write_report(tmp_path / "out" / "report.html", runs[:1], node_plots=["gen"])
+    text = path.read_text(encoding="utf-8")
+    assert text.count("<img") == 4  # graph, sankey, by domain, gen
+    with pytest.raises(pg.ModelError, match="did you mean 'gen'"):
+        render_report(runs[:1], node_plots=["gne"])
+    with pytest.raises(pg.ModelError, match="at least one"):
+        render_report([])
+    with pytest.raises(pg.ModelError, match="pair"):
+        render_report([runs[0][1]])  # type: ignore[list-item]
+    assert re.search(r"<title>[^<]*EMA demo[^<]*</title>", text)
