@@ -144,6 +144,92 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool) -> None:
         click.echo(comparison_table(runs))
 
 
+def _need_matplotlib() -> None:
+    try:
+        import matplotlib  # noqa: F401
+    except ModuleNotFoundError:
+        from powergraph.errors import PowergraphError
+
+        raise PowergraphError("figures need matplotlib: pip install 'powergraph[plot]'") from None
+
+
+def _phase_option(values: tuple[str, ...]) -> list[tuple[str, float, float]]:
+    from powergraph.errors import ModelError
+
+    phases = []
+    for i, text in enumerate(values):
+        name, _, span = text.partition("=")
+        start, _, stop = span.partition(":")
+        try:
+            phases.append((name, float(start), float(stop)))
+        except ValueError:
+            raise ModelError(f"--phase takes NAME=START:STOP (seconds), not '{text}'",
+                             ("phase", i)) from None
+    return phases
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--kind", type=click.Choice(["node", "domain", "graph", "sankey"]), default="node",
+              show_default=True, help="node power, power by consumer group, architecture, energy flow")
+@click.option("--node", help="node of --kind node (default: the first source)")
+@click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
+              help="window T of the moving-average peak power, s")
+@click.option("--phase", "phases", multiple=True, metavar="NAME=START:STOP",
+              help="a flight phase to shade, s (repeatable; default: the mission's phases)")
+@click.option("--out", required=True, type=click.Path(dir_okay=False),
+              help="FILE.png, FILE.svg or FILE.pdf")
+@guarded
+def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[str, ...],
+         out: str) -> None:
+    """Draw one figure of the nominal run."""
+    _need_matplotlib()
+    import powergraph as pg
+    from powergraph.analysis import plots
+
+    arch = pg.load(file)
+    result = pg.solve(arch)
+    spans = _phase_option(phases) if phases else arch.phases()
+    if kind == "node":
+        fig = plots.node_power(result, node or result.sources[0], window_s, phases=spans)
+    elif kind == "domain":
+        fig = plots.power_by_domain(result, phases=spans)
+    elif kind == "graph":
+        fig = plots.architecture_graph(result, window_s=window_s)
+    else:
+        fig = plots.sankey(result)
+    click.echo(str(plots.save(fig, out)))
+
+
+@main.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--out", "-o", required=True, type=click.Path(dir_okay=False),
+              help="the HTML page to write")
+@click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
+              help="window T of the moving-average peak power, s")
+@click.option("--node", "nodes", multiple=True,
+              help="nodes with a power figure (default: sources and consumers)")
+@click.option("--samples", type=click.IntRange(min=1),
+              help="add a Monte Carlo run of each file with this many samples")
+@click.option("--seed", type=int, default=1, show_default=True, help="seed of the Monte Carlo runs")
+@click.option("--uncertain/--nominal", "uncertain", default=None,
+              help="override the files' uncertain: switch for the Monte Carlo runs")
+@guarded
+def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, ...],
+           samples: int | None, seed: int, uncertain: bool | None) -> None:
+    """One self-contained HTML page: tables, comparison, figures (and Monte Carlo)."""
+    _need_matplotlib()
+    import powergraph as pg
+    from powergraph.analysis.html_report import write_report
+
+    archs = [pg.load(f) for f in files]
+    runs = [(a, pg.solve(a)) for a in archs]
+    mcs = ([pg.monte_carlo(a, samples=samples, seed=seed, window_s=window_s, uncertain=uncertain)
+            for a in archs] if samples else None)
+    path = write_report(Path(out), runs, window_s, mcs, node_plots=list(nodes) or "auto")
+    click.echo(str(path))
+
+
 def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
     import yaml
 

@@ -6,8 +6,19 @@ moment τ_load(t) as the inverse model :func:`~powergraph.nodes.laws.electromech
 Its electrical power depends on how well the controller is tuned (the surface only *follows* the
 reference, with a lag and an error), and it has to be integrated in time with a stiff solver; the
 inverse model computes the power the prescribed motion needs directly, vectorised, with no
-controller at all. :func:`simulate_direct_ema` lets the two be compared (``examples/
-direct_vs_inverse.py``, ``tests/nodes/laws/test_direct_ema.py``).
+controller at all. :func:`simulate_direct_ema` lets the two be compared
+(``examples/direct_vs_inverse.py``, ``tests/nodes/laws/test_direct_ema.py``).
+
+Typical use::
+
+    params = DirectEmaParams.from_ema(arch.nodes["aileron"]).tuned()     # or .detune(4)
+    run = simulate_direct_ema(params, t, phi.value, moment.value, position_ref_rate_rad_per_s=phi.d1)
+    inverse = ema_inverse(t, phi.value, phi.d1, phi.d2, moment.value, **params.inverse_kwargs())
+    run.input_power_W, inverse.input_power_W                             # [W]
+
+Cost: the aileron demo's 20 s at a 0.01 s output grid takes about 1-2.5 s with LSODA (the
+inverse model: 1 ms). The right-hand side is scalar Python; the algebraic outputs are recomputed
+after the integration at the output points only.
 
 Plant (same equations and sign conventions as the inverse model)
 ----------------------------------------------------------------
@@ -36,8 +47,16 @@ smoothstep σ = 3s² − 2s³, s = clip(1 + x/P_ε, 0, 1) of the gear power x = 
 surface torque for c = 1, same sign as τ_s). So σ = 1 (driving, exactly the inverse model's branch)
 for every x ≥ 0, including rest (a held load costs τ_s/(N·η_g) in both models); σ = 0 for
 x ≤ −P_ε; the blend only acts on the back-driven side within P_ε of the switch. The default
-P_ε = 1 W is < 1 % of the aileron actuator's power and is crossed in a few milliseconds.
-``gear_switch_width_W = 0`` is the ideal switch.
+P_ε = 1 W is about 1 % of the aileron actuator's peak power and is crossed in a few
+milliseconds. On the 5° / 0.5 Hz aileron sine of the tests, P_ε = 0.1 W or 10 W instead of
+1 W changes the power by 0.3 % or 1.4 % RMS (all of it at the reversals) and the average power
+by 0.04 % or 0.3 %.
+``gear_switch_width_W = 0`` is the ideal switch, but it is not recommended: where the driving
+acceleration is negative and the back-driven one positive (the gear friction holds the surface for
+a moment at a reversal, which happens at every reversal under a spring-like hinge moment), the
+ideal switch is a sliding mode that the integrator resolves by chattering (measured: a 4 s aileron
+sine took 430 s and 8·10⁷ evaluations with LSODA instead of 0.1 s); the smooth switch turns the
+sticking into a short, well-posed creep inside the band.
 
 Controller (cascade, as in a real servo drive)
 ----------------------------------------------
@@ -171,8 +190,10 @@ class DirectEmaParams:
         K_pI [V/A], K_iI [V/(A·s)].
     speed_kp_As_per_rad, speed_ki_A_per_rad : float or None
         K_pω [A·s/rad], K_iω [A/rad].
-    position_kp_per_s, position_ki_per_s2 : float or None
-        K_pφ [1/s] (surface rate per rad of error), K_iφ [1/s²] (default 0: P controller).
+    position_kp_per_s : float or None
+        K_pφ [1/s] (surface rate per rad of error).
+    position_ki_per_s2 : float
+        K_iφ [1/s²] (default 0: a P position controller).
     velocity_feedforward : bool
         f_v: add N·φ̇_ref to the speed command (default True).
     emf_feedforward : bool
@@ -336,6 +357,9 @@ class DirectEmaParams:
 
     def detune(self, factor: float) -> DirectEmaParams:
         """A copy re-tuned with all three loop bandwidths divided by ``factor`` (≥ 1 detunes).
+
+        The gains are recomputed from :attr:`tuning` (as :meth:`tuned` would with the divided
+        bandwidths and the same speed-integral ratio); gains changed by hand since are discarded.
 
         Raises
         ------
@@ -507,6 +531,10 @@ def _input_function(
 # the model
 
 
+def _zero(x: float) -> float:
+    return 0.0
+
+
 def _clip(u: float, limit: float | None) -> float:
     if limit is None:
         return u
@@ -523,22 +551,36 @@ def _smoothstep(x: float, width: float) -> float:
     return s * s * (3.0 - 2.0 * s)
 
 
+def _gains(p: DirectEmaParams) -> tuple[float, float, float, float, float]:
+    """(K_pI, K_iI, K_pω, K_iω, K_pφ), refusing unset gains."""
+    gains = (
+        p.current_kp_V_per_A,
+        p.current_ki_V_per_As,
+        p.speed_kp_As_per_rad,
+        p.speed_ki_A_per_rad,
+        p.position_kp_per_s,
+    )
+    names = ("current_kp_V_per_A", "current_ki_V_per_As", "speed_kp_As_per_rad",
+             "speed_ki_A_per_rad", "position_kp_per_s")
+    out = []
+    for name, g in zip(names, gains, strict=True):
+        if g is None:
+            raise ValueError(f"DirectEmaParams.{name} is not set: call tuned() or give the gains")
+        out.append(float(g))
+    return out[0], out[1], out[2], out[3], out[4]
+
+
 def _make_model(
     p: DirectEmaParams,
     reference: Callable[[float], tuple[float, float]],
     load: Callable[[float], tuple[float, float]],
 ) -> tuple[Callable[[float, Any], list[float]], Callable[[float, Any], tuple[float, ...]]]:
     """The right-hand side f(t, y) and the algebraic outputs g(t, y) of the closed loop."""
-    for name in ("current_kp_V_per_A", "current_ki_V_per_As", "speed_kp_As_per_rad",
-                 "speed_ki_A_per_rad", "position_kp_per_s"):
-        if getattr(p, name) is None:
-            raise ValueError(f"DirectEmaParams.{name} is not set: call tuned() or give the gains")
+    kp_i, ki_i, kp_w, ki_w, kp_p = _gains(p)
+    ki_p = p.position_ki_per_s2
     r, ind, k = p.resistance_ohm, p.inductance_H, p.torque_constant_Nm_per_A
     j_m, b, n, eta = p.inertia_kgm2, p.viscous_Nms_per_rad, p.gear_ratio, p.gear_efficiency
     j_s = p.surface_inertia_kgm2
-    kp_i, ki_i = float(p.current_kp_V_per_A), float(p.current_ki_V_per_As)  # type: ignore[arg-type]
-    kp_w, ki_w = float(p.speed_kp_As_per_rad), float(p.speed_ki_A_per_rad)  # type: ignore[arg-type]
-    kp_p, ki_p = float(p.position_kp_per_s), p.position_ki_per_s2  # type: ignore[arg-type]
     u_max, i_max, w_max = p.voltage_max_V, p.current_max_A, p.speed_max_rad_per_s
     f_v = 1.0 if p.velocity_feedforward else 0.0
     f_e = 1.0 if p.emf_feedforward else 0.0
@@ -609,7 +651,7 @@ def _tracking_state(
     f_v = 1.0 if p.velocity_feedforward else 0.0
     f_e = 1.0 if p.emf_feedforward else 0.0
     e_w = n * f_v * dphi0 - omega0
-    z_w = i0 - float(p.speed_kp_As_per_rad) * e_w  # type: ignore[arg-type]
+    z_w = i0 - _gains(p)[2] * e_w
     emf = p.torque_constant_Nm_per_A * omega0
     z_i = p.resistance_ohm * i0 + emf - f_e * emf
     return [i0, phi0, dphi0, z_i, z_w, 0.0]
@@ -689,9 +731,10 @@ def simulate_direct_ema(
     if t.ndim != 1 or t.size < 2 or not np.all(np.isfinite(t)) or not np.all(np.diff(t) > 0.0):
         raise ValueError("time_s must be a one-dimensional, finite, strictly increasing grid of >= 2 points")
     reference = _input_function(position_ref_rad, position_ref_rate_rad_per_s, t, "position_ref_rad")
-    load = _input_function(hinge_moment_Nm, None, t, "hinge_moment_Nm") if not callable(
-        hinge_moment_Nm
-    ) else _input_function(hinge_moment_Nm, lambda x: 0.0, t, "hinge_moment_Nm")
+    # the hinge moment's rate is never used: give callables a dummy one (no differencing)
+    load = _input_function(
+        hinge_moment_Nm, _zero if callable(hinge_moment_Nm) else None, t, "hinge_moment_Nm"
+    )
     rhs, outputs = _make_model(params, reference, load)
 
     t0, t1 = float(t[0]), float(t[-1])
