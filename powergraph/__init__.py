@@ -115,7 +115,8 @@ def monte_carlo(
     scheduler
         ``"tcp://host:port"`` of a Dask scheduler, or ``"local"`` for a Dask LocalCluster.
     sampler
-        ``"random"``, ``"lhs"`` (Latin hypercube) or ``"sobol"`` (scrambled).
+        ``"random"``, ``"lhs"`` (Latin hypercube), ``"sobol"`` (scrambled) or ``"saltelli"``
+        (SALib's design for Sobol sensitivity indices; ``samples`` is rounded down to N·(d+2)).
     bands
         Nodes whose power trajectories are kept for bands: a list, ``"all"``, ``None`` or
         ``"auto"`` (every node but the consumers).
@@ -145,6 +146,12 @@ def monte_carlo(
             nominal.power(node)  # a located "did you mean" for unknown names
     if samples < 1:
         raise ModelError("samples must be at least 1", ("samples",))
+    if sampler == "saltelli":  # the design has N·(d + 2) rows: use the largest that fits
+        from powergraph.solver.sampling import saltelli_base, uncertain_parameters
+
+        d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
+            else 0
+        samples = saltelli_base(samples, d) * (d + 2) if d else samples
     plan = Plan(samples=samples, seed=seed, sampler=sampler, window_s=window_s,
                 chunk_size=chunk_size or default_chunk_size(arch.time.points),
                 band_nodes=tuple(band_nodes),

@@ -295,6 +295,14 @@ def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
         rows.append([f"fuel {engine}", "kg", *(f"{s[k]:.5g}" for k in
                                                ("mean", "std", "p2_5", "p50", "p97_5"))])
     lines.append(_table(header, rows, "<<>>>>>"))
+    sensitivity = summary.get("sensitivity")
+    if sensitivity:
+        lines += ["", "Sobol indices of the peak power (S1 first order, ST total):"]
+        sens_rows = []
+        for node, table in sensitivity.items():
+            for parameter, idx in table["peak_W"].items():
+                sens_rows.append([node, parameter, f"{idx['S1']:.3f}", f"{idx['ST']:.3f}"])
+        lines.append(_table(["node", "parameter", "S1", "ST"], sens_rows, "<<>>"))
     exceed = {k: v for k, v in summary["rating_exceedance_probability"].items() if v > 0}
     if exceed:
         lines += ["", "probability that a rating is exceeded: " + ", ".join(
@@ -309,8 +317,9 @@ def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
 @click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
               help="worker processes on this machine (Dask workers with --scheduler local)")
 @click.option("--scheduler", help="Dask scheduler address tcp://HOST:PORT, or 'local' for a LocalCluster")
-@click.option("--sampler", type=click.Choice(["random", "lhs", "sobol"]), default="random",
-              show_default=True)
+@click.option("--sampler", type=click.Choice(["random", "lhs", "sobol", "saltelli"]),
+              default="random", show_default=True,
+              help="saltelli: SALib's design, adds Sobol sensitivity indices to the output")
 @click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
               help="window T of the moving-average peak power, s")
 @click.option("--level", type=click.FloatRange(0, 1, min_open=True, max_open=True), default=0.95,

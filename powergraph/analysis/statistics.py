@@ -106,6 +106,10 @@ class MonteCarloResult:
             "fuel_kg": {"total": describe(self.run.fuel_kg["total"]),
                         **{k: describe(v) for k, v in self.run.fuel_kg.items() if k != "total"}},
             "rating_exceedance_probability": self.exceedance_probability(),
+            **({"sensitivity": {node: {key: self.sobol_indices(node, key)
+                                       for key in ("peak_W", "energy_J")}
+                                for node in self.run.criteria}}
+               if self.run.plan.sampler == "saltelli" else {}),
         }
 
     def normal_fit(self, node: str, key: str) -> NormalFit:
@@ -129,6 +133,32 @@ class MonteCarloResult:
     def exceedance_probability(self) -> dict[str, float]:
         """Per rated node, the fraction of samples in which its rating is exceeded at some time."""
         return {node: float(np.mean(flags)) for node, flags in self.run.exceeded.items()}
+
+    # ------------------------------------------------------------------ sensitivity
+    def sobol_indices(self, node: str, key: str = "peak_W") -> dict[str, dict[str, float]]:
+        """First-order and total Sobol indices of a criterion to each uncertain parameter.
+
+        Needs a run with ``sampler="saltelli"`` (SALib's design; N·(d + 2) samples). Returns
+        ``{parameter: {"S1", "S1_conf", "ST", "ST_conf"}}``: S1, the share of the criterion's
+        variance due to the parameter alone; ST, including its interactions.
+        """
+        if self.run.plan.sampler != "saltelli":
+            raise ModelError("Sobol indices need a run with sampler='saltelli' "
+                             "(CLI: --sampler saltelli)", ("sampler",))
+        from SALib.analyze import sobol
+
+        names = self.parameter_names
+        y = self.criterion(node, key)
+        if not names:
+            return {}
+        if np.ptp(y) == 0:
+            return {n: {"S1": 0.0, "S1_conf": 0.0, "ST": 0.0, "ST_conf": 0.0} for n in names}
+        problem = {"num_vars": len(names), "names": names, "bounds": [[0.0, 1.0]] * len(names)}
+        with np.errstate(all="ignore"):
+            indices = sobol.analyze(problem, y, calc_second_order=False, print_to_console=False,
+                                    seed=self.seed)
+        return {n: {k: float(indices[k][i]) for k in ("S1", "S1_conf", "ST", "ST_conf")}
+                for i, n in enumerate(names)}
 
     # ------------------------------------------------------------------ bands
     def band(self, node: str, level: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -20,8 +20,13 @@ from scipy.stats import qmc
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.uncertainty import Distribution, LogNormal, Normal, TruncNormal, Uniform
 
-Sampler = Literal["random", "lhs", "sobol"]
-SAMPLERS: tuple[str, ...] = ("random", "lhs", "sobol")
+Sampler = Literal["random", "lhs", "sobol", "saltelli"]
+SAMPLERS: tuple[str, ...] = ("random", "lhs", "sobol", "saltelli")
+
+
+def saltelli_base(samples: int, dimensions: int) -> int:
+    """Base sample count N of a Saltelli design of at most ``samples`` runs: N·(d + 2) runs."""
+    return max(1, samples // (dimensions + 2))
 
 
 @dataclass(frozen=True)
@@ -66,6 +71,17 @@ def unit_design(sampler: str, seed: int, samples: int, dimensions: int, start: i
         design = np.array(rows).reshape(stop - start, dimensions)
     elif sampler == "lhs":
         design = qmc.LatinHypercube(d=dimensions, rng=np.random.default_rng(seed)).random(samples)
+        design = design[start:stop]
+    elif sampler == "saltelli":
+        # Saltelli's design for first-order and total Sobol indices (SALib): N·(d + 2) rows.
+        from SALib.sample import sobol as saltelli
+
+        problem = {"num_vars": dimensions, "names": [f"x{i}" for i in range(dimensions)],
+                   "bounds": [[0.0, 1.0]] * dimensions}
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            design = saltelli.sample(problem, saltelli_base(samples, dimensions),
+                                     calc_second_order=False, scramble=True, seed=seed)
         design = design[start:stop]
     elif sampler == "sobol":
         engine = qmc.Sobol(d=dimensions, scramble=True, rng=np.random.default_rng(seed))

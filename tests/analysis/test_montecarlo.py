@@ -186,3 +186,23 @@ def test_cli_json_and_files(write, tmp_path):
     workers = CliRunner().invoke(main, ["montecarlo", str(path), "--samples", "20", "--seed", "4",
                                         "--json", "--workers", "2"])
     assert json.loads(workers.stdout)["nodes"] == data["nodes"]
+
+
+def test_sobol_indices_match_closed_form(write):
+    text = UNCERTAIN.replace("""      alpha: {dist: truncnormal, mean: 1.0, std: 0.2, low: 0.9, high: 1.2}
+""", """      alpha: {dist: uniform, low: 0.9, high: 1.1}
+""")
+    arch = pg.load(write(text))
+    mc = pg.monte_carlo(arch, samples=2500, seed=3, sampler="saltelli", bands=None)
+    assert mc.samples == 2500 // 5 * 5  # N·(d + 2) with d = 3
+    # l1 = V·(α·I + Δ): Var = (V·I·0.1)² + (V·1)² = 2·270², so S1(α) = S1(Δ) = 0.5; l2 ∝ α2.
+    s = mc.sobol_indices("l1", "average_W")
+    assert s["l1.alpha"]["S1"] == pytest.approx(0.5, abs=0.1)
+    assert s["l1.delta"]["S1"] == pytest.approx(0.5, abs=0.1)
+    assert s["l2.alpha"]["ST"] == pytest.approx(0.0, abs=0.05)
+    # the bus sums both: l2's variance (300·0.2/sqrt(12))² vs 2·270² gives S1(l2.alpha) ≈ 0.002
+    bus = mc.sobol_indices("bus", "energy_J")
+    assert bus["l1.alpha"]["ST"] + bus["l1.delta"]["ST"] == pytest.approx(1.0, abs=0.15)
+    assert "sensitivity" in mc.summary()
+    with pytest.raises(pg.ModelError, match="saltelli"):
+        pg.monte_carlo(arch, samples=10, seed=1).sobol_indices("l1")
