@@ -278,6 +278,12 @@ def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, a
         click.echo(sweep_table(records, list(_parse_set(settings))))
 
 
+def _source_names(arch: Any) -> list[str]:
+    from powergraph.nodes.base import NODE_TYPES
+
+    return [n for n, p in arch.nodes.items() if NODE_TYPES[p.type].role == "source"]
+
+
 def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
     from powergraph.analysis.report import _table
 
@@ -335,11 +341,14 @@ def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
 @click.option("--chunk-size", type=click.IntRange(min=1), help="samples solved at once")
 @click.option("--uncertain/--nominal", "uncertain", default=None,
               help="override the architecture's 'uncertain:' switch")
+@click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
+              help="write histogram, band and convergence figures (PNG) of the --band-node nodes "
+                   "(default: the sources) into this folder")
 @guarded
 def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str | None,
                sampler: str, window_s: float, level: float, as_json: bool, band_file: str | None,
                band_nodes: tuple[str, ...], out: str | None, resume: bool, chunk_size: int | None,
-               uncertain: bool | None) -> None:
+               uncertain: bool | None, plot_dir: str | None) -> None:
     """Monte Carlo of the uncertain consumers: criteria distributions and bands."""
     import powergraph as pg
 
@@ -352,6 +361,11 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
     bands: Any = None
     if band_file:
         bands = list(band_nodes) if band_nodes else "auto"
+    if plot_dir:
+        _need_matplotlib()
+        if bands is None:
+            bands = list(band_nodes) if band_nodes else [
+                n for n, p in arch.nodes.items() if n in _source_names(arch)]
     mc = pg.monte_carlo(arch, samples=samples, seed=seed, workers=workers, scheduler=scheduler,
                         sampler=sampler, window_s=window_s, level=level, bands=bands,
                         chunk_size=chunk_size, checkpoint=f"{out}.parts" if out else None,
@@ -361,6 +375,14 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
         shutil.rmtree(f"{out}.parts", ignore_errors=True)  # complete: the checkpoint is spent
     if band_file:
         mc.write_band_csv(Path(band_file))
+    if plot_dir:
+        from powergraph.analysis import plots
+
+        for node in (list(band_nodes) or _source_names(arch)):
+            for kind, fig in (("histogram", plots.montecarlo_histogram(mc, node, "peak_W")),
+                              ("band", plots.montecarlo_band(mc, node)),
+                              ("convergence", plots.montecarlo_convergence(mc, node, "peak_W"))):
+                click.echo(str(plots.save(fig, Path(plot_dir) / f"{node}_{kind}.png")), err=True)
     summary = mc.summary()
     if as_json:
         click.echo(json.dumps(summary, indent=2))
