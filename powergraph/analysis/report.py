@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from powergraph.analysis.breakdown import domain_criteria, phase_criteria
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.result import Result
 
@@ -21,6 +22,12 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
         "nodes": {name: {k: float(criteria[name][k]) for k in CRITERIA_KEYS}
                   for name in result.nodes},
         "fuel_kg": {k: float(v) for k, v in result.fuel_kg().items()},
+        "domains": {domain: {k: float(v[k]) for k in CRITERIA_KEYS}
+                    for domain, v in domain_criteria(result, window_s).items()},
+        **({"phases": {phase: {node: {k: float(c[k]) for k in CRITERIA_KEYS}
+                               for node, c in table.items()}
+                       for phase, table in phase_criteria(result, window_s).items()}}
+           if result.phases else {}),
         "violations": [
             {"node": v.node, "kind": v.kind, "message": v.message, "start_s": v.start_s,
              "stop_s": v.stop_s, "worst": v.worst}
@@ -55,8 +62,13 @@ def criteria_table(summary: dict[str, Any], result: Result) -> str:
                      f"{c['energy_J'] / 1e3:,.2f}"])
     lines.append(_table(header, rows, "<<>>>>>"))
     lines.append("")
+    domains = {k: v for k, v in summary.get("domains", {}).items() if k != "total"}
+    if domains:
+        lines.append("power taken at the engines by domain: " + ", ".join(
+            f"{k} {v['average_W']:,.0f} W average / {v['peak_W']:,.0f} W peak"
+            for k, v in domains.items()))
     fuel = summary["fuel_kg"]
-    lines.append("extra fuel for the offtakes: " + ", ".join(
+    lines.append("fuel for the offtakes: " + ", ".join(
         f"{k} {v:.4g} kg" for k, v in fuel.items()))
     if summary["violations"]:
         lines.append("")

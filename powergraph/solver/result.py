@@ -30,6 +30,8 @@ class NodeResult:
     dissipated_W: Array
     variables: dict[str, Array] = field(default_factory=dict)
     power_variable: str | None = None
+    input_domain: str | None = None  # the domain it is fed with (None for a source)
+    output_domains: tuple[str, ...] = ()
 
     @property
     def power_W(self) -> Array:
@@ -63,6 +65,7 @@ class Result:
     unserved_W: dict[str, Array] = field(default_factory=dict)
     violations: list[Violation] = field(default_factory=list)
     sample_shape: tuple[int, ...] = ()
+    phases: list[tuple[str, float, float]] = field(default_factory=list)  # mission phases
 
     # ------------------------------------------------------------------ access
     def _node(self, name: str) -> NodeResult:

@@ -176,9 +176,12 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
             dissipated_W=np.broadcast_to(flow.dissipated_W, shape),
             variables=dict(flow.variables),
             power_variable=node.power_variable,
+            input_domain=network.graph.nodes[name].get("input_domain"),
+            output_domains=tuple(network.graph.nodes[name].get("output_domains", ())),
         )
     result = Result(
         architecture=network.arch.name, time=ctx.time_s, nodes=nodes,
+        phases=network.arch.phases(),
         edges={k: np.broadcast_to(v, shape) for k, v in final.edges.items()},
         unserved_W={k: np.broadcast_to(v, shape) for k, v in final.unserved.items()},
         sample_shape=ctx.sample_shape,

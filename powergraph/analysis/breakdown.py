@@ -1,0 +1,164 @@
+"""Criteria by domain and by flight phase, and maxima located between grid points.
+
+- :func:`domain_power`: the power taken off the engines (and APUs) split by the domain it serves:
+  ``electrical`` (shaft power into generators), ``hydraulic`` (into engine-driven pumps),
+  ``pneumatic`` (bleed air), other shaft users, and ``mechanical_losses`` (gearboxes): the
+  paper's "mechanical totals at the engines".
+- :func:`phase_criteria`: each node's criteria over each mission phase.
+- :func:`locate_maximum`: the time and value of a node's maximum between grid points — by
+  re-solving the network at chosen instants (exact, for networks without states or filters: the
+  analogue of the paper's event location), or from the C2 spline through the samples otherwise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from powergraph.analysis.criteria import node_criteria
+from powergraph.errors import ModelError
+from powergraph.schema.architecture import ArchitectureBase
+from powergraph.schema.checks import iter_signals
+from powergraph.solver.result import Result
+
+MECHANICAL = "mechanical"
+DOMAIN_NAMES = {"electrical_ac": "electrical", "electrical_dc": "electrical",
+                "hydraulic": "hydraulic", "pneumatic": "pneumatic", "mechanical": "mechanical"}
+
+
+def domain_power(result: Result) -> dict[str, np.ndarray]:
+    """Power at the engines by the domain it serves, W over time; keys sum to ``total``.
+
+    A node fed with shaft power that delivers another domain (generator, engine pump) counts its
+    input for that domain; bleed counts as pneumatic; gearbox losses as ``mechanical_losses``;
+    shaft power to consumers that stay mechanical as ``mechanical``.
+    """
+    shape = (*result.sample_shape, result.time.size)
+    out: dict[str, np.ndarray] = {}
+
+    def add(key: str, value: Any) -> None:
+        out[key] = out.get(key, np.zeros(shape)) + np.broadcast_to(value, shape)
+
+    for r in result.nodes.values():
+        if r.role == "source":
+            if "bleed_power_W" in r.variables:
+                add("pneumatic", r.variables["bleed_power_W"])
+            continue
+        if r.input_domain != MECHANICAL:
+            continue
+        served = [DOMAIN_NAMES.get(d, d) for d in r.output_domains if d != MECHANICAL]
+        if served:
+            add(served[0], r.input_W)
+        elif r.role == "consumer":
+            add("mechanical", r.input_W)
+        else:  # gearboxes: only their losses stay here, their output is counted downstream
+            add("mechanical_losses", np.asarray(r.loss_W) + np.asarray(r.dissipated_W))
+    out["total"] = sum(out.values(), np.zeros(shape))
+    return out
+
+
+def domain_criteria(result: Result, window_s: float = 1.0) -> dict[str, dict[str, Any]]:
+    """:func:`node_criteria` of each :func:`domain_power` series."""
+    return {key: {k: _scalar(v) for k, v in node_criteria(result.time, series, window_s).items()}
+            for key, series in domain_power(result).items()}
+
+
+def phase_criteria(result: Result, window_s: float = 1.0,
+                   phases: list[tuple[str, float, float]] | None = None) -> dict[str, dict[str, Any]]:
+    """``{phase: {node: {average_W, peak_W, max_W, min_W, energy_J}}}`` over each phase.
+
+    The peak window is shortened to the phase's length for phases shorter than ``window_s``.
+    """
+    phases = phases if phases is not None else result.phases
+    if not phases:
+        raise ModelError("phase criteria need the mission's phases (add 'mission:')", ("mission",))
+    t = result.time
+    out: dict[str, dict[str, Any]] = {}
+    for name, start, stop in phases:
+        inside = (t >= start - 1e-9) & (t <= stop + 1e-9)
+        if inside.sum() < 2:
+            continue
+        window = min(window_s, float(t[inside][-1] - t[inside][0]))
+        table: dict[str, Any] = {}
+        for node in result.nodes:
+            power = np.broadcast_to(result.power(node), (*result.sample_shape, t.size))
+            crit = node_criteria(t[inside], power[..., inside], window)
+            table[node] = {k: _scalar(v) for k, v in crit.items()}
+        out[name] = table
+    return out
+
+
+@dataclass(frozen=True)
+class Maximum:
+    """A located maximum: its time [s] and value [W], and how it was found."""
+
+    time_s: float
+    value_W: float
+    method: str  # "re-solve" or "spline"
+
+
+def _restartable(arch: ArchitectureBase) -> bool:
+    """Whether the network can be evaluated at isolated instants: no states, no filters."""
+    from powergraph.nodes.base import NODE_TYPES
+
+    for name, node in arch.nodes.items():
+        if NODE_TYPES[node.type].dynamic:
+            return False
+        for _, signal in iter_signals(node, ("nodes", name)):
+            if getattr(signal, "filter", None) is not None:
+                return False
+    return True
+
+
+def locate_maximum(arch: ArchitectureBase, result: Result, node: str,
+                   xtol_s: float = 1e-10, method: str = "auto") -> Maximum:
+    """The maximum of a node's power between grid points.
+
+    The grid maximum brackets the true one in [t_{k−1}, t_{k+1}]. Where the network can be
+    evaluated at arbitrary instants (:func:`_restartable`), Brent's method maximises the power
+    re-solved there (each evaluation solves the network on three points t ± δ, so numerical time
+    derivatives stay central); otherwise the stationary point of the not-a-knot cubic spline
+    through the samples is taken. ``method`` forces one: ``"re-solve"`` or ``"spline"``.
+    """
+    from scipy.interpolate import CubicSpline
+    from scipy.optimize import minimize_scalar
+
+    t = result.time
+    power = np.asarray(result.power(node), dtype=float)
+    if power.ndim != 1:
+        raise ModelError("locate_maximum works on nominal results", ("nodes", node))
+    k = int(np.argmax(power))
+    lo, hi = float(t[max(k - 1, 0)]), float(t[min(k + 1, t.size - 1)])
+    resolve = _restartable(arch) if method == "auto" else method == "re-solve"
+    if resolve and hi > lo:
+        from powergraph.nodes.base import SolveContext
+        from powergraph.solver.solve import Network, solve_network
+
+        network = Network(arch)
+        delta = 1e-4 * float(t[1] - t[0])
+
+        def negative(time: float) -> float:
+            ctx = SolveContext(np.array([time - delta, time, time + delta]), mission=arch.mission)
+            return -float(np.asarray(solve_network(network, ctx).power(node))[1])
+
+        best = minimize_scalar(negative, bounds=(lo, hi), method="bounded",
+                               options={"xatol": xtol_s})
+        candidates = [(float(best.x), -float(best.fun)), (float(t[k]), float(power[k]))]
+        time, value = max(candidates, key=lambda c: c[1])
+        return Maximum(time, value, "re-solve")
+    spline = CubicSpline(t, power)
+    window = slice(max(k - 1, 0), min(k + 2, t.size))
+    best_t, best_v = float(t[k]), float(power[k])
+    roots = spline.derivative().roots(extrapolate=False)
+    near = roots[(roots >= t[window.start]) & (roots <= t[window.stop - 1])]
+    for root in near:
+        if float(spline(root)) > best_v:
+            best_t, best_v = float(root), float(spline(root))
+    return Maximum(best_t, best_v, "spline")
+
+
+def _scalar(value: Any) -> Any:
+    arr = np.asarray(value)
+    return float(arr) if arr.ndim == 0 else arr
