@@ -46,3 +46,137 @@ presets:
   dc_bus:
     type: bus
     description: DC distribution bus, lossless (cables modelled separately)
+  # ------------------------------------------------------------------ generators (more types)
+  apu_generator_90kva:
+    type: generator
+    description: >
+      A320-family APU generator, 115 VAC 400 Hz three-phase, 90 kVA, driven at constant speed by
+      the APU gearbox (no constant-speed drive, hence a better part-load efficiency than the IDG)
+    kind: ac
+    voltage_V: 115
+    frequency_Hz: 400
+    rating_W: 90000
+    efficiency:
+      map:
+        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
+    references:
+      voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
+      frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
+      rating_W: >
+        A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md); taken
+        as 90 kW at unity power factor.
+      efficiency: engineering estimate (wound-field synchronous generator without a CSD)
+  emergency_generator_5kva:
+    type: generator
+    description: >
+      A320 emergency generator (constant-speed motor/generator on the blue hydraulic system,
+      pressurised by the RAT in flight), 115 VAC 400 Hz, 5 kVA; its shaft input is the
+      hydraulic motor's output (feed it from a hydraulic motor or a gearbox node)
+    kind: ac
+    voltage_V: 115
+    frequency_Hz: 400
+    rating_W: 5000
+    efficiency: 0.85
+    references:
+      voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
+      frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
+      rating_W: >
+        A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md);
+        taken as 5 kW at unity power factor.
+      efficiency: engineering estimate (generator only; the hydraulic motor is not included)
+  vfsg_250kva:
+    type: generator
+    description: >
+      787 variable-frequency starter-generator, 235 VAC (line-to-neutral) three-phase, 250 kVA,
+      two per engine, directly driven (no CSD): the frequency follows the engine speed, 360-800
+      Hz. The preset holds a mid-range 600 Hz; give `frequency_Hz` as a signal in the
+      architecture, e.g. {phase: {taxi_out: 380, climb: 760, cruise: 700}, default: 700}.
+    kind: ac
+    voltage_V: 235
+    frequency_Hz: 600
+    rating_W: 250000
+    efficiency:
+      map:
+        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
+    references:
+      voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
+      frequency_Hz: >
+        787 variable frequency 360-800 Hz (Sinnett 2007; shared/REFERENCES.md); 600 Hz is a
+        placeholder mid-range value (engineering estimate), not a published operating point.
+      rating_W: >
+        787: two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md);
+        taken as 250 kW at unity power factor.
+      efficiency: engineering estimate (directly driven wound-field synchronous generator)
+  # ------------------------------------------------------------------ converters (more types)
+  atru_787:
+    type: converter
+    description: >
+      787 auto-transformer rectifier unit, 235 VAC to +/-270 VDC (four on the aircraft). The
+      bipolar link is modelled pole to pole, voltage_V 540 V, so that current_A = P / 540 V is
+      the pole current; loads taking the +/-270 VDC link must use 540 V as their supply voltage.
+    input: ac
+    output: dc
+    voltage_V: 540
+    rating_W: 150000
+    losses: {fixed_W: 1000, proportional: 0.025}
+    references:
+      input: 787 235 VAC generation (Sinnett 2007; shared/REFERENCES.md)
+      voltage_V: >
+        787 distribution includes +/-270 VDC from four ATRUs (Sinnett 2007; shared/REFERENCES.md);
+        540 V is the pole-to-pole voltage of the +/-270 VDC link.
+      rating_W: engineering estimate (sized for one cabin-air compressor pair or starting)
+      losses: engineering estimate (18-pulse autotransformer rectifier, ~97 % at rated power)
+  static_inverter_1kva:
+    type: converter
+    description: A320 static inverter, 28 VDC (hot battery bus) to 115 VAC 400 Hz single phase, 1 kVA
+    input: dc
+    output: ac
+    voltage_V: 115
+    frequency_Hz: 400
+    rating_W: 1000
+    efficiency: 0.85
+    references:
+      rating_W: >
+        A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md);
+        taken as 1 kW at unity power factor.
+      voltage_V: A320 family type training material (115 VAC 400 Hz; shared/REFERENCES.md)
+      frequency_Hz: A320 family type training material (115 VAC 400 Hz; shared/REFERENCES.md)
+      efficiency: engineering estimate
+  # ------------------------------------------------------------------ distribution
+  ac_feeder_cable_awg0:
+    type: cable
+    description: >
+      Three-phase generator feeder, 20 m of copper AWG 1/0 per phase (e.g. a 90 kVA IDG to its AC
+      bus); loss 3 R I^2 with the line current, drop per phase
+    phases: 3
+    length_m: 20
+    resistance_ohm_per_m: 0.000322
+    max_drop_fraction: 0.035
+    references:
+      length_m: engineering estimate (engine to the electronics bay of a single-aisle aircraft)
+      resistance_ohm_per_m: >
+        engineering estimate: annealed copper AWG 1/0 at 20 deg C, 0.3224 mOhm/m (standard AWG
+        table); tinned stranded aircraft wire is a few per cent higher
+      max_drop_fraction: engineering estimate (about 4 V of 115 V)
+  dc_cable_awg8:
+    type: cable
+    description: >
+      28 VDC branch circuit, 10 m loop of copper AWG 8 (a consumer of up to about 40 A: 1 V drop
+      at 48 A); a TRU-to-bus feeder of 200 A needs a thicker gauge
+    length_m: 10
+    resistance_ohm_per_m: 0.00206
+    max_drop_fraction: 0.036
+    references:
+      length_m: engineering estimate
+      resistance_ohm_per_m: >
+        engineering estimate: annealed copper AWG 8 at 20 deg C, 2.061 mOhm/m (standard AWG table)
+      max_drop_fraction: engineering estimate (about 1 V of 28 V)
+  bus_tie_contactor:
+    type: contactor
+    description: >
+      Bus tie (or line) contactor: closed: 1 or a 0/1 signal (a table with interpolation: hold);
+      open, the demand behind it is unserved. For a transfer to another generator use
+      time-varying shares on the bus instead (see powergraph/nodes/distribution.py).
+    closed: 1

@@ -4,11 +4,14 @@ from powergraph.nodes import (  # noqa: F401  (registers)
     apu,
     battery,
     consumers,
+    distribution,
     electrical,
+    electrical_loads,
     engine,
     gearbox,
     hydraulic,
     pneumatic,
+    thermal,
 )
 from powergraph.nodes.base import NODE_TYPES, Flow, Node, SolveContext, register
 

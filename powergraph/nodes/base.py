@@ -57,6 +57,9 @@ class Flow:
     dissipated_W: Array | float = 0.0
     variables: dict[str, Array] = field(default_factory=dict)
     supply_ratio: Array | None = None  # dynamic sources: the fraction of the demand they can meet
+    # demand the node cannot pass upstream (an open contactor): input = output + loss +
+    # dissipated − unserved; reported as an "unserved" violation
+    unserved_W: Array | float = 0.0
 
 
 class Ambient(NamedTuple):

@@ -101,6 +101,8 @@ class Network:
                 raise ModelError(str(exc), node.loc) from exc
             out.flows[name] = flow
             out.outputs[name] = output
+            if np.any(np.asarray(flow.unserved_W) != 0):
+                out.unserved[name] = np.broadcast_to(flow.unserved_W, ctx.shape)
             self._split(name, flow.input_W, limits, out)
         return out
 
@@ -128,7 +130,7 @@ class Network:
         # where no free feeder carries a share, the deficit is not served
         unserved = deficit * (np.asarray(free_total) <= 0)
         if np.any(unserved != 0):
-            out.unserved[name] = np.asarray(unserved)
+            out.unserved[name] = out.unserved.get(name, 0.0) + np.asarray(unserved)
 
 
 class _Pass:

@@ -54,6 +54,17 @@ EXTRA: dict[str, dict[str, Any]] = {
                                                  "offset": 0.5}}},
     "wing_anti_ice": {"active": {"sine": {"amplitude": 0.5, "frequency_Hz": 0.2, "offset": 0.5}}},
     "apu": {},
+    "cable": {},
+    "contactor": {},
+    "ecs_compressor": {"supply": None, "supply_voltage_V": None,
+                       "profile": {"mass_flow_kg_per_s": {"sine": {"amplitude": 0.1, "frequency_Hz": 0.2,
+                                                                   "offset": 0.5}}}},
+    "ice_protection": {"supply_voltage_V": None,
+                       "profile": {"enabled": {"table": {"time_s": [0, 5, 20], "value": [0, 1, 1]},
+                                               "interpolation": "hold"}}},
+    "thermal_ema": {"profile": {"position_rad": SINE,
+                                "hinge_moment_Nm": {"sine": {"amplitude": 800, "frequency_Hz": 0.5,
+                                                             "offset": 100}}}},
 }
 
 PRESETS = load_presets([builtin_library_dir()])

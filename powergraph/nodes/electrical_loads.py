@@ -1,0 +1,170 @@
+"""Electrical consumers of the airframe systems: ``ecs_compressor`` (electric cabin-air
+compressor of a bleedless ECS) and ``ice_protection`` (electrothermal wing ice protection).
+
+Simple consumers (galleys, avionics, fuel pumps, lights) are ``load`` presets in
+``library/electrical_loads.yaml``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+
+from powergraph.nodes.base import Effort, Flow, SolveContext, as_array, register, voltage_of
+from powergraph.nodes.consumers import ElectricalConsumer, ElectricalConsumerParams
+from powergraph.nodes.laws.ecs import (
+    CABIN_8000FT_PA,
+    cabin_pressure_Pa,
+    compressor_power,
+    intake_pressure_Pa,
+)
+from powergraph.nodes.laws.thermal import ice_protection_power
+from powergraph.schema.base import Strict
+from powergraph.schema.signals import Signal
+
+
+# ---------------------------------------------------------------------------- ECS compressor
+class CompressorProfile(Strict):
+    mass_flow_kg_per_s: Signal = Field(description="fresh-air mass flow it delivers, kg/s")
+    pressure_ratio: Signal | None = Field(
+        None, description="delivery / intake pressure; overrides the pressure schedule")
+
+
+class EcsCompressorParams(ElectricalConsumerParams):
+    type: Literal["ecs_compressor"]
+    isentropic_efficiency: float = Field(gt=0, le=1, description="compressor isentropic efficiency")
+    drive_efficiency: float = Field(
+        gt=0, le=1, description="motor and motor-drive (inverter) efficiency, shaft / electrical")
+    cabin_pressure_Pa: Signal | None = Field(
+        None, description="cabin pressure, Pa (default: max(ambient, min_cabin_pressure_Pa))")
+    min_cabin_pressure_Pa: PositiveFloat = Field(
+        CABIN_8000FT_PA, description="cabin pressure at the maximum cabin altitude, Pa "
+                                     "(default 8 000 ft ISA, 75 262 Pa)")
+    delivery_pressure_ratio: float = Field(
+        1.0, ge=1, description="delivery pressure / cabin pressure (pack, ducts, mixer losses)")
+    intake_recovery: float = Field(
+        1.0, ge=0, le=1, description="recovered fraction of the dynamic pressure at the intake "
+                                     "(1: total pressure, 0: static)")
+    profile: CompressorProfile
+
+
+@register
+class EcsCompressor(ElectricalConsumer):
+    """Electric cabin-air compressor: P = ṁ·c_p·T_t·(PR^((γ−1)/γ) − 1)/(η_is·η_drive).
+
+    Intake at the ambient total temperature T_t and the pressure p_∞ + r·(p_t − p_∞) (mission
+    ambient; sea level static without a mission); PR = delivery_pressure_ratio·p_cabin / p_in,
+    clipped at 1, unless ``profile.pressure_ratio`` gives it. Uncertainty acts on the supply
+    current (I' = α·I + ΔI; at a fixed voltage α is the same as scaling the mass flow).
+    Variables: ``current_A``, ``mass_flow_kg_per_s``, ``pressure_ratio``, ``inlet_temperature_K``,
+    ``outlet_temperature_K``, ``shaft_power_W``, ``drive_loss_W``.
+    """
+
+    type_name = "ecs_compressor"
+    Params = EcsCompressorParams
+    params: EcsCompressorParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        loc = (*self.loc, "profile")
+        amb = ctx.ambient()
+        mdot = ctx.signal((*loc, "mass_flow_kg_per_s"), p.profile.mass_flow_kg_per_s).value
+        if p.profile.pressure_ratio is not None:
+            pr = ctx.signal((*loc, "pressure_ratio"), p.profile.pressure_ratio).value
+        else:
+            if p.cabin_pressure_Pa is not None:
+                cabin = ctx.signal((*self.loc, "cabin_pressure_Pa"), p.cabin_pressure_Pa).value
+            else:
+                cabin = cabin_pressure_Pa(amb.pressure_Pa, p.min_cabin_pressure_Pa)
+            intake = intake_pressure_Pa(amb.pressure_Pa, amb.total_pressure_Pa, p.intake_recovery)
+            pr = p.delivery_pressure_ratio * cabin / intake
+        state = compressor_power(mdot, amb.total_temperature_K, pr, p.isentropic_efficiency,
+                                 p.drive_efficiency)
+        voltage = voltage_of(self, upstream)
+        current = ctx.uncertain_flow(self.name, state.electrical_power_W / voltage)
+        power = as_array(ctx, voltage * current)
+        variables = {
+            "current_A": as_array(ctx, current),
+            "mass_flow_kg_per_s": as_array(ctx, mdot),
+            "pressure_ratio": as_array(ctx, state.pressure_ratio),
+            "inlet_temperature_K": as_array(ctx, amb.total_temperature_K),
+            "outlet_temperature_K": as_array(ctx, state.outlet_temperature_K),
+            "shaft_power_W": as_array(ctx, state.shaft_power_W),
+            "drive_loss_W": as_array(ctx, state.electrical_power_W - state.shaft_power_W),
+        }
+        return Flow(power, variables=variables)
+
+
+# ---------------------------------------------------------------------------- ice protection
+class CyclicDeicing(Strict):
+    """Shed zones heated one at a time, ``heat_s`` each, the sequence restarting every
+    ``period_s`` from switch-on."""
+
+    zones: PositiveInt = Field(description="number of shed zones the area is split into")
+    heat_s: PositiveFloat = Field(description="heating time of one zone, s")
+    period_s: PositiveFloat = Field(description="cycle period, s (>= zones·heat_s)")
+
+    @model_validator(mode="after")
+    def _fits(self) -> CyclicDeicing:
+        if self.zones * self.heat_s > self.period_s * (1 + 1e-12):
+            raise ValueError(f"zones·heat_s = {self.zones * self.heat_s:g} s does not fit in "
+                             f"period_s = {self.period_s:g} s")
+        return self
+
+
+class PartingStrip(Strict):
+    """Continuously heated parting strip along the stagnation line."""
+
+    power_density_W_per_m2: NonNegativeFloat
+    area_m2: NonNegativeFloat
+
+
+class IceProfile(Strict):
+    # not `on`: YAML 1.1 reads an unquoted `on:` key as the boolean true
+    enabled: Signal = Field(description="1 where the system is switched on, 0 off (on where >= 0.5)")
+
+
+class IceProtectionParams(ElectricalConsumerParams):
+    type: Literal["ice_protection"]
+    power_density_W_per_m2: NonNegativeFloat = Field(
+        description="heater power per protected area, W/m²")
+    area_m2: NonNegativeFloat = Field(description="protected (heated) area, m²")
+    cyclic: CyclicDeicing | None = Field(
+        None, description="cyclic de-icing of shed zones; continuous anti-icing without it")
+    parting_strip: PartingStrip | None = None
+    profile: IceProfile
+
+
+@register
+class IceProtection(ElectricalConsumer):
+    """Electrothermal ice protection: P = enabled·(q·A·z(t) + q_ps·A_ps).
+
+    z = 1 continuously (anti-icing), or in cyclic de-icing 1/zones while a zone heats and 0 in
+    the dwell (see :func:`powergraph.nodes.laws.thermal.ice_protection_power`). Uncertainty acts
+    on the supply current. Variables: ``current_A``, ``active_zone``, ``heater_power_W``.
+    """
+
+    type_name = "ice_protection"
+    Params = IceProtectionParams
+    params: IceProtectionParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        p = self.params
+        on = ctx.signal((*self.loc, "profile", "enabled"), p.profile.enabled).value
+        cyc = p.cyclic
+        strip = p.parting_strip
+        state = ice_protection_power(
+            ctx.time_s, on, p.power_density_W_per_m2, p.area_m2,
+            zones=cyc.zones if cyc else None, heat_s=cyc.heat_s if cyc else None,
+            period_s=cyc.period_s if cyc else None,
+            parting_strip_W=strip.power_density_W_per_m2 * strip.area_m2 if strip else 0.0)
+        voltage = voltage_of(self, upstream)
+        current = ctx.uncertain_flow(self.name, state.power_W / voltage)
+        variables = {
+            "current_A": as_array(ctx, current),
+            "active_zone": as_array(ctx, state.active_zone),
+            "heater_power_W": as_array(ctx, state.power_W),
+        }
+        return Flow(as_array(ctx, voltage * current), variables=variables)

@@ -1,0 +1,163 @@
+"""Distribution laws: the resistive feeder cable (DC, single-phase or balanced three-phase AC).
+
+Inverse formulation
+-------------------
+The backward pass knows the power the consumers draw at the *load end* of the cable, P_out, and
+the forward pass knows the voltage V the feeder imposes at the *source end*. A cable of resistance
+R per conductor path then carries the current I that solves
+
+.. math:: P_\\mathrm{out} = m\\,(V\\,I - R\\,I^2)
+
+with m = 1 for DC and single-phase AC (R the loop resistance: feed and return conductors) and
+m = 3 for a balanced three-phase AC feeder (V the line-to-neutral RMS voltage, R the resistance of
+one phase conductor, I the line current, a neutral carrying no current). The cable draws
+P_in = m·V·I from its feeder, loses m·R·I² and the load end sees V − R·I (voltage drop R·I).
+Unity power factor is assumed (real power only): at a lagging power factor the line current and
+so the loss would be larger.
+
+Of the two roots the physical one is the small-current branch,
+
+.. math:: I = \\frac{2\\,p}{V + \\sqrt{V^2 - 4\\,R\\,p}},\\qquad p = P_\\mathrm{out}/m,
+
+written without cancellation (it tends to p/V for R·p ≪ V² and is exact for R = 0). It holds for
+power flowing back too (p < 0: I < 0, and the cable still loses R·I² > 0). Beyond
+p > V²/(4R) (half the source voltage dropped in the cable) no current can deliver the power:
+the law refuses it.
+
+All functions are vectorised: scalar-or-array in, ndarray out, time on the last axis and any
+leading (Monte Carlo sample) axes broadcast; they never write into their inputs.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["CableFlow", "cable_flow", "cable_resistance"]
+
+FloatArray = NDArray[np.float64]
+
+
+class CableFlow(NamedTuple):
+    """Result of :func:`cable_flow`, every field of the broadcast shape."""
+
+    current_A: FloatArray
+    """I, line (per-phase) current [A], negative when power flows back."""
+    input_W: FloatArray
+    """P_in = P_out + m·R·I² (= m·V·I), power drawn at the source end [W]."""
+    loss_W: FloatArray
+    """m·R·I², ohmic loss [W] (≥ 0)."""
+    voltage_drop_V: FloatArray
+    """R·I, drop from the source end to the load end [V] (negative: the load end is higher)."""
+    load_voltage_V: FloatArray
+    """V − R·I, voltage at the load end [V]."""
+    drop_fraction: FloatArray
+    """R·I / V [-]."""
+
+
+def cable_resistance(
+    resistance_ohm: float | None = None,
+    length_m: float | None = None,
+    resistance_ohm_per_m: float | None = None,
+) -> float:
+    """The cable's resistance: given directly, or length × resistance per length.
+
+    .. math:: R = \\ell\\,r'
+
+    Parameters
+    ----------
+    resistance_ohm : float, optional
+        R [Ω], when given directly.
+    length_m : float, optional
+        ℓ, conductor path length [m] (for DC: feed plus return, unless the structure returns).
+    resistance_ohm_per_m : float, optional
+        r', resistance per metre of conductor [Ω/m].
+
+    Raises
+    ------
+    ValueError
+        Unless exactly one of ``resistance_ohm`` and the pair (``length_m``,
+        ``resistance_ohm_per_m``) is given, or if a value is negative or not finite.
+    """
+    pair = (length_m, resistance_ohm_per_m)
+    if resistance_ohm is not None:
+        if any(v is not None for v in pair):
+            raise ValueError("give either resistance_ohm or length_m with resistance_ohm_per_m")
+        value = float(resistance_ohm)
+    else:
+        if any(v is None for v in pair):
+            raise ValueError("give resistance_ohm, or both length_m and resistance_ohm_per_m")
+        value = float(length_m) * float(resistance_ohm_per_m)  # type: ignore[arg-type]
+    if not np.isfinite(value) or value < 0:
+        raise ValueError(f"the cable resistance must be finite and >= 0, got {value:g} ohm")
+    return value
+
+
+def cable_flow(
+    output_W: ArrayLike,
+    voltage_V: ArrayLike,
+    resistance_ohm: ArrayLike,
+    phases: int = 1,
+) -> CableFlow:
+    """Current, loss and voltage drop of a cable delivering ``output_W`` at its load end.
+
+    .. math::
+
+        p = P_\\mathrm{out}/m,\\qquad I = \\frac{2\\,p}{V + \\sqrt{V^2 - 4Rp}},\\qquad
+        P_\\mathrm{loss} = m\\,R\\,I^2,\\qquad P_\\mathrm{in} = m\\,V\\,I
+        = P_\\mathrm{out} + P_\\mathrm{loss},\\qquad \\Delta U = R\\,I
+
+    Parameters
+    ----------
+    output_W : array_like
+        P_out, power delivered at the load end [W] (all phases together).
+    voltage_V : array_like
+        V > 0, source-end voltage: DC, or AC RMS (line-to-neutral for three phases) [V].
+    resistance_ohm : array_like
+        R ≥ 0: loop resistance (m = 1) or one phase conductor's resistance (m = 3) [Ω].
+    phases : {1, 3}
+        m: 1 for DC and single-phase AC, 3 for a balanced three-phase feeder.
+
+    Returns
+    -------
+    CableFlow
+        Current, input power, loss, drop, load-end voltage and drop fraction.
+
+    Raises
+    ------
+    ValueError
+        If ``phases`` is not 1 or 3, V ≤ 0, R < 0, or the demanded power exceeds the most the
+        cable can deliver, m·V²/(4R) (the message gives the first offending value).
+    """
+    if phases not in (1, 3):
+        raise ValueError(f"phases must be 1 or 3, got {phases}")
+    p_out = np.asarray(output_W, dtype=float)
+    v = np.asarray(voltage_V, dtype=float)
+    r = np.asarray(resistance_ohm, dtype=float)
+    if not np.all(v > 0):
+        raise ValueError("the cable's feeding voltage must be > 0")
+    if not np.all(r >= 0):
+        raise ValueError("the cable resistance must be >= 0")
+    p = p_out / phases
+    disc = v * v - 4.0 * r * p
+    if np.any(disc < 0):
+        bad = np.broadcast_to(disc < 0, np.broadcast_shapes(disc.shape, p.shape))
+        k = np.unravel_index(int(np.argmax(bad)), bad.shape)
+        p_max = np.broadcast_to(phases * v * v / np.where(r > 0, 4.0 * r, np.inf), bad.shape)[k]
+        raise ValueError(
+            f"the cable cannot deliver {np.broadcast_to(p_out, bad.shape)[k]:.6g} W: at most "
+            f"m·V²/(4R) = {p_max:.6g} W (half the voltage dropped in the cable); "
+            "use a thicker or shorter cable")
+    current = 2.0 * p / (v + np.sqrt(disc))
+    drop = r * current
+    loss = phases * r * current * current
+    return CableFlow(
+        current_A=current,
+        input_W=np.asarray(p_out + loss, dtype=float),  # = m·V·I to round-off
+        loss_W=np.asarray(loss, dtype=float),
+        voltage_drop_V=np.asarray(drop, dtype=float),
+        load_voltage_V=np.asarray(v - drop, dtype=float),
+        drop_fraction=np.asarray(drop / v, dtype=float),
+    )

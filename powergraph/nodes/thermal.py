@@ -1,0 +1,139 @@
+"""Thermal dynamics: ``thermal_ema``, the inverse EMA with a winding temperature state.
+
+The motor current is torque-driven (I = τ_m/k from the motion and load, independent of the
+temperature), but the copper resistance and so the voltage and power rise as the winding heats:
+
+    R(T) = R_ref·(1 + α·(T − T_ref))        C·dT/dt = R(T)·I² − (T − T_amb)/R_th
+    U = R(T)·I + L·dI/dt + k·N·φ̇           P_in = U·I/η_pe (P_m ≥ 0)
+
+T is integrated with ``scipy.integrate.solve_ivp`` when the backward pass reaches the node (a
+dynamic consumer); ``motor.resistance_ohm`` is R_ref at ``thermal.reference_temperature_K``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, PositiveFloat
+
+from powergraph.nodes.base import Effort, Flow, SolveContext, as_array, register
+from powergraph.nodes.consumers import ElectricalConsumer, EmaParams
+from powergraph.nodes.laws.efficiency import constant_efficiency
+from powergraph.nodes.laws.electromechanical import dc_motor_voltage, ema_inverse
+from powergraph.nodes.laws.thermal import (
+    COPPER_ALPHA_PER_K,
+    winding_resistance,
+    winding_temperature,
+)
+from powergraph.schema.base import Strict
+from powergraph.schema.signals import Signal
+
+
+class WindingThermal(Strict):
+    """First-order thermal model of the motor winding."""
+
+    capacity_J_per_K: PositiveFloat = Field(description="heat capacity of the winding, J/K")
+    resistance_K_per_W: PositiveFloat = Field(
+        description="thermal resistance from the winding to the ambient, K/W")
+    alpha_per_K: float = Field(COPPER_ALPHA_PER_K, ge=0,
+                               description="temperature coefficient of resistance, 1/K (copper)")
+    reference_temperature_K: PositiveFloat = Field(
+        293.15, description="temperature at which motor.resistance_ohm holds, K")
+    initial_temperature_K: PositiveFloat | None = Field(
+        None, description="winding temperature at the start, K (default: the ambient's)")
+    ambient_temperature_K: Signal | None = Field(
+        None, description="temperature the winding rejects heat to, K (default: ISA static "
+                          "temperature of the mission, 288.15 K without one)")
+    max_temperature_K: PositiveFloat | None = Field(
+        None, description="winding temperature limit, K: flagged as over_temperature")
+    max_step_s: PositiveFloat | None = Field(
+        None, description="integrator's largest step, s (default: 10 output steps)")
+    rtol: PositiveFloat = Field(1e-6, description="integrator's relative tolerance")
+    atol_K: PositiveFloat = Field(1e-6, description="integrator's absolute tolerance, K")
+
+
+class ThermalEmaParams(EmaParams):
+    type: Literal["thermal_ema"]  # type: ignore[assignment]
+    thermal: WindingThermal
+
+
+@register
+class ThermalEma(ElectricalConsumer):
+    """Inverse EMA whose winding resistance follows a winding temperature integrated over time.
+
+    Same parameters as ``ema`` plus ``thermal``; uncertainty acts on the motor current, which
+    then also heats the winding. Variables: those of ``ema`` plus ``winding_temperature_K``,
+    ``winding_resistance_ohm``, ``copper_loss_W``, ``heat_rejected_W`` and, with
+    ``max_temperature_K``, ``over_temperature`` (0/1).
+    """
+
+    type_name = "thermal_ema"
+    Params = ThermalEmaParams
+    dynamic = True
+    params: ThermalEmaParams
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        return self.integrate(ctx, output_W, upstream, limit=False)
+
+    def _ambient_K(self, ctx: SolveContext) -> np.ndarray:
+        spec = self.params.thermal.ambient_temperature_K
+        if spec is None:
+            return np.asarray(ctx.ambient().temperature_K, dtype=float)
+        value = ctx.signal((*self.loc, "thermal", "ambient_temperature_K"), spec).value
+        return np.broadcast_to(np.asarray(value, dtype=float), ctx.time_s.shape)
+
+    def integrate(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort,
+                  limit: bool) -> Flow:
+        """Integrate the winding temperature under the torque-driven current (a consumer: the
+        demand ``output_W`` is zero and ``limit`` does not apply)."""
+        p = self.params
+        th = p.thermal
+        loc = (*self.loc, "profile")
+        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
+        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        motor = p.motor
+        state = ema_inverse(
+            ctx.time_s, phi.value, phi.d1, phi.d2, moment,
+            resistance_ohm=motor.resistance_ohm, inductance_H=motor.inductance_H,
+            torque_constant_Nm_per_A=motor.torque_constant_Nm_per_A,
+            inertia_kgm2=motor.inertia_kgm2, viscous_Nms_per_rad=motor.viscous_Nms_per_rad,
+            gear_ratio=p.gear.ratio, gear_efficiency=p.gear.efficiency,
+            surface_inertia_kgm2=p.surface_inertia_kgm2,
+            electronics_efficiency=p.electronics_efficiency, regeneration=p.regeneration,
+            current_transform=lambda current: ctx.uncertain_flow(self.name, current),
+        )
+        ambient = self._ambient_K(ctx)
+        t0 = th.initial_temperature_K if th.initial_temperature_K is not None else float(ambient[0])
+        temperature = winding_temperature(
+            ctx.time_s, state.current_A, resistance_ohm=motor.resistance_ohm,
+            alpha_per_K=th.alpha_per_K, reference_temperature_K=th.reference_temperature_K,
+            capacity_J_per_K=th.capacity_J_per_K, resistance_K_per_W=th.resistance_K_per_W,
+            ambient_temperature_K=ambient, initial_temperature_K=t0, max_step_s=th.max_step_s,
+            rtol=th.rtol, atol=th.atol_K)
+        resistance = winding_resistance(motor.resistance_ohm, th.alpha_per_K, temperature,
+                                        th.reference_temperature_K)
+        current = state.current_A
+        voltage = dc_motor_voltage(current, state.current_rate_A_per_s,
+                                   state.motor_speed_rad_per_s, resistance, motor.inductance_H,
+                                   motor.torque_constant_Nm_per_A)
+        flow = constant_efficiency(voltage * current, p.electronics_efficiency,
+                                   bidirectional=p.regeneration)
+        variables = {
+            "current_A": as_array(ctx, current),
+            "motor_voltage_V": as_array(ctx, voltage),
+            "motor_torque_Nm": as_array(ctx, state.motor_torque_Nm),
+            "motor_speed_rad_per_s": as_array(ctx, state.motor_speed_rad_per_s),
+            "surface_power_W": as_array(ctx, state.surface_power_W),
+            "braking_W": as_array(ctx, flow.dissipated_W),
+            "winding_temperature_K": as_array(ctx, temperature),
+            "winding_resistance_ohm": as_array(ctx, resistance),
+            "copper_loss_W": as_array(ctx, resistance * current**2),
+            "heat_rejected_W": as_array(ctx, (temperature - ambient) / th.resistance_K_per_W),
+        }
+        if th.max_temperature_K is not None:
+            variables["over_temperature"] = as_array(
+                ctx, (temperature > th.max_temperature_K).astype(float))
+        if "voltage_V" in upstream:
+            variables["supply_current_A"] = as_array(ctx, flow.input_W / upstream["voltage_V"])
+        return Flow(as_array(ctx, flow.input_W), variables=variables)
