@@ -124,8 +124,9 @@ class Contactor(Node):
     """Ideal switch: passes its consumers' demand where closed, nothing where open.
 
     Where open, the demand behind it is not served: it is reported as the variable
-    ``unserved_W``, collected by the solver as unserved demand (reported as a violation). Variables: ``closed`` (0/1), ``unserved_W``,
-    ``current_A``. Lossless (add a ``cable`` for contact and wiring resistance).
+    ``unserved_W``, collected by the solver as unserved demand (reported as a violation).
+    Variables: ``closed`` (0/1), ``unserved_W``, ``current_A``. Lossless (add a ``cable`` for
+    contact and wiring resistance).
     """
 
     type_name = "contactor"
