@@ -24,7 +24,7 @@ with results bitwise independent of the blocking.
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -205,8 +205,21 @@ class _Plan(NamedTuple):
     lower: _Located
 
 
+_LAST_PLAN: list[Any] = []  # (t, T, tol, plan) of the last call: nodes of one result share it
+
+
 def _plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:
-    """The :class:`_Plan` of a checked window ``T`` (1-D work only)."""
+    """The :class:`_Plan` of a checked window ``T`` (1-D work only), reused while the same
+    (read-only) time grid comes back, as it does for every node of one result."""
+    if _LAST_PLAN and _LAST_PLAN[0] is t and _LAST_PLAN[1] == T and _LAST_PLAN[2] == tol \
+            and not t.flags.writeable:
+        return _LAST_PLAN[3]  # type: ignore[no-any-return]
+    plan = _make_plan(t, h, T, tol)
+    _LAST_PLAN[:] = [t, T, tol, plan]
+    return plan
+
+
+def _make_plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:
     n = t.size
     tol = min(tol, 0.25 * T)
     t_first = t[0] + T

@@ -453,6 +453,52 @@ def _fine_step(signal: Signal) -> float:
     return math.inf
 
 
+MAX_EXACT_BREAKPOINTS = 20_000  # beyond, the fine-grid method (a Python loop per breakpoint)
+
+
+def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
+                     cutoff_Hz: float) -> SignalValue | None:
+    """The filter's exact response to a linear table, or None when it has too many samples.
+
+    The input is linear between breakpoints B (t₀, the samples inside the grid, t_end). On a
+    segment u = u_j + s_j·τ the cascade w' = ω(u − w), y' = ω(w − y) has the particular solution
+    w_p = u − s_j/ω, y_p = u − 2s_j/ω, and the deviations decay as e_w(τ) = e_w0·e^{−ωτ},
+    e_y(τ) = (e_y0 + ω·e_w0·τ)·e^{−ωτ}. States are carried from breakpoint to breakpoint (a short
+    loop), then evaluated at every grid time at once.
+    """
+    times, _ = _data(signal)
+    inside = times[(times > t[0]) & (times < t[-1])]
+    if inside.size + 2 > MAX_EXACT_BREAKPOINTS:
+        return None
+    omega = 2.0 * math.pi * cutoff_Hz
+    b = np.concatenate([[t[0]], inside, [t[-1]]])
+    u = _raw_value(signal, b)
+    slope = np.diff(u) / np.diff(b)
+    w_k = np.empty(b.size - 1)
+    y_k = np.empty(b.size - 1)
+    w, y = float(u[0]), float(u[0])  # steady state at t₀
+    for j in range(b.size - 1):
+        w_k[j], y_k[j] = w, y
+        sj, dt = float(slope[j]), float(b[j + 1] - b[j])
+        ew = w - (u[j] - sj / omega)
+        ey = y - (u[j] - 2.0 * sj / omega)
+        decay = math.exp(-omega * dt)
+        w = u[j + 1] - sj / omega + ew * decay
+        y = u[j + 1] - 2.0 * sj / omega + (ey + omega * ew * dt) * decay
+    k = np.clip(np.searchsorted(b, t, side="right") - 1, 0, b.size - 2)
+    tau = t - b[k]
+    sk, uk = slope[k], u[k]
+    ew = w_k[k] - (uk - sk / omega)
+    ey = y_k[k] - (uk - 2.0 * sk / omega)
+    decay = np.exp(-omega * tau)
+    u_t = uk + sk * tau
+    w_t = u_t - sk / omega + ew * decay
+    y_t = u_t - 2.0 * sk / omega + (ey + omega * ew * tau) * decay
+    dy = omega * (w_t - y_t)
+    ddy = omega**2 * (u_t - y_t) - 2.0 * omega * dy
+    return SignalValue(y_t, dy, ddy)
+
+
 def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:
     if t.size == 1:
         return SignalValue(_raw_value(signal, t), np.zeros(1), np.zeros(1))
@@ -460,7 +506,12 @@ def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:
     span = float(t[-1] - t[0])
     target = min(_fine_step(signal), float(steps.min()), 1.0 / (POINTS_PER_PERIOD * cutoff_Hz))
     intervals = t.size - 1
-    if float(np.ptp(steps)) <= _UNIFORM_RTOL * span / intervals:
+    uniform = float(np.ptp(steps)) <= _UNIFORM_RTOL * span / intervals
+    if isinstance(signal, (TableSignal, CsvSignal)) and signal.interpolation == "linear":
+        exact = _linear_filtered(signal, t, cutoff_Hz)
+        if exact is not None:
+            return exact
+    if uniform:
         # Integer refinement of a uniform t: sample the output exactly at t.
         refine = max(1, math.ceil(span / intervals / target * (1.0 - 1e-9)))
         refine = min(refine, max(1, (FINE_GRID_CAP - 1) // intervals))

@@ -56,8 +56,10 @@ class TimeGrid(Strict):
         return round((self.stop - self.start_s) / self.step_s) + 1
 
     def grid(self) -> np.ndarray:
-        """The time grid, s."""
-        return self.start_s + self.step_s * np.arange(self.points, dtype=float)
+        """The time grid, s (read-only: shared by every node of a solve)."""
+        grid = self.start_s + self.step_s * np.arange(self.points, dtype=float)
+        grid.flags.writeable = False
+        return grid
 
 
 NodeName = Annotated[str, StringConstraints(pattern=QUALIFIED_NAME_PATTERN)]

@@ -122,12 +122,12 @@ class Result:
         # importing the solver does not pull the analysis stage in.
         from powergraph.analysis.criteria import node_criteria
 
-        names = list(self.nodes)
-        stacked = np.stack([np.broadcast_to(self.power(n), (*self.sample_shape, self.time.size))
-                            for n in names], axis=-2)
-        table = node_criteria(self.time, stacked, window_s)
-        return {name: {key: _scalar(values[..., i]) for key, values in table.items()}
-                for i, name in enumerate(names)}
+        shape = (*self.sample_shape, self.time.size)
+        out = {}
+        for name in self.nodes:  # node by node: no copy of every series into one array
+            table = node_criteria(self.time, np.broadcast_to(self.power(name), shape), window_s)
+            out[name] = {key: _scalar(values) for key, values in table.items()}
+        return out
 
     # ------------------------------------------------------------------ checks
     def energy_balance_W(self) -> Array:
