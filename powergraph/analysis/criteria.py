@@ -213,7 +213,7 @@ def _plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:
     (read-only) time grid comes back, as it does for every node of one result."""
     if _LAST_PLAN and _LAST_PLAN[0] is t and _LAST_PLAN[1] == T and _LAST_PLAN[2] == tol \
             and not t.flags.writeable:
-        return _LAST_PLAN[3]  # type: ignore[no-any-return]
+        return _LAST_PLAN[3]
     plan = _make_plan(t, h, T, tol)
     _LAST_PLAN[:] = [t, T, tol, plan]
     return plan
