@@ -57,9 +57,22 @@ _BLOCK_BYTES = 1024 * 1024
 # ----------------------------------------------------------------------------- input checks
 
 
+_LAST_GRID: list[Any] = []  # (t, h) of the last read-only grid checked
+
+
 def _grid(time_s: ArrayLike) -> tuple[FloatArray, FloatArray]:
-    """The validated time grid and its steps ``h_k = t_{k+1} - t_k``."""
+    """The validated time grid and its steps ``h_k = t_{k+1} - t_k`` (cached for a read-only
+    grid coming back, as for every node of one result)."""
     t = np.asarray(time_s, dtype=np.float64)
+    if _LAST_GRID and _LAST_GRID[0] is t and not t.flags.writeable:
+        return t, _LAST_GRID[1]
+    t, h = _check(t)
+    if not t.flags.writeable:
+        _LAST_GRID[:] = [t, h]
+    return t, h
+
+
+def _check(t: FloatArray) -> tuple[FloatArray, FloatArray]:
     if t.ndim != 1 or t.size < 2:
         raise ModelError(
             f"the time grid must be 1-D with at least 2 points, got shape {t.shape}",

@@ -78,6 +78,10 @@ def _flow_from_efficiency(
     p_out: FloatArray, eta: FloatArray, bidirectional: ArrayLike
 ) -> PowerFlow:
     """Core of :func:`constant_efficiency` once η is validated."""
+    p_out = np.asarray(p_out, dtype=float)
+    if eta.ndim == 0 and bool(np.all(p_out >= 0.0)):  # the common case: forward flow only
+        p_in = np.asarray(p_out / eta)
+        return PowerFlow(p_in, np.asarray(p_in - p_out), np.broadcast_to(0.0, p_out.shape))
     p_out, eta = np.broadcast_arrays(p_out, eta)
     bidir = np.asarray(bidirectional, dtype=bool)
     forward = p_out >= 0.0

@@ -238,8 +238,9 @@ def ema_inverse(
     """
     t = np.asarray(time_s, dtype=float)
     _check(t.ndim == 1 and t.size >= 1, "time_s must be a non-empty one-dimensional grid")
-    _check(bool(np.all(np.isfinite(t))), "time_s must be finite")
-    _check(t.size < 2 or bool(np.all(np.diff(t) > 0.0)), "time_s must be strictly increasing")
+    if t.flags.writeable:  # a read-only grid is a solve's, checked when it was made
+        _check(bool(np.all(np.isfinite(t))), "time_s must be finite")
+        _check(t.size < 2 or bool(np.all(np.diff(t) > 0.0)), "time_s must be strictly increasing")
 
     r = _param(resistance_ohm, "resistance_ohm")
     ind = _param(inductance_H, "inductance_H")
