@@ -35,8 +35,6 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import solve_ivp
-from scipy.interpolate import CubicSpline
 
 __all__ = [
     "COPPER_ALPHA_PER_K",
@@ -192,6 +190,9 @@ def winding_temperature(
                          shape[:-1]).reshape(-1).astype(float)
     if t.size == 1:
         return np.asarray(t0.reshape(shape), dtype=float)
+    from scipy.integrate import solve_ivp  # slow to import: only when a thermal node solves
+    from scipy.interpolate import CubicSpline
+
     spline = CubicSpline(t, flat, axis=1)
     constant_ambient = bool(np.all(ambient == ambient[0]))
     a_ref = resistance_ohm * alpha_per_K
