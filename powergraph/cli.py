@@ -193,7 +193,7 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
     if kind == "node":
         fig = plots.node_power(result, node or result.sources[0], window_s, phases=spans)
     elif kind == "domain":
-        fig = plots.power_by_domain(result, phases=spans)
+        fig = plots.power_by_domain(result, groups="domain", phases=spans)
     elif kind == "graph":
         fig = plots.architecture_graph(result, window_s=window_s)
     else:

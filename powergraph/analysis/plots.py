@@ -287,9 +287,22 @@ def _groups(result: Result, groups: Mapping[str, str] | None) -> dict[str, list[
     return out
 
 
+def domain_groups(result: Result) -> dict[str, str]:
+    """Consumer → the domain it is fed with ("electrical", "hydraulic", "pneumatic"...); the
+    losses of each converter go with the domain it delivers."""
+    names = {"electrical_ac": "electrical", "electrical_dc": "electrical"}
+    out = {}
+    for name, r in result.nodes.items():
+        if r.role == "consumer" and r.input_domain:
+            out[name] = names.get(r.input_domain, r.input_domain)
+        elif r.role == "converter" and r.output_domains:
+            out[name] = names.get(r.output_domains[0], r.output_domains[0]) + " losses"
+    return out
+
+
 def power_by_domain(
     result: Result,
-    groups: Mapping[str, str] | None = None,
+    groups: Mapping[str, str] | str | None = None,
     phases: Sequence[tuple[str, float, float]] | None = None,
 ) -> Figure:
     """Stacked power drawn at the sources over time, by consumer group, with the losses on top.
@@ -302,15 +315,16 @@ def power_by_domain(
 
     Parameters
     ----------
-    groups : mapping of str to str, optional
+    groups : mapping of str to str, or "domain", optional
         Node → group name, e.g. ``{"galley": "cabin", "lights": "cabin"}``. A converter mapped to
-        a group adds its losses to that group.
+        a group adds its losses to that group. ``"domain"``: by domain (:func:`domain_groups`).
     phases : sequence of (name, start_s, stop_s), optional
         Flight phases drawn as shaded, labelled spans (e.g. ``arch.phases()`` of a mission).
     """
     result = _nominal(result, "power_by_domain")
     t = result.time
-    parts = _groups(result, groups)
+    mapping = domain_groups(result) if isinstance(groups, str) else groups
+    parts = _groups(result, mapping)
     series: dict[str, np.ndarray] = {}
     for group, members in parts.items():
         total = np.zeros(t.shape)
