@@ -130,8 +130,9 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
 @click.option("--window", "window_s", default=1.0, show_default=True, callback=_check_window,
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print {\"runs\": [solve JSON, ...]}")
+@click.option("--nodes", "all_nodes", is_flag=True, help="show every node, not only the sources")
 @guarded
-def compare(files: tuple[str, ...], window_s: float, as_json: bool) -> None:
+def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool) -> None:
     """Solve several architectures and show them side by side."""
     import powergraph as pg
     from powergraph.analysis.report import comparison_table
@@ -141,7 +142,7 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool) -> None:
     if as_json:
         click.echo(json.dumps({"runs": runs}, indent=2))
     else:
-        click.echo(comparison_table(runs))
+        click.echo(comparison_table(runs, nodes=all_nodes))
 
 
 def _need_matplotlib() -> None:

@@ -21,6 +21,8 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
         "window_s": window_s,
         "nodes": {name: {k: float(criteria[name][k]) for k in CRITERIA_KEYS}
                   for name in result.nodes},
+        "types": {name: r.type for name, r in result.nodes.items()},
+        "roles": {name: r.role for name, r in result.nodes.items()},
         "fuel_kg": {k: float(v) for k, v in result.fuel_kg().items()},
         "domains": {domain: {k: float(v[k]) for k in CRITERIA_KEYS}
                     for domain, v in domain_criteria(result, window_s).items()},
@@ -78,23 +80,38 @@ def criteria_table(summary: dict[str, Any], result: Result) -> str:
     return "\n".join(lines)
 
 
-def comparison_table(runs: list[dict[str, Any]]) -> str:
-    """Sources (engines, batteries...) and fuel of several runs side by side."""
+def comparison_table(runs: list[dict[str, Any]], nodes: bool = False) -> str:
+    """Several runs side by side: fuel, power at the engines by domain, the sources (and, with
+    ``nodes``, every node); the JSON output has every node of every run."""
     names = [r["architecture"] for r in runs]
     header = ["quantity", *names]
     rows: list[list[str]] = []
-    rows.append(["extra fuel total kg", *(f"{r['fuel_kg']['total']:.4g}" for r in runs)])
-    all_nodes: list[str] = []
+
+    def cell(value: float | None, scale: float = 1.0, fmt: str = ",.1f") -> str:
+        return "" if value is None else format(value / scale, fmt)
+
+    rows.append(["fuel for the offtakes kg", *(cell(r["fuel_kg"]["total"], 1, ".2f") for r in runs)])
+    domains: list[str] = []
     for r in runs:
-        all_nodes.extend(n for n in r["nodes"] if n not in all_nodes)
-    for node in all_nodes:
-        for key, label, scale in (("average_W", "average W", 1.0), ("peak_W", "peak W", 1.0),
-                                  ("energy_J", "energy kJ", 1e3)):
-            cells = []
-            for r in runs:
-                c = r["nodes"].get(node)
-                cells.append("" if c is None else f"{c[key] / scale:,.1f}")
-            rows.append([f"{node} {label}", *cells])
+        domains.extend(d for d in r.get("domains", {}) if d not in domains)
+    for domain in domains:
+        for key, label in (("average_W", "average kW"), ("peak_W", "peak kW")):
+            rows.append([f"at the engines: {domain} {label}",
+                         *(cell(r.get("domains", {}).get(domain, {}).get(key), 1e3) for r in runs)])
+    shown: list[str] = []
+    for r in runs:
+        for node in r["nodes"]:
+            kind = r.get("types", {}).get(node)
+            if node not in shown and (nodes or kind in (None, "engine", "apu", "battery")):
+                if nodes or r.get("roles", {}).get(node) == "source":
+                    shown.append(node)
+    for node in shown:
+        for key, label, scale in (("average_W", "average kW", 1e3), ("peak_W", "peak kW", 1e3),
+                                  ("energy_J", "energy MJ", 1e6)):
+            rows.append([f"{node} {label}",
+                         *(cell(r["nodes"][node][key], scale) if node in r["nodes"] else ""
+                           for r in runs)])
+    rows.append(["limits exceeded", *(str(len(r.get("violations", []))) for r in runs)])
     return _table(header, rows, "<" + ">" * len(names))
 
 
