@@ -41,4 +41,11 @@ def architecture_json_schema() -> dict[str, Any]:
         },
     })
     nodes["patternProperties"][NODE_NAME_PATTERN] = {"anyOf": choices}
+    # As written: a mission may be a file; a file that `extends` another may leave out what the
+    # base gives (time, nodes...).
+    props = schema["properties"]
+    props["mission"] = {"anyOf": [props["mission"], {"type": "string",
+                                                     "description": "a mission file"}]}
+    schema["required"] = ["format", "name"]
+    schema["anyOf"] = [{"required": ["extends"]}, {"required": ["time", "nodes"]}]
     return schema

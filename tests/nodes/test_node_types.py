@@ -8,6 +8,7 @@ test.
 from __future__ import annotations
 
 import json
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -72,9 +73,13 @@ TYPES = sorted(NODE_TYPES)
 
 
 def preset_for(type_name: str) -> str:
-    names = [n for n, p in PRESETS.items() if p.body["type"] == type_name]
+    """The type's first generic preset: files directly in library/ before aircraft-specific ones
+    in sub-folders (whose voltages and kinds need not fit the harness)."""
+    root = builtin_library_dir()
+    names = sorted((Path(p.file).parent != root, p.file, i, n)
+                   for i, (n, p) in enumerate(PRESETS.items()) if p.body["type"] == type_name)
     assert names, f"node type '{type_name}' has no preset in library/"
-    return names[0]
+    return names[0][3]
 
 
 def harness(type_name: str) -> dict[str, Any]:

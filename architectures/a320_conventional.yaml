@@ -1,0 +1,126 @@
+# A320-family conventional architecture on the short-haul mission: bleed-air ECS and wing
+# anti-ice, three 3000 psi hydraulic systems, 115 VAC 400 Hz IDGs and APU generator, 28 VDC TRs.
+# See docs/architectures.md for the figures and their sources.
+format: powergraph/1
+name: A320 conventional
+description: >
+  A320-family (CFM56-5B, 180 seats): 2 x 90 kVA IDGs at 115 VAC 400 Hz and the 90 kVA APU
+  generator on the ground (time-varying bus shares), two TRs to 28 VDC; two bleed-air packs and
+  hot-air wing anti-ice (on in climb and descent, icing demonstration); green (EDP 1), yellow
+  (EDP 2, electric pump and PTU from green on standby) and blue (electric pump) 3000 psi systems
+  with servo-controlled ailerons, elevators, rudder and spoilers, slat/flap PCUs, landing gear
+  and brakes; galleys, avionics, lights and fuel pumps.
+extends: common/short_haul.yaml
+time: {step_s: 0.1}
+nodes:
+  # ============================================================== electrical generation (115 VAC)
+  gen_1: {system: engine_generator, inputs: {engine: engine_1}}
+  gen_2: {system: engine_generator, inputs: {engine: engine_2}}
+  apu_gen: {type: apu_generator_90kva, from: apu}
+  apu_feeder: {type: ac_feeder_cable_awg0, from: apu_gen, length_m: 25}
+  ac_bus_1:
+    type: bus
+    description: AC BUS 1; the IDG in flight, the APU generator on the ground (bus tie closed)
+    from:
+      gen_1.feeder: &in_flight {phase: {taxi_out: 0, taxi_in: 0}, default: 1}
+      apu_feeder: &on_ground {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+  ac_bus_2:
+    type: bus
+    from: {gen_2.feeder: *in_flight, apu_feeder: *on_ground}
+  # ============================================================== 115 VAC consumers
+  galley_fwd:
+    type: galley
+    from: ac_bus_1
+    supply_voltage_V: 115
+    profile:
+      power_W: &galley_profile
+        phase: {taxi_out: 1500, takeoff: 800, climb: 3000, cruise: 9000, descent: 3000,
+                approach: 800, landing: 800, taxi_in: 1500}
+        transition_s: 120
+  galley_aft: {type: galley, from: ac_bus_2, supply_voltage_V: 115, profile: {power_W: *galley_profile}}
+  avionics_ac_1: {type: avionics_115vac, from: ac_bus_1}
+  avionics_ac_2: {type: avionics_115vac, from: ac_bus_2}
+  window_heat: {type: a320_window_heat, from: ac_bus_1}
+  cabin_lights: {type: cabin_lights_115vac, from: ac_bus_2}
+  cabin_systems: {type: a320_cabin_systems, from: ac_bus_2}
+  fuel_pump_left_1: {type: fuel_pump_115vac, from: ac_bus_1}
+  fuel_pump_right_1: {type: fuel_pump_115vac, from: ac_bus_1}
+  fuel_pump_left_2: {type: fuel_pump_115vac, from: ac_bus_2}
+  fuel_pump_right_2: {type: fuel_pump_115vac, from: ac_bus_2}
+  centre_pump_1:
+    type: fuel_pump_115vac
+    description: centre-tank pump, running until the centre tank is empty (end of the climb)
+    from: ac_bus_1
+    profile: {power_W: &centre_pump {phase: {taxi_out: 1000, takeoff: 1000, climb: 1000}, default: 0}}
+  centre_pump_2: {type: fuel_pump_115vac, from: ac_bus_2, profile: {power_W: *centre_pump}}
+  # ============================================================== 28 VDC
+  tr_1: {type: tru_200a, from: ac_bus_1}
+  tr_2: {type: tru_200a, from: ac_bus_2}
+  dc_bus_1: {type: dc_bus, from: tr_1}
+  dc_bus_2: {type: dc_bus, from: tr_2}
+  dc_ess_bus: {type: dc_bus, from: dc_bus_1}
+  avionics_dc_1: {type: avionics_28vdc, from: dc_ess_bus}
+  avionics_dc_2: {type: avionics_28vdc, from: dc_bus_2}
+  exterior_lights:
+    type: exterior_lights_28vdc
+    description: navigation, strobe and beacon lights; taxi, take-off and landing lights by phase
+    from: dc_bus_1
+    profile:
+      current_A:
+        phase: {taxi_out: 45, takeoff: 75, climb: 35, cruise: 25, descent: 30, approach: 75,
+                landing: 75, taxi_in: 45}
+  dc_loads: {type: dc_loads_28vdc, from: dc_bus_2}
+  # ============================================================== hydraulics (3000 psi)
+  edp_1: {system: engine_driven_pump, inputs: {engine: engine_1}}
+  edp_2: {system: engine_driven_pump, inputs: {engine: engine_2}}
+  blue_pump:
+    type: b767_acmp
+    description: blue electric pump (AC BUS 1), running whenever the aircraft is powered
+    from: ac_bus_1
+  yellow_pump:
+    type: b767_acmp
+    description: yellow electric pump (AC BUS 2), standby (ground servicing, cargo doors)
+    from: ac_bus_2
+  green: {type: a320_hydraulic_system, from: edp_1.pump}
+  blue: {type: a320_hydraulic_system, from: blue_pump}
+  ptu:
+    type: a320_ptu
+    description: green → yellow power transfer unit, standby (share 0) in this normal flight
+    from: green
+  yellow:
+    type: a320_hydraulic_system
+    description: >
+      yellow system on EDP 2; its electric pump and the PTU take their shares only in
+      reconfigurations (share signals, see tests/test_architectures.py)
+    from: {edp_2.pump: 1, yellow_pump: 0, ptu: 0}
+  # ============================================================== hydraulic consumers
+  primary_fcs:
+    system: primary_flight_controls_hydraulic
+    inputs: {supply_a: green, supply_b: blue, supply_c: yellow}
+  spoilers:
+    system: spoilers_hydraulic
+    inputs: {supply_a: green, supply_b: blue, supply_c: yellow}
+  high_lift:
+    system: high_lift_hydraulic
+    inputs: {supply_a: green, supply_b: blue, supply_c: yellow}
+  landing_gear: {system: landing_gear_hydraulic, inputs: {supply: green}}
+  brakes: {system: wheel_brakes_hydraulic, inputs: {supply: green}}
+  # ============================================================== bleed air
+  bleed_1: {system: bleed_air, inputs: {engine: engine_1}}
+  bleed_2: {system: bleed_air, inputs: {engine: engine_2}}
+  pack_1:
+    type: a320_ecs_pack
+    from: bleed_1.duct
+    mass_flow_kg_per_s: &pack_flow {phase: {taxi_out: 0.6, taxi_in: 0.6}, default: 0.55, transition_s: 30}
+  pack_2: {type: a320_ecs_pack, from: bleed_2.duct, mass_flow_kg_per_s: *pack_flow}
+  wing_anti_ice_left:
+    type: a320_wing_anti_ice
+    description: left wing (hot air), on in climb and descent (icing-conditions demonstration)
+    from: bleed_1.duct
+    mass_flow_kg_per_s: 0.25
+    active: &icing {phase: {climb: 1, descent: 1}, default: 0}
+  wing_anti_ice_right:
+    type: a320_wing_anti_ice
+    from: bleed_2.duct
+    mass_flow_kg_per_s: 0.25
+    active: *icing

@@ -1,0 +1,156 @@
+# All-electric A320-class architecture on the short-haul mission: no bleed, no central
+# hydraulics, +/-270 VDC generation and distribution, EMAs on every surface, electric gear, brakes
+# and high lift, electric ECS and ice protection, a Li-ion battery sharing an actuation bus.
+# See docs/architectures.md for the figures and their sources.
+format: powergraph/1
+name: all-electric
+description: >
+  All-electric A320-class aircraft (same cabin, surfaces and engines as a320_conventional): two
+  125 kW +/-270 VDC starter-generators per engine (the 787-style generator_pair system with
+  `replace:`) and two on the APU for the ground, four HVDC buses; four electric cabin-air
+  compressors (two per pack, 8 000 ft cabin as the A320), electrothermal wing ice protection (on
+  in climb and descent); EMAs for the ailerons, elevators, rudder and spoilers on three actuation
+  buses, electric gear, brakes and slat/flap drives; a 14 kWh Li-ion battery taking a fixed 20 %
+  share of actuation bus A (peak shaving); static inverters to 115 VAC 400 Hz and DC/DC
+  converters to 28 VDC for the cabin and avionics.
+extends: common/short_haul.yaml
+time: {step_s: 0.1}
+nodes:
+  # ============================================================== sources
+  engine_1:
+    type: cfm56_cruise
+    description: >
+      CFM56-5B-class turbofan of the base without customer bleed (the bleed-port conditions and
+      bleed sensitivity are removed); shaft offtakes only
+    bleed_fuel_ratio: null
+    bleed_pressure_Pa: null
+    bleed_temperature_K: null
+  engine_2:
+    type: cfm56_cruise
+    bleed_fuel_ratio: null
+    bleed_pressure_Pa: null
+    bleed_temperature_K: null
+  apu:
+    type: a320e_apu
+    description: APS3200-class APU without load compressor, running in the taxi-out and the taxi-in
+    running: {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+  battery: {type: li_ion_hvdc}
+  # ============================================================== +/-270 VDC generation (540 V pole to pole)
+  gen_left:
+    system: generator_pair
+    inputs: {engine: engine_1}
+    replace: {vfsg_250kva: hvdc_starter_generator, b787_feeder_cable: hvdc_feeder_cable}
+  gen_right:
+    system: generator_pair
+    inputs: {engine: engine_2}
+    replace: {vfsg_250kva: hvdc_starter_generator, b787_feeder_cable: hvdc_feeder_cable}
+  apu_gen_1: {type: hvdc_apu_generator, from: apu}
+  apu_gen_2: {type: hvdc_apu_generator, from: apu}
+  apu_feeder_1: {type: hvdc_feeder_cable, from: apu_gen_1, length_m: 50}
+  apu_feeder_2: {type: hvdc_feeder_cable, from: apu_gen_2, length_m: 50}
+  hvdc_1:
+    type: dc_bus
+    description: HVDC bus 1; starter-generator L1 in flight, APU generator 1 on the ground
+    from:
+      gen_left.feeder_1: &in_flight {phase: {taxi_out: 0, taxi_in: 0}, default: 1}
+      apu_feeder_1: &on_ground {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+  hvdc_2: {type: dc_bus, from: {gen_left.feeder_2: *in_flight, apu_feeder_1: *on_ground}}
+  hvdc_3: {type: dc_bus, from: {gen_right.feeder_1: *in_flight, apu_feeder_2: *on_ground}}
+  hvdc_4: {type: dc_bus, from: {gen_right.feeder_2: *in_flight, apu_feeder_2: *on_ground}}
+  # ============================================================== actuation buses and actuators
+  act_a:
+    type: dc_bus
+    description: actuation bus A; the battery takes a fixed 20 % of its demand (peak shaving)
+    from: {hvdc_1: 0.8, battery: 0.2}
+  act_b: {type: dc_bus, from: hvdc_3}
+  act_c: {type: dc_bus, from: hvdc_4}
+  primary_fcs:
+    system: primary_flight_controls_electric
+    inputs: {supply_a: act_a, supply_b: act_b, supply_c: act_c}
+  spoilers:
+    system: spoilers_electric
+    inputs: {supply_a: act_a, supply_b: act_b, supply_c: act_c}
+  high_lift:
+    system: high_lift_electric
+    inputs: {supply_a: act_a, supply_b: act_b, supply_c: act_c}
+  landing_gear: {system: landing_gear_electric, inputs: {supply: act_a}}
+  brakes: {system: wheel_brakes_electric, inputs: {supply: act_b}}
+  # ============================================================== electric ECS and ice protection
+  cac_1:
+    type: cabin_air_compressor_787
+    description: >
+      cabin-air compressor (two per pack) sized for the A320-class cabin: the conventional
+      packs' fresh-air flow split over four compressors, cabin altitude 8 000 ft as the A320
+    from: hvdc_1
+    min_cabin_pressure_Pa: 75262
+    profile:
+      mass_flow_kg_per_s: &cac_flow {phase: {taxi_out: 0.3, taxi_in: 0.3}, default: 0.275, transition_s: 30}
+  cac_2: {type: cabin_air_compressor_787, from: hvdc_2, min_cabin_pressure_Pa: 75262,
+          profile: {mass_flow_kg_per_s: *cac_flow}}
+  cac_3: {type: cabin_air_compressor_787, from: hvdc_3, min_cabin_pressure_Pa: 75262,
+          profile: {mass_flow_kg_per_s: *cac_flow}}
+  cac_4: {type: cabin_air_compressor_787, from: hvdc_4, min_cabin_pressure_Pa: 75262,
+          profile: {mass_flow_kg_per_s: *cac_flow}}
+  wing_ice_left:
+    type: wing_ice_protection_787
+    description: >
+      electrothermal ice protection of the left wing's outboard slats (A320-class areas, on the
+      HVDC bus), on in climb and descent
+    from: hvdc_2
+    supply: dc
+    supply_voltage_V: 540
+    area_m2: 1.75
+    parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.3}
+    profile: {enabled: &icing {phase: {climb: 1, descent: 1}, default: 0}}
+  wing_ice_right:
+    type: wing_ice_protection_787
+    from: hvdc_3
+    supply: dc
+    supply_voltage_V: 540
+    area_m2: 1.75
+    parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.3}
+    profile: {enabled: *icing}
+  # ============================================================== 115 VAC 400 Hz (inverters): cabin, galleys
+  inverter_1: {type: hvdc_inverter_115vac, from: hvdc_2}
+  inverter_2: {type: hvdc_inverter_115vac, from: hvdc_3}
+  ac_1: {type: bus, from: inverter_1}
+  ac_2: {type: bus, from: inverter_2}
+  galley_fwd:
+    type: galley
+    from: ac_1
+    supply_voltage_V: 115
+    profile:
+      power_W: &galley_profile
+        phase: {taxi_out: 1500, takeoff: 800, climb: 3000, cruise: 9000, descent: 3000,
+                approach: 800, landing: 800, taxi_in: 1500}
+        transition_s: 120
+  galley_aft: {type: galley, from: ac_2, supply_voltage_V: 115, profile: {power_W: *galley_profile}}
+  avionics_ac_1: {type: avionics_115vac, from: ac_1}
+  avionics_ac_2: {type: avionics_115vac, from: ac_2}
+  window_heat: {type: a320_window_heat, from: ac_1}
+  cabin_lights: {type: cabin_lights_115vac, from: ac_2}
+  cabin_systems: {type: a320_cabin_systems, from: ac_2}
+  fuel_pump_left_1: {type: fuel_pump_115vac, from: ac_1}
+  fuel_pump_right_1: {type: fuel_pump_115vac, from: ac_1}
+  fuel_pump_left_2: {type: fuel_pump_115vac, from: ac_2}
+  fuel_pump_right_2: {type: fuel_pump_115vac, from: ac_2}
+  centre_pump_1:
+    type: fuel_pump_115vac
+    from: ac_1
+    profile: {power_W: &centre_pump {phase: {taxi_out: 1000, takeoff: 1000, climb: 1000}, default: 0}}
+  centre_pump_2: {type: fuel_pump_115vac, from: ac_2, profile: {power_W: *centre_pump}}
+  # ============================================================== 28 VDC (DC/DC converters)
+  dcdc_1: {type: hvdc_dcdc_28v, from: hvdc_1}
+  dcdc_2: {type: hvdc_dcdc_28v, from: hvdc_4}
+  dc_bus_1: {type: dc_bus, from: dcdc_1}
+  dc_bus_2: {type: dc_bus, from: dcdc_2}
+  avionics_dc_1: {type: avionics_28vdc, from: dc_bus_1}
+  avionics_dc_2: {type: avionics_28vdc, from: dc_bus_2}
+  exterior_lights:
+    type: exterior_lights_28vdc
+    from: dc_bus_1
+    profile:
+      current_A:
+        phase: {taxi_out: 45, takeoff: 75, climb: 35, cruise: 25, descent: 30, approach: 75,
+                landing: 75, taxi_in: 45}
+  dc_loads: {type: dc_loads_28vdc, from: dc_bus_2}

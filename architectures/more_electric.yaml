@@ -1,0 +1,203 @@
+# 787-like more-electric architecture on the short-haul mission: no bleed, electric cabin-air
+# compressors, electrothermal wing ice protection, 235 VAC variable-frequency generation
+# (1.45 MW installed), +/-270 VDC from ATRUs, two 5000 psi hydraulic systems, spoilers on EMAs,
+# electric brakes. See docs/architectures.md for the figures and their sources.
+format: powergraph/1
+name: 787-like more-electric
+description: >
+  787-8-class widebody (about 240 passengers, GEnx-class engines) flying the same short-haul
+  mission: 2 x 250 kVA variable-frequency starter-generators per engine at 235 VAC and 2 x 225
+  kVA on the APU (on the ground), four 235 VAC buses, four ATRUs to +/-270 VDC for the four cabin
+  air compressors (two per pack) and the spoiler EMAs, ATUs to 115 VAC, TRUs to 28 VDC;
+  electrothermal wing ice protection (on in climb and descent); left and right 5000 psi systems
+  (engine-driven pump plus an electric demand pump on the ground, in take-off and landing) for
+  the ailerons, elevators, rudder, high lift and gear; electric brakes; galleys, IFE, cabin.
+extends: common/short_haul.yaml
+time: {step_s: 0.1}
+nodes:
+  # ============================================================== sources (replace the base's)
+  engine_1: &genx
+    type: genx_class
+    description: >
+      GEnx-class turbofan, no customer bleed. Shaft sensitivity 0.121 kg/kWh in cruise, 0.147
+      kg/kWh at sea level (the CFM56-class figures of the base scaled by the TSFC ratio 0.054 /
+      0.0626, see library/aircraft/b787.yaml), their mean in climb and descent. HP spool speed by
+      phase (100 % N2 taken as 12 500 rpm = 1 309 rad/s).
+    shaft_sfc_kg_per_kWh: {phase: {climb: 0.134, cruise: 0.121, descent: 0.134}, default: 0.147,
+                           transition_s: 120}
+    speed_rad_per_s:
+      phase: {taxi_out: 785, takeoff: 1283, climb: 1244, cruise: 1178, descent: 943,
+              approach: 1073, landing: 995, taxi_in: 785}
+      transition_s: 20
+    references:
+      shaft_sfc_kg_per_kWh: >
+        derived: 0.17 kg/kWh (pyCycle, sea level) x 0.054 / 0.0626 = 0.147; cruise 0.121 as in
+        the genx_class preset
+      speed_rad_per_s: engineering estimate (the same % N2 schedule as the CFM56 of the base)
+  engine_2: *genx
+  apu:
+    type: b787_apu
+    description: APS5000-class APU (no bleed), running in the taxi-out and the taxi-in
+    running: {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+  # ============================================================== 235 VAC variable-frequency generation
+  gen_left:
+    system: generator_pair
+    inputs: {engine: engine_1}
+    set:
+      generator_1: {frequency_Hz: &wild_frequency {phase: {taxi_out: 400, takeoff: 780, climb: 760,
+                    cruise: 720, descent: 580, approach: 660, landing: 610, taxi_in: 400}, transition_s: 20}}
+      generator_2: {frequency_Hz: *wild_frequency}
+  gen_right:
+    system: generator_pair
+    inputs: {engine: engine_2}
+    set:
+      generator_1: {frequency_Hz: *wild_frequency}
+      generator_2: {frequency_Hz: *wild_frequency}
+  apu_gen_1: {type: b787_apu_starter_generator, from: apu}
+  apu_gen_2: {type: b787_apu_starter_generator, from: apu}
+  apu_feeder_1: {type: b787_feeder_cable, from: apu_gen_1, length_m: 20}
+  apu_feeder_2: {type: b787_feeder_cable, from: apu_gen_2, length_m: 20}
+  ac_l1:
+    type: bus
+    description: 235 VAC bus L1; VFSG L1 in flight, APU generator 1 on the ground
+    from:
+      gen_left.feeder_1: &in_flight {phase: {taxi_out: 0, taxi_in: 0}, default: 1}
+      apu_feeder_1: &on_ground {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+  ac_l2: {type: bus, from: {gen_left.feeder_2: *in_flight, apu_feeder_1: *on_ground}}
+  ac_r1: {type: bus, from: {gen_right.feeder_1: *in_flight, apu_feeder_2: *on_ground}}
+  ac_r2: {type: bus, from: {gen_right.feeder_2: *in_flight, apu_feeder_2: *on_ground}}
+  # ============================================================== +/-270 VDC (540 V pole to pole)
+  atru_l1: {type: atru_787, from: ac_l1}
+  atru_l2: {type: atru_787, from: ac_l2}
+  atru_r1: {type: atru_787, from: ac_r1}
+  atru_r2: {type: atru_787, from: ac_r2}
+  hvdc_l1: {type: dc_bus, from: atru_l1}
+  hvdc_l2: {type: dc_bus, from: atru_l2}
+  hvdc_r1: {type: dc_bus, from: atru_r1}
+  hvdc_r2: {type: dc_bus, from: atru_r2}
+  # electric ECS: four cabin-air compressors, two per pack
+  cac_1:
+    type: cabin_air_compressor_787
+    from: hvdc_l1
+    profile:
+      mass_flow_kg_per_s: &cac_flow {phase: {taxi_out: 0.45, taxi_in: 0.45}, default: 0.4, transition_s: 30}
+  cac_2: {type: cabin_air_compressor_787, from: hvdc_l2, profile: {mass_flow_kg_per_s: *cac_flow}}
+  cac_3: {type: cabin_air_compressor_787, from: hvdc_r1, profile: {mass_flow_kg_per_s: *cac_flow}}
+  cac_4: {type: cabin_air_compressor_787, from: hvdc_r2, profile: {mass_flow_kg_per_s: *cac_flow}}
+  spoilers:
+    system: spoilers_electric
+    inputs: {supply_a: hvdc_l2, supply_b: hvdc_r1, supply_c: hvdc_r2}
+    replace: {a320e_spoiler_ema: b787_spoiler_ema}
+  brakes:
+    system: wheel_brakes_electric
+    inputs: {supply: hvdc_l1}
+    set:
+      brakes:
+        description: electric brakes of the eight main wheels (twice the A320-class figures)
+        profile:
+          power_W:
+            table:
+              time_s: [0, 120, 122, 126, 300, 302, 306, 480, 482, 486, 590, 592, 598, 7568, 7571,
+                       7600, 7700, 7702, 7706, 7800, 7802, 7806, 7905, 7907]
+              value: [0, 6000, 360, 0, 6000, 360, 0, 6000, 360, 0, 6000, 480, 0, 8000, 720, 0,
+                      6000, 360, 0, 6000, 360, 0, 10000, 0]
+            interpolation: hold
+            extrapolation: hold
+  # ============================================================== 235 VAC consumers
+  galley_1:
+    type: galley
+    from: ac_l1
+    supply_voltage_V: 235
+    profile:
+      power_W: &galley_profile
+        phase: {taxi_out: 2000, takeoff: 1000, climb: 5000, cruise: 12000, descent: 4000,
+                approach: 1000, landing: 1000, taxi_in: 2000}
+        transition_s: 120
+  galley_2: {type: galley, from: ac_l2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
+  galley_3: {type: galley, from: ac_r1, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
+  galley_4: {type: galley, from: ac_r2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
+  wing_ice_left:
+    type: wing_ice_protection_787
+    description: left wing (half of the preset's heated areas), on in climb and descent
+    from: ac_l2
+    area_m2: 3
+    parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.5}
+    profile: {enabled: &icing {phase: {climb: 1, descent: 1}, default: 0}}
+  wing_ice_right:
+    type: wing_ice_protection_787
+    from: ac_r2
+    area_m2: 3
+    parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.5}
+    profile: {enabled: *icing}
+  # ============================================================== 115 VAC (ATUs) and 28 VDC (TRUs)
+  atu_left: {type: b787_atu, from: ac_l1}
+  atu_right: {type: b787_atu, from: ac_r1}
+  ac115_left: {type: bus, from: atu_left}
+  ac115_right: {type: bus, from: atu_right}
+  ife_left: {type: b787_ife, from: ac115_left, profile: {power_W: 6000}}
+  ife_right: {type: b787_ife, from: ac115_right, profile: {power_W: 6000}}
+  cabin_systems_left: {type: b787_cabin_systems, from: ac115_left, profile: {power_W: 5000}}
+  cabin_systems_right: {type: b787_cabin_systems, from: ac115_right, profile: {power_W: 5000}}
+  cabin_lights_left: {type: cabin_lights_115vac, from: ac115_left}
+  cabin_lights_right: {type: cabin_lights_115vac, from: ac115_right}
+  window_heat: {type: b787_window_heat, from: ac115_left}
+  avionics_ac_1: {type: avionics_115vac, from: ac115_left}
+  avionics_ac_2: {type: avionics_115vac, from: ac115_right}
+  fuel_pump_left_1: {type: fuel_pump_115vac, from: ac115_left, profile: {power_W: 1500}}
+  fuel_pump_left_2: {type: fuel_pump_115vac, from: ac115_left, profile: {power_W: 1500}}
+  fuel_pump_right_1: {type: fuel_pump_115vac, from: ac115_right, profile: {power_W: 1500}}
+  fuel_pump_right_2: {type: fuel_pump_115vac, from: ac115_right, profile: {power_W: 1500}}
+  tru_left: {type: b787_tru, from: ac_l2}
+  tru_right: {type: b787_tru, from: ac_r2}
+  dc_left: {type: dc_bus, from: tru_left}
+  dc_right: {type: dc_bus, from: tru_right}
+  avionics_dc_1: {type: avionics_28vdc, from: dc_left, profile: {current_A: 100}}
+  avionics_dc_2: {type: avionics_28vdc, from: dc_right, profile: {current_A: 100}}
+  exterior_lights:
+    type: exterior_lights_28vdc
+    description: LED navigation, strobe and beacon lights; taxi, take-off and landing lights by phase
+    from: dc_left
+    profile:
+      current_A:
+        phase: {taxi_out: 40, takeoff: 60, climb: 25, cruise: 20, descent: 25, approach: 60,
+                landing: 60, taxi_in: 40}
+  dc_loads: {type: dc_loads_28vdc, from: dc_right, profile: {current_A: 40}}
+  # ============================================================== hydraulics (5000 psi)
+  edp_left:
+    system: engine_driven_pump
+    inputs: {engine: engine_1}
+    replace: {b767_edp: b787_edp}
+    set: {drive: {ratio: 3.4}}
+  edp_right:
+    system: engine_driven_pump
+    inputs: {engine: engine_2}
+    replace: {b767_edp: b787_edp}
+    set: {drive: {ratio: 3.4}}
+  emp_left: {type: b787_emp, from: ac_l1}
+  emp_right: {type: b787_emp, from: ac_r1}
+  hyd_left:
+    type: b787_hydraulic_system
+    description: left system; the electric demand pump shares the load on the ground, in take-off and landing
+    from:
+      edp_left.pump: &edp_share {phase: {taxi_out: 0.5, takeoff: 0.6, approach: 0.6, landing: 0.6,
+                                         taxi_in: 0.5}, default: 1}
+      emp_left: &emp_share {phase: {taxi_out: 0.5, takeoff: 0.4, approach: 0.4, landing: 0.4,
+                                    taxi_in: 0.5}, default: 0}
+  hyd_right:
+    type: b787_hydraulic_system
+    from: {edp_right.pump: *edp_share, emp_right: *emp_share}
+  primary_fcs:
+    system: primary_flight_controls_hydraulic
+    inputs: {supply_a: hyd_left, supply_b: hyd_right, supply_c: hyd_left}
+    replace:
+      a320_aileron_servo: b787_aileron_servo
+      a320_elevator_servo: b787_elevator_servo
+      a320_rudder_servo: b787_rudder_servo
+  high_lift:
+    system: high_lift_hydraulic
+    inputs: {supply_a: hyd_right, supply_b: hyd_left, supply_c: hyd_right}
+    replace: {a320_high_lift_motor: b787_high_lift_motor}
+  landing_gear:
+    system: landing_gear_hydraulic
+    inputs: {supply: hyd_left}
+    replace: {a320_landing_gear: b787_landing_gear}

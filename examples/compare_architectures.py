@@ -1,0 +1,80 @@
+"""Trade study: the conventional, more-electric and all-electric aircraft on the same mission.
+
+For each architecture: the power taken off the engines by domain (electrical, hydraulic,
+pneumatic bleed), its average and peak, and the fuel the offtakes cost; then a small sweep on the
+more-electric aircraft (the efficiency of its generators). Writes a figure to
+``docs/images/compare_architectures.png``.
+
+    python examples/compare_architectures.py
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+
+import powergraph as pg  # noqa: E402
+from powergraph.analysis.breakdown import domain_criteria  # noqa: E402
+
+FILES = ("a320_conventional.yaml", "more_electric.yaml", "all_electric.yaml")
+DOMAINS = ("electrical", "hydraulic", "pneumatic", "mechanical_losses")
+
+
+def main() -> None:
+    rows = []
+    for name in FILES:
+        arch = pg.load(ROOT / "architectures" / name)
+        result = pg.solve(arch)
+        domains = domain_criteria(result, window_s=1.0)
+        fuel = result.fuel_kg()
+        rows.append((arch.name, domains, fuel, len(result.violations)))
+    print(f"{'architecture':<34}" + "".join(f"{d + ' avg kW':>20}" for d in DOMAINS)
+          + f"{'total peak kW':>16}{'offtake fuel kg':>17}")
+    for name, domains, fuel, _ in rows:
+        cells = "".join(f"{domains.get(d, {}).get('average_W', 0.0) / 1e3:>20.1f}" for d in DOMAINS)
+        print(f"{name:<34}{cells}{domains['total']['peak_W'] / 1e3:>16.1f}{fuel['total']:>17.1f}")
+    base = rows[0][2]["total"]
+    for name, _, fuel, _ in rows[1:]:
+        print(f"{name}: offtake fuel {100 * (fuel['total'] - base) / base:+.1f} % vs {rows[0][0]}")
+
+    more = pg.load(ROOT / "architectures" / "more_electric.yaml")
+    generators = [n for n, p in more.nodes.items() if p.type == "generator"]
+    if generators:
+        sweep = pg.sweep(more, {f"nodes.{g}.efficiency": [0.90, 0.95] for g in generators[:1]})
+        print("\nsweep on", generators[0], "efficiency:")
+        print(sweep[["case", "fuel_kg.total"]].to_string(index=False))
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        from matplotlib.figure import Figure
+    except ImportError:
+        return
+    fig = Figure(figsize=(9, 4.5), layout="constrained")
+    ax = fig.add_subplot(1, 2, 1)
+    x = np.arange(len(rows))
+    bottom = np.zeros(len(rows))
+    for domain in DOMAINS:
+        values = np.array([r[1].get(domain, {}).get("average_W", 0.0) / 1e3 for r in rows])
+        ax.bar(x, values, bottom=bottom, label=domain.replace("_", " "))
+        bottom += values
+    ax.set_xticks(x, [r[0] for r in rows], rotation=12, ha="right", fontsize=8)
+    ax.set_ylabel("average power taken at the engines [kW]")
+    ax.legend(fontsize=8)
+    ax2 = fig.add_subplot(1, 2, 2)
+    ax2.bar(x, [r[2]["total"] for r in rows], color="tab:gray")
+    ax2.set_xticks(x, [r[0] for r in rows], rotation=12, ha="right", fontsize=8)
+    ax2.set_ylabel("fuel for the offtakes over the mission [kg]")
+    fig.suptitle("Non-propulsive power and its fuel cost, same mission")
+    out = ROOT / "docs" / "images" / "compare_architectures.png"
+    fig.savefig(out, dpi=100)
+    print(f"\nwrote {out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,187 @@
+format: powergraph-library/1
+description: >
+  Presets of the all-electric A320-class aircraft (architectures/all_electric.yaml): +/-270 VDC
+  (540 V pole to pole) starter-generators and distribution, power converters, a Li-ion battery,
+  and the electro-mechanical actuators of the A320-class surfaces (also the electric flight-control
+  system of library/systems/flight_controls.yaml). The actuators carry the same hinge-moment laws
+  as the A320 servo presets (library/aircraft/a320.yaml), so that the hydraulic and the electric
+  flight controls move the same surfaces against the same loads.
+presets:
+  # ------------------------------------------------------------------ generation and conversion
+  hvdc_starter_generator:
+    type: generator
+    description: >
+      +/-270 VDC starter-generator (wound-field or permanent-magnet machine with an active
+      rectifier), 125 kW, two per engine; modelled pole to pole at 540 V like atru_787
+    kind: dc
+    voltage_V: 540
+    rating_W: 125000
+    efficiency:
+      map:
+        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.72, 0.84, 0.89, 0.90, 0.90]
+    references:
+      voltage_V: +/-270 VDC distribution as in the 787 (Sinnett 2007; shared/REFERENCES.md)
+      rating_W: engineering estimate (sized so that the climb load with ice protection stays below half the installed power)
+      efficiency: engineering estimate (vfsg_250kva's machine efficiency times a 98 % rectifier)
+  hvdc_apu_generator:
+    type: hvdc_starter_generator
+    description: +/-270 VDC APU starter-generator, 125 kW (two on the APU)
+  hvdc_feeder_cable:
+    type: cable
+    description: >
+      +/-270 VDC generator feeder, 20 m of copper AWG 1/0 per pole (40 m loop, modelled pole to
+      pole at 540 V)
+    length_m: 40
+    resistance_ohm_per_m: 0.000322
+    max_drop_fraction: 0.02
+    references:
+      length_m: engineering estimate (engine to the electronics bay of a single-aisle aircraft, both poles)
+      resistance_ohm_per_m: engineering estimate (annealed copper AWG 1/0 at 20 deg C, standard AWG table)
+      max_drop_fraction: engineering estimate
+  hvdc_dcdc_28v:
+    type: converter
+    description: Isolated DC/DC converter, +/-270 VDC to 28 VDC, 8 kW
+    input: dc
+    output: dc
+    voltage_V: 28
+    rating_W: 8000
+    losses: {fixed_W: 100, proportional: 0.06}
+    references:
+      rating_W: engineering estimate
+      losses: engineering estimate (about 93 % at rated power)
+  hvdc_inverter_115vac:
+    type: converter
+    description: Static inverter, +/-270 VDC to 115 VAC 400 Hz three-phase, 40 kVA, for legacy AC equipment and galleys
+    input: dc
+    output: ac
+    voltage_V: 115
+    frequency_Hz: 400
+    rating_W: 40000
+    losses: {fixed_W: 250, proportional: 0.035}
+    references:
+      rating_W: engineering estimate (taken as kW at unity power factor)
+      losses: engineering estimate (about 96 % at rated power)
+  li_ion_hvdc:
+    type: battery
+    description: >
+      Li-ion battery of 96 cells in series (NMC, 10 A h, about 3.5 kWh) behind a bidirectional
+      DC/DC interface to the +/-270 VDC network, for peak shaving of the actuation bus
+    voltage_V: 540
+    capacity_Ah: 10
+    open_circuit_voltage_V:
+      soc: [0.0, 0.1, 0.5, 0.9, 1.0]
+      voltage_V: [288.0, 326.0, 350.0, 374.0, 394.0]
+    resistance_ohm: 0.1
+    soc_initial: 0.9
+    soc_min: 0.3
+    max_step_s: 20
+    references:
+      open_circuit_voltage_V: engineering estimate (96 x 3.0 / 3.4 / 3.65 / 3.9 / 4.1 V per cell)
+      capacity_Ah: engineering estimate
+      resistance_ohm: engineering estimate (96 cells of about 1 mOhm)
+      soc_min: engineering choice (reserve kept for emergency use)
+  a320e_apu:
+    type: apu
+    description: >
+      APS3200-class APU of the all-electric aircraft: no load compressor, two +/-270 VDC
+      starter-generators on its gearbox
+    shaft_sfc_kg_per_kWh: 0.45
+    base_fuel_kg_per_s: 0.02
+    speed_rad_per_s: 1256.6
+    references:
+      shaft_sfc_kg_per_kWh: engineering estimate, as aps3200_class (library/apu.yaml)
+      base_fuel_kg_per_s: engineering estimate, as aps3200_class (library/apu.yaml)
+      speed_rad_per_s: engineering estimate
+  # ------------------------------------------------------------------ flight-control actuators
+  a320e_aileron_ema:
+    type: aileron_ema
+    description: A320-class aileron on an electro-mechanical actuator (aileron_ema with the A320 aileron's hinge law)
+    profile:
+      position_rad: {flight_controls: {surface: aileron}}
+      hinge_moment_Nm:
+        flight_controls: {surface: aileron, output: hinge_moment_Nm, hinge_stiffness_Nm_per_rad: 5000}
+    references:
+      profile: engineering estimate, as a320_aileron_servo (library/aircraft/a320.yaml)
+  a320e_aileron_eha:
+    type: aileron_eha
+    description: A320-class aileron on an electro-hydrostatic actuator (aileron_eha with the A320 aileron's hinge law)
+    profile:
+      position_rad: {flight_controls: {surface: aileron}}
+      hinge_moment_Nm:
+        flight_controls: {surface: aileron, output: hinge_moment_Nm, hinge_stiffness_Nm_per_rad: 5000}
+    references:
+      profile: engineering estimate, as a320_aileron_servo (library/aircraft/a320.yaml)
+  a320e_elevator_ema:
+    type: aileron_ema
+    description: A320-class elevator (one side) on an electro-mechanical actuator
+    gear: {ratio: 200, efficiency: 0.9}
+    surface_inertia_kgm2: 6.0
+    profile:
+      position_rad: {flight_controls: {surface: elevator}}
+      hinge_moment_Nm:
+        flight_controls: {surface: elevator, output: hinge_moment_Nm, hinge_stiffness_Nm_per_rad: 12000}
+    references:
+      gear: engineering estimate
+      surface_inertia_kgm2: engineering estimate, as a320_elevator_servo
+      profile: engineering estimate, as a320_elevator_servo (library/aircraft/a320.yaml)
+  a320e_rudder_ema:
+    type: aileron_ema
+    description: One of three A320-class rudder electro-mechanical actuators (a third of the hinge moment each)
+    gear: {ratio: 200, efficiency: 0.9}
+    surface_inertia_kgm2: 3.0
+    profile:
+      position_rad: {flight_controls: {surface: rudder}}
+      hinge_moment_Nm:
+        flight_controls: {surface: rudder, output: hinge_moment_Nm, hinge_stiffness_Nm_per_rad: 11000}
+    references:
+      gear: engineering estimate
+      surface_inertia_kgm2: engineering estimate, as a320_rudder_servo
+      profile: engineering estimate, as a320_rudder_servo (library/aircraft/a320.yaml)
+  a320e_spoiler_ema:
+    type: aileron_ema
+    description: One A320-class spoiler panel on an electro-mechanical actuator
+    surface_inertia_kgm2: 1.0
+    profile:
+      position_rad: {flight_controls: {surface: spoiler}}
+      hinge_moment_Nm:
+        flight_controls: {surface: spoiler, output: hinge_moment_Nm, hinge_stiffness_Nm_per_rad: 2200}
+    references:
+      surface_inertia_kgm2: engineering estimate, as a320_spoiler_servo
+      profile: engineering estimate, as a320_spoiler_servo (library/aircraft/a320.yaml)
+  actuator_electronics:
+    type: electrical_load
+    description: >
+      Standby draw of the electronic control and motor-drive units of the electric actuators on
+      one actuation bus (logic, gate drives, brake hold), 30 W per actuator; the system gives
+      the total for the actuators on the bus
+    supply: dc
+    profile: {power_W: 30}
+    references:
+      profile: engineering estimate (30 W per actuator, drawn whether the surface moves or not)
+  # ------------------------------------------------------------------ electric landing gear, brakes, high lift
+  electric_gear_drive:
+    type: electrical_load
+    description: >
+      Electro-mechanical landing-gear retraction/extension of an A320-class aircraft (three legs,
+      doors, locks); give the power profile of the motions in the system
+    supply: dc
+    supply_voltage_V: 540
+    references:
+      supply_voltage_V: +/-270 VDC actuation bus (pole to pole)
+  electric_brakes:
+    type: electrical_load
+    description: >
+      Electric wheel brakes (electro-mechanical brake actuators, four per brake) of the main
+      wheels; give the power profile in the system
+    supply: dc
+    supply_voltage_V: 540
+    references:
+      supply_voltage_V: +/-270 VDC actuation bus (pole to pole)
+  electric_high_lift_drive:
+    type: electrical_load
+    description: One electric power drive unit motor of a slat or flap transmission; give the power profile in the system
+    supply: dc
+    supply_voltage_V: 540
+    references:
+      supply_voltage_V: +/-270 VDC actuation bus (pole to pole)

@@ -1,0 +1,390 @@
+"""The three aircraft architectures (architectures/a320_conventional.yaml, more_electric.yaml,
+all_electric.yaml): they validate and solve, the energy balance closes, the systems expand and
+swap, and key figures lie in plausibility bands taken from public references
+(/work/shared/REFERENCES.md; docs/architectures.md explains every band).
+
+Each architecture is solved once per module (about 2 s each); the two variants (a reconfigured
+A320 hydraulic system, EHA ailerons on the all-electric aircraft) run on the first 2 400 s only.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import powergraph as pg
+from powergraph.analysis.report import comparison_table, solve_summary
+from powergraph.cli import main
+from powergraph.nodes.signals import evaluate
+
+ROOT = Path(__file__).resolve().parents[1]
+ARCHITECTURES = ROOT / "architectures"
+FILES = {
+    "conventional": ARCHITECTURES / "a320_conventional.yaml",
+    "more_electric": ARCHITECTURES / "more_electric.yaml",
+    "all_electric": ARCHITECTURES / "all_electric.yaml",
+}
+PSI = 6894.76  # Pa
+# Reference cruise fuel flow of the aircraft without offtakes, kg/h (for TSFC penalties):
+# A320: 2 x 1 485.1 kg/h, pyCycle high_bypass_turbofan at 35 kft, M 0.8, Fn 5 500 lbf with zero
+# offtake (REFERENCES.md); 787-8 class: 2 x 2 515 kg/h, engineering estimate (drag 93 kN at
+# L/D 20 and about 190 t, TSFC 0.054 kg/(N h); docs/architectures.md).
+REFERENCE_CRUISE_FUEL_KG_PER_H = {"conventional": 2 * 1485.1, "more_electric": 5030.0,
+                                  "all_electric": 2 * 1485.1}
+
+
+@pytest.fixture(scope="module")
+def solved() -> dict[str, tuple[pg.Architecture, pg.Result]]:
+    out = {}
+    for key, path in FILES.items():
+        arch = pg.load(path)
+        out[key] = (arch, pg.solve(arch))
+    return out
+
+
+def phase_mask(arch, result, name: str) -> np.ndarray:
+    """Grid points of a phase, [start, stop) (the last phase keeps the end of the grid)."""
+    (start, stop), = [(a, b) for n, a, b in arch.phases() if n == name]
+    t = result.time
+    last = stop >= arch.time.stop
+    return (t >= start) & ((t < stop) | (last & (t <= stop)))
+
+
+def generators(arch) -> list[str]:
+    return [n for n, p in arch.nodes.items() if p.type == "generator"]
+
+
+def electrical_load_W(arch, result) -> np.ndarray:
+    """Electrical power delivered by all generators (engine and APU driven), W."""
+    return sum(result.nodes[n].output_W for n in generators(arch))
+
+
+def engine_offtake_fuel_kg_per_s(result) -> np.ndarray:
+    return result.variable("engine_1", "fuel_kg_per_s") + result.variable("engine_2", "fuel_kg_per_s")
+
+
+def cruise_tsfc_penalty(key: str, arch, result) -> float:
+    """Extra fuel flow of the engines' offtakes in cruise / the aircraft's fuel flow without them."""
+    cruise = phase_mask(arch, result, "cruise")
+    extra = engine_offtake_fuel_kg_per_s(result)[cruise].mean() * 3600
+    return float(extra / REFERENCE_CRUISE_FUEL_KG_PER_H[key])
+
+
+def t_size(result) -> int:
+    return int(result.time.size)
+
+
+# ------------------------------------------------------------------------------------ all three
+
+
+def test_validate_on_the_command_line():
+    result = CliRunner().invoke(main, ["validate", *map(str, FILES.values())])
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout.count(": ok (") == 3
+
+
+def test_same_mission_and_grid(solved):
+    phases = {key: arch.phases() for key, (arch, _) in solved.items()}
+    assert phases["conventional"] == phases["more_electric"] == phases["all_electric"]
+    assert [n for n, _, _ in phases["conventional"]][:4] == ["taxi_out", "takeoff", "climb", "cruise"]
+    for arch, result in solved.values():
+        assert arch.time.step_s == 0.1 and arch.time.stop == 7920.0
+        assert result.time.size == 79201
+
+
+@pytest.mark.parametrize("key", list(FILES))
+def test_energy_balance_closes(solved, key):
+    _, result = solved[key]
+    scale = max(float(np.abs(result.power(n)).max()) for n in result.nodes)
+    assert np.abs(result.energy_balance_W()).max() <= 1e-9 * scale
+
+
+@pytest.mark.parametrize("key", list(FILES))
+def test_nominal_flight_exceeds_no_rating(solved, key):
+    _, result = solved[key]
+    assert result.violations == []
+    for name, node in result.nodes.items():
+        for flag in ("flow_limit_exceeded", "pressure_limit_exceeded", "drop_exceeded"):
+            assert not np.any(node.variables.get(flag, 0.0)), (name, flag)
+        if "pressure_margin_Pa" in node.variables:  # packs have their supply pressure
+            assert node.variables["pressure_margin_Pa"].min() > 0, name
+
+
+@pytest.mark.parametrize("key", list(FILES))
+def test_apu_on_the_ground_engine_generators_in_flight(solved, key):
+    arch, result = solved[key]
+    ground = phase_mask(arch, result, "taxi_out") | phase_mask(arch, result, "taxi_in")
+    apu_generators = [n for n in generators(arch) if arch.nodes[n].feeders == "apu"]
+    engine_generators = [n for n in generators(arch) if n not in apu_generators]
+    assert apu_generators and engine_generators
+    apu = sum(result.nodes[n].output_W for n in apu_generators)
+    engines = sum(result.nodes[n].output_W for n in engine_generators)
+    assert np.all(engines[ground] == 0) and np.all(apu[ground] > 0)
+    assert np.all(apu[~ground] == 0) and np.all(engines[~ground] > 0)
+    assert np.all(result.power("apu")[~ground] == 0)
+
+
+# ------------------------------------------------------------------------------------ A320
+
+
+def test_a320_installed_generation(solved):
+    arch, _ = solved["conventional"]
+    ratings = {n: arch.nodes[n].rating_W for n in generators(arch)}
+    # REFERENCES.md: two IDGs and the APU generator at 90 kVA each (taken at unity power factor)
+    assert ratings == {"gen_1.generator": 90e3, "gen_2.generator": 90e3, "apu_gen": 90e3}
+    assert arch.nodes["gen_1.generator"].voltage_V == 115
+    assert arch.nodes["gen_1.generator"].frequency_Hz == 400
+
+
+def test_a320_electrical_load_is_tens_of_kW(solved):
+    arch, result = solved["conventional"]
+    load = electrical_load_W(arch, result)
+    cruise = load[phase_mask(arch, result, "cruise")].mean()
+    # band 20-90 kW: "tens of kW" for an A320 in cruise, below one IDG's 90 kVA (one generator
+    # must carry the aircraft); the estimate gives about 39 kW
+    assert 20e3 < cruise < 90e3
+    assert load.max() < 90e3
+
+
+def test_a320_hydraulics(solved):
+    arch, result = solved["conventional"]
+    for system in ("green", "blue", "yellow"):  # REFERENCES.md: 3000 psi
+        pump = arch.nodes[system].feeders
+        pump = pump if isinstance(pump, str) else next(iter(pump))
+        assert arch.nodes[pump].pressure_Pa == pytest.approx(3000 * PSI, rel=0.001)
+    edp = result.nodes["edp_1.pump"].output_W  # hydraulic power delivered
+    # 767 EDP 37 gpm at take-off ≈ 48 kW (REFERENCES.md): the peak (gear retraction) stays
+    # below the 48.5 kW rating and well below 60 kW
+    assert edp.max() < 48.5e3 < 60e3
+    assert edp.max() > 15e3  # the gear retraction (0.012 m³ in 10 s at 20.7 MPa ≈ 25 kW) shows
+    assert result.power("ptu").max() == 0 and result.power("yellow_pump").max() == 0  # standby
+
+
+def test_a320_bleed(solved):
+    arch, result = solved["conventional"]
+    bleed = (result.variable("engine_1", "bleed_kg_per_s")
+             + result.variable("engine_2", "bleed_kg_per_s"))
+    cruise = bleed[phase_mask(arch, result, "cruise")].mean()
+    # two packs of 0.4-0.6 kg/s each (library/pneumatic.yaml), at least the 0.76 kg/s of
+    # 14 CFR 25.831(a) for 180 occupants: 0.8-1.5 kg/s in cruise
+    assert 0.8 < cruise < 1.5
+    climb = bleed[phase_mask(arch, result, "climb")].mean()
+    assert climb == pytest.approx(cruise + 0.5, abs=0.01)  # + wing anti-ice in icing conditions
+
+
+def test_a320_fuel_is_mostly_bleed(solved):
+    arch, result = solved["conventional"]
+    bleed_fuel = 0.0
+    for engine in ("engine_1", "engine_2"):
+        ratio = evaluate(arch.nodes[engine].bleed_fuel_ratio, result.time).value
+        bleed_fuel += np.trapezoid(ratio * result.variable(engine, "bleed_kg_per_s"), result.time)
+    engines = result.fuel_kg()["engine_1"] + result.fuel_kg()["engine_2"]
+    # the bleed-air ECS is the largest offtake of a conventional aircraft (Slingerland &
+    # Zandstra: a bleedless ECS alone saves about 2 % TSFC)
+    assert 0.7 < bleed_fuel / engines < 0.95
+
+
+def test_a320_cruise_tsfc_penalty(solved):
+    arch, result = solved["conventional"]
+    # pyCycle (REFERENCES.md): 1.083 kg/s of bleed per engine costs +4.8 % fuel, 250 hp +1.7 %;
+    # with 0.55 kg/s per engine and ~30 kW of shaft power per engine: about 2.9 %
+    assert 0.015 < cruise_tsfc_penalty("conventional", arch, result) < 0.045
+
+
+# ------------------------------------------------------------------------------------ 787-like
+
+
+def test_787_installed_generation_and_voltages(solved):
+    arch, _ = solved["more_electric"]
+    ratings = {n: arch.nodes[n].rating_W for n in generators(arch)}
+    # REFERENCES.md: 2 x 250 kVA per engine, 2 x 225 kVA on the APU, ≈ 1.45 MW installed
+    assert sum(ratings.values()) == pytest.approx(1.45e6, rel=0.02)
+    assert sorted(ratings.values()) == [225e3] * 2 + [250e3] * 4
+    assert arch.nodes["gen_left.generator_1"].voltage_V == 235
+    assert arch.nodes["atru_l1"].voltage_V == 540  # ±270 VDC pole to pole
+    for system in ("hyd_left", "hyd_right"):  # 5000 psi
+        assert arch.nodes[f"edp_{system[4:]}.pump"].pressure_Pa == pytest.approx(5000 * PSI,
+                                                                                rel=0.001)
+
+
+def test_787_is_bleedless(solved):
+    arch, result = solved["more_electric"]
+    types = {p.type for p in arch.nodes.values()}
+    assert not types & {"precooler", "bleed_valve", "ecs_pack", "wing_anti_ice"}
+    assert "bleed_kg_per_s" not in result.nodes["engine_1"].variables
+    assert sum(p.type == "ecs_compressor" for p in arch.nodes.values()) == 4  # two per pack
+
+
+def test_787_electrical_load(solved):
+    arch, result = solved["more_electric"]
+    load = electrical_load_W(arch, result)
+    cruise = load[phase_mask(arch, result, "cruise")].mean()
+    # four cabin-air compressors alone need ṁ·c_p·T_t·(PR^0.286 − 1)/(η_is·η_drive) ≈ 4 x 56 kW
+    # in cruise; the total must leave the 1 MW of engine generation at most half loaded
+    assert 250e3 < cruise < 500e3
+    assert load.max() < 0.5 * 1e6
+
+
+def test_787_cruise_tsfc_penalty(solved):
+    arch, result = solved["more_electric"]
+    assert 0.005 < cruise_tsfc_penalty("more_electric", arch, result) < 0.02
+
+
+# ------------------------------------------------------------------------------------ comparisons
+
+
+def test_bleedless_saving_against_the_literature(solved):
+    conventional = cruise_tsfc_penalty("conventional", *solved["conventional"])
+    more_electric = cruise_tsfc_penalty("more_electric", *solved["more_electric"])
+    all_electric = cruise_tsfc_penalty("all_electric", *solved["all_electric"])
+    # Slingerland & Zandstra: a bleedless ECS saves ≈ 2 % TSFC; Sinnett: ≈ 3 % fuel for the 787.
+    # The offtakes alone (no engine-cycle or drag benefit) should give 1-5 % of cruise fuel.
+    assert 0.01 < conventional - more_electric < 0.05
+    assert 0.01 < conventional - all_electric < 0.05
+
+
+def test_comparison_table(solved):
+    runs = [solve_summary(arch, result, 1.0) for arch, result in solved.values()]
+    table = comparison_table(runs).splitlines()
+    assert table[0].split()[:2] == ["quantity", "A320"]
+    fuel = table[2].split()[-3:]  # the first row: the fuel of the offtakes, kg
+    assert "fuel" in table[2] and [float(v) for v in fuel] == pytest.approx(
+        [result.fuel_kg()["total"] for _, result in solved.values()], rel=1e-3)
+
+
+def test_same_airframe_offtake_fuel(solved):
+    conventional = solved["conventional"][1].fuel_kg()["total"]
+    all_electric = solved["all_electric"][1].fuel_kg()["total"]
+    # same A320-class cabin, surfaces and engines: the all-electric aircraft burns less for its
+    # offtakes (no bleed, no hydraulic leakage, no IDG), but not nothing
+    assert 0.2 < all_electric / conventional < 0.6
+
+
+# ------------------------------------------------------------------------------------ all-electric
+
+
+def test_all_electric_has_no_bleed_and_no_hydraulics(solved):
+    arch, result = solved["all_electric"]
+    hydraulic = {"engine_pump", "motor_pump", "ptu", "hydraulic_system", "servo_actuator",
+                 "landing_gear", "brakes"}
+    pneumatic = {"precooler", "bleed_valve", "ecs_pack", "wing_anti_ice"}
+    assert not {p.type for p in arch.nodes.values()} & (hydraulic | pneumatic)
+    assert sum(p.type == "ema" for p in arch.nodes.values()) == 17  # 7 primary + 10 spoilers
+    assert all(arch.nodes[n].kind == "dc" and arch.nodes[n].voltage_V == 540 for n in generators(arch))
+    assert "bleed_kg_per_s" not in result.nodes["engine_1"].variables
+
+
+def test_battery_shaves_the_actuation_bus(solved):
+    arch, result = solved["all_electric"]
+    np.testing.assert_allclose(result.edges[("battery", "act_a")],
+                               0.2 * result.nodes["act_a"].input_W, rtol=1e-12, atol=1e-9)
+    soc = result.variable("battery", "soc")
+    assert soc[0] == pytest.approx(0.9) and np.all(np.diff(soc) <= 1e-12)
+    assert soc[-1] > arch.nodes["battery"].soc_min
+    peak = result.criteria(1.0)["act_a"]["peak_W"]
+    assert peak > 5e3  # the gear retraction: the battery takes a fifth of it
+    assert result.power("battery").max() == pytest.approx(0.2 * result.power("act_a").max())
+
+
+# ------------------------------------------------------------------------------------ systems
+
+
+def test_systems_expand_with_the_same_surfaces(solved):
+    surfaces = {"aileron_left", "aileron_right", "elevator_left", "elevator_right", "rudder_a",
+                "rudder_b", "rudder_c", *(f"spoiler_{s}_{i}" for s in ("left", "right")
+                                          for i in range(1, 6))}
+    for key, (arch, _) in solved.items():
+        present = {n.split(".", 1)[1] for n in arch.nodes
+                   if n.startswith(("primary_fcs.", "spoilers.")) and "electronics" not in n}
+        assert present == surfaces, key
+    systems = {key: arch.source.systems for key, (arch, _) in solved.items()}
+    assert systems["conventional"]["primary_fcs"] == "primary_flight_controls_hydraulic"
+    assert systems["conventional"]["spoilers"] == "spoilers_hydraulic"
+    assert systems["more_electric"]["spoilers"] == "spoilers_electric"
+    assert systems["all_electric"]["primary_fcs"] == "primary_flight_controls_electric"
+    assert systems["conventional"]["gen_1"] == "engine_generator"
+    assert systems["all_electric"]["gen_left"] == systems["more_electric"]["gen_left"] == "generator_pair"
+
+
+def test_replace_swaps_presets(solved):
+    me, _ = solved["more_electric"]
+    ae, _ = solved["all_electric"]
+    chain = me.source.presets
+    assert chain["primary_fcs.aileron_left"][:2] == ["b787_aileron_servo", "a320_aileron_servo"]
+    assert chain["spoilers.spoiler_left_1"][0] == "b787_spoiler_ema"
+    assert me.nodes["primary_fcs.aileron_left"].profile.hinge_moment_Nm.flight_controls \
+        .hinge_stiffness_Nm_per_rad == 12000
+    # the same generator_pair system: 235 VAC VFSGs on the 787, ±270 VDC machines by `replace:`
+    assert chain["gen_left.generator_1"] == ["vfsg_250kva"]
+    assert ae.source.presets["gen_left.generator_1"][0] == "hvdc_starter_generator"
+    assert ae.source.presets["gen_left.feeder_1"] == ["hvdc_feeder_cable"]
+
+
+def test_one_line_swap_to_eha_ailerons(write, solved):
+    base = FILES["all_electric"]
+    text = f"""\
+    format: powergraph/1
+    name: all-electric, EHA ailerons
+    extends: {base}
+    time: {{stop_s: 2400}}
+    nodes:
+      primary_fcs:
+        system: primary_flight_controls_electric
+        replace: {{a320e_aileron_ema: a320e_aileron_eha}}
+    """
+    arch = pg.load(write(text, "eha.yaml"))
+    assert arch.nodes["primary_fcs.aileron_left"].type == "eha"
+    assert arch.nodes["primary_fcs.elevator_left"].type == "ema"
+    result = pg.solve(arch)
+    scale = max(float(np.abs(result.power(n)).max()) for n in result.nodes)
+    assert np.abs(result.energy_balance_W()).max() <= 1e-9 * scale
+    eha = result.power("primary_fcs.aileron_left")
+    ema = solved["all_electric"][1].power("primary_fcs.aileron_left")[: t_size(result)]
+    assert eha.max() > 0 and result.violations == []
+    # another actuator class, another power history; both small on average (a few W)
+    assert not np.allclose(eha, ema) and 0 < eha.mean() < 50 and 0 < ema.mean() < 50
+    # the rest of the aircraft is untouched
+    np.testing.assert_array_equal(result.power("cac_1"),
+                                  solved["all_electric"][1].power("cac_1")[: t_size(result)])
+
+
+def test_ptu_takes_over_after_an_edp_failure(write, solved):
+    base = FILES["conventional"]
+    text = f"""\
+    format: powergraph/1
+    name: A320, EDP 2 lost at 1 000 s
+    extends: {base}
+    time: {{stop_s: 2400}}
+    nodes:
+      yellow:
+        type: a320_hydraulic_system
+        from:
+          edp_2.pump: {{table: {{time_s: [0, 1000], value: [1, 0]}}, interpolation: hold,
+                        extrapolation: hold}}
+          ptu: {{table: {{time_s: [0, 1000], value: [0, 1]}}, interpolation: hold,
+                 extrapolation: hold}}
+          yellow_pump: 0
+    """
+    result = pg.solve(pg.load(write(text, "ptu.yaml")))
+    t = result.time
+    after = t >= 1000
+    assert np.all(result.nodes["edp_2.pump"].output_W[after] == 0)
+    np.testing.assert_allclose(result.nodes["ptu"].output_W[after],
+                               result.nodes["yellow"].input_W[after], rtol=1e-12)
+    np.testing.assert_allclose(result.power("ptu")[after],
+                               result.nodes["ptu"].output_W[after] / 0.8, rtol=1e-12)
+    assert np.all(result.power("ptu")[~after] == 0)
+    nominal = solved["conventional"][1]
+    n = t_size(result)
+    # engine 2 no longer drives its pump; engine 1 carries the yellow system through the PTU
+    edp_2 = nominal.power("edp_2.drive")[:n] - result.power("edp_2.drive")
+    np.testing.assert_allclose((nominal.power("engine_2")[:n] - result.power("engine_2"))[after],
+                               edp_2[after], rtol=1e-9)
+    assert np.all(result.power("engine_1")[after] > nominal.power("engine_1")[:n][after])
+    assert np.all(result.power("engine_2")[~after] == nominal.power("engine_2")[:n][~after])
+    scale = max(float(np.abs(result.power(n)).max()) for n in result.nodes)
+    assert np.abs(result.energy_balance_W()).max() <= 1e-9 * scale
+    assert result.violations == []
