@@ -164,7 +164,8 @@ def winding_temperature(
     initial_temperature_K : array_like
         T_0 [K], scalar or one per leading index (shape (...,)).
     max_step_s : float, optional
-        Integrator's largest step [s] (default: C·R_th/20, at least 10 grid steps).
+        Integrator's largest step [s] (default: 10 grid steps; a larger one, e.g. 30 s, suits a
+        whole flight when C·R_th is minutes and the current has no slow variation to follow).
     rtol, atol : float, optional
         solve_ivp tolerances (atol in K), default 1e-6 both.
 
@@ -204,10 +205,9 @@ def winding_temperature(
         amb = ambient[0] if constant_ambient else np.interp(time, t, ambient)
         return ((r_const + a_ref * temp) * i2 - (temp - amb) * g_th) / capacity_J_per_K
 
-    # Default: a twentieth of the thermal time constant C·R_th (the state cannot change faster),
-    # at least 10 grid steps; the heat input I² is followed through its spline within a step.
-    tau_s = capacity_J_per_K * resistance_K_per_W
-    max_step = max_step_s or max(10.0 * float(t[1] - t[0]), tau_s / 20.0)
+    # Default 10 grid steps, so that the heat input I² is followed; over a long flight with a
+    # slow winding (C·R_th of minutes) a larger max_step_s (e.g. 30 s) is as accurate and faster.
+    max_step = max_step_s or 10.0 * float(t[1] - t[0])
     sol = solve_ivp(rhs, (float(t[0]), float(t[-1])), t0, t_eval=t, max_step=max_step,
                     rtol=rtol, atol=atol)
     if not sol.success:
