@@ -106,6 +106,37 @@ def _table(rows: list[tuple[str, ...]]) -> str:
     return "\n".join(lines)
 
 
+def per_step_loop_s(arch: Any, steps: int) -> float:
+    """Seconds per time step of a Python loop over time steps running the same physics: the
+    network solved on a three-point window around each step (central derivatives), stateless
+    nodes only; filtered signals are evaluated without their history (same work, not the same
+    values)."""
+    from powergraph.nodes.base import SolveContext
+    from powergraph.solver.solve import Network, solve_network
+
+    network = Network(arch)
+    grid = arch.time.grid()
+    picks = np.linspace(1, grid.size - 2, steps).astype(int)
+    started = time.perf_counter()
+    for k in picks:
+        solve_network(network, SolveContext(np.array(grid[k - 1:k + 2]), mission=arch.mission))
+    return (time.perf_counter() - started) / steps
+
+
+def numpy_floor_s(nodes: int, points: int, repeat: int) -> float:
+    """Seconds of the numpy floor: one fused pass (a multiply into a preallocated array) over
+    each node's array of the grid's length."""
+    data = np.random.default_rng(0).random((nodes, points))
+    out = np.empty(points)
+    best = float("inf")
+    for _ in range(repeat):
+        started = time.perf_counter()
+        for row in data:
+            np.multiply(row, 1.0001, out=out)
+        best = min(best, time.perf_counter() - started)
+    return best
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Time load, solve and criteria of a generated architecture.")
     parser.add_argument("--nodes", type=int, default=240, help="number of nodes (default 240)")
@@ -186,6 +217,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"node-steps per second (solve + criteria): {steps / t_both:,.0f}")
         print(f"per node and point: {t_both / steps * 1e9:.1f} ns; per node: {t_both / nodes * 1e3:.2f} ms")
         print(f"node-steps per second, first (cold) solve + criteria: {steps / f_both:,.0f}")
+        loop_step = per_step_loop_s(arch, 200)
+        floor = numpy_floor_s(nodes, points, repeat)
+        print(f"per-time-step Python loop of the same physics: {loop_step * 1e3:.2f} ms per step, "
+              f"{loop_step * points:,.0f} s for the grid (estimated from 200 steps): "
+              f"vectorised solve + criteria is {loop_step * points / t_both:,.0f}x faster")
+        print(f"numpy floor (one fused pass over each node's array): {floor:.3f} s; "
+              f"solve + criteria is {t_both / floor:.1f}x the floor")
         print(f"energy-balance residual max: {residual:.3e} W")
         print(f"violations reported: {violations}")
         print(f"peak resident memory of this process: {rss_MiB:,.0f} MiB")
