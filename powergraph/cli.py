@@ -11,11 +11,13 @@ import json
 import os
 import shutil
 import sys
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TypeVar
 
 import click
+import numpy as np
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -34,7 +36,11 @@ def guarded(func: F) -> F:
         from powergraph.errors import InputError, ModelError, PowergraphError
 
         try:
-            return func(*args, **kwargs)
+            # Overflows and invalid values are detected and reported as located problems; the
+            # numpy/scipy warnings would only add unlocated lines.
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                return func(*args, **kwargs)
         except InputError as exc:
             _fail([p.format() for p in exc.problems])
         except ModelError as exc:
@@ -93,9 +99,14 @@ def schema() -> None:
 
 
 def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
+    import powergraph as pg
     from powergraph.analysis.report import solve_summary
 
-    return solve_summary(arch, result, window_s)
+    try:
+        with np.errstate(all="ignore"):
+            return solve_summary(arch, result, window_s)
+    except pg.ModelError as exc:
+        raise pg.locate(arch, exc) from None
 
 
 @main.command()

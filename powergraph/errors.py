@@ -6,21 +6,35 @@ the dotted path inside the architecture) and, where possible, how to fix it.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 Loc = tuple[str | int, ...]
 
 
+_PLAIN = re.compile(r"^[A-Za-z0-9_<>\[\]-]+$")
+
+
 def dotted(loc: Sequence[str | int]) -> str:
-    """``("nodes", "gen", "efficiency")`` → ``"nodes.gen.efficiency"``; list indices as ``[3]``."""
+    """``("nodes", "gen", "efficiency")`` → ``"nodes.gen.efficiency"``; list indices as ``[3]``;
+    a key with spaces, dots or control characters is quoted (``nodes['my bus']``), so that the
+    path stays one word on one line."""
     out = ""
     for part in loc:
-        if isinstance(part, int):
+        if isinstance(part, int) and not isinstance(part, bool):
             out += f"[{part}]"
-        else:
+        elif _PLAIN.match(str(part)) or (out and "." in str(part) and
+                                          all(_PLAIN.match(p) for p in str(part).split("."))):
             out += ("." if out else "") + str(part)
+        else:
+            out += "[" + ascii(str(part)).replace(" ", "\\x20") + "]"
     return out or "<root>"
+
+
+def one_line(text: str) -> str:
+    """A message on one line: runs of whitespace (line breaks included) become one space."""
+    return " ".join(str(text).split())
 
 
 @dataclass(frozen=True)
@@ -37,7 +51,7 @@ class Problem:
         """``FILE:LINE:COL: error: dotted.path: message`` (the CLI's one line per problem)."""
         where = self.file or "<input>"
         where += f":{self.line or 1}:{self.column or 1}"
-        return f"{where}: error: {dotted(self.loc)}: {self.message}"
+        return f"{one_line(where)}: error: {dotted(self.loc)}: {one_line(self.message)}"
 
 
 class PowergraphError(Exception):

@@ -93,9 +93,16 @@ class SolveContext:
         if cached is not None:
             return cached
         try:
-            value = evaluate(signal, self.time_s)
+            with np.errstate(all="ignore"):
+                value = evaluate(signal, self.time_s)
         except ModelError as exc:
             raise ModelError(exc.message, (*loc, *exc.loc)) from None
+        except (ArithmeticError, ValueError) as exc:  # extreme numbers (a 1e308 cutoff...)
+            raise ModelError(f"this signal cannot be evaluated on the grid ({exc}); check its "
+                             "numbers", loc) from None
+        if not np.all(np.isfinite(value.value)):
+            raise ModelError("this signal is not finite on the grid (overflow?); check its "
+                             "numbers", loc)
         self._signals[loc] = value
         return value
 

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, field_validator
 
+from powergraph.errors import ModelError
 from powergraph.nodes.base import (
     ELECTRICAL,
     ELECTRICAL_AC,
@@ -28,11 +29,19 @@ from powergraph.schema.signals import Signal
 KIND = {"ac": ELECTRICAL_AC, "dc": ELECTRICAL_DC}
 
 
+def _positive_voltage(value: Any) -> Any:
+    if isinstance(value, (int, float)) and not value > 0:
+        raise ValueError(f"voltage_V must be > 0, not {value}")
+    return value
+
+
 class GeneratorParams(FedParams, EfficiencyParams):
     type: Literal["generator"]
     voltage_V: Signal = Field(description="output voltage, V (RMS line-to-neutral for AC)")
     kind: Literal["ac", "dc"] = Field("ac", description="alternating or direct current output")
     frequency_Hz: Signal | None = Field(None, description="AC frequency, Hz (e.g. 400, or 360-800 wild)")
+
+    _voltage = field_validator("voltage_V")(_positive_voltage)
 
 
 class ConverterParams(FedParams, EfficiencyParams):
@@ -41,6 +50,8 @@ class ConverterParams(FedParams, EfficiencyParams):
     input: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
     output: Literal["ac", "dc"] = Field("dc", description="kind of current it delivers")
     frequency_Hz: Signal | None = Field(None, description="AC output frequency, Hz")
+
+    _voltage = field_validator("voltage_V")(_positive_voltage)
 
 
 class BusParams(FedParams):
@@ -56,7 +67,10 @@ class _VoltageSource(Node):
         return constant_of(self.params.voltage_V)
 
     def output_effort(self, ctx: SolveContext, upstream: Effort) -> Effort:
-        effort = {"voltage_V": ctx.signal((*self.loc, "voltage_V"), self.params.voltage_V).value}
+        voltage = ctx.signal((*self.loc, "voltage_V"), self.params.voltage_V).value
+        if np.any(np.asarray(voltage) <= 0):
+            raise ModelError("the output voltage must be > 0 at every time", (*self.loc, "voltage_V"))
+        effort = {"voltage_V": voltage}
         if self.params.frequency_Hz is not None:
             effort["frequency_Hz"] = ctx.signal((*self.loc, "frequency_Hz"),
                                                 self.params.frequency_Hz).value

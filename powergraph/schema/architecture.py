@@ -20,7 +20,7 @@ from powergraph.schema.mission import Mission
 from powergraph.schema.nodes import PARAM_MODELS, QUALIFIED_NAME_PATTERN, NodeParams
 
 FORMAT = "powergraph/1"
-MAX_POINTS = 50_000_000
+MAX_POINTS = 20_000_000  # ~2 GB per 12 nodes at float64: beyond, use a coarser step
 
 
 class TimeGrid(Strict):
@@ -37,8 +37,12 @@ class TimeGrid(Strict):
         if not self.stop_s > self.start_s:
             raise ValueError(f"stop_s ({self.stop_s}) must be greater than start_s ({self.start_s})")
         intervals = (self.stop_s - self.start_s) / self.step_s
-        if intervals + 1 > MAX_POINTS:
-            raise ValueError(f"the grid has {intervals + 1:,.0f} points; at most {MAX_POINTS:,}")
+        if not intervals + 1 <= MAX_POINTS:  # also catches an overflow to inf
+            raise ValueError(f"the grid has {intervals + 1:,.0f} points; at most {MAX_POINTS:,} "
+                             "(choose a larger step_s)")
+        if round(intervals) < 1:
+            raise ValueError(f"the flight ({self.stop_s - self.start_s:g} s) is shorter than one "
+                             f"step of {self.step_s:g} s: the grid needs at least 2 points")
         if abs(intervals - round(intervals)) > 1e-6 * max(1.0, intervals):
             raise ValueError(
                 f"stop_s - start_s = {self.stop_s - self.start_s:g} s is not a whole number of "

@@ -64,10 +64,13 @@ def library_files(entries: list[Path]) -> list[Path]:
     """YAML files of the given folders (recursively) and files, in a stable order."""
     files: list[Path] = []
     for entry in entries:
-        if entry.is_dir():
-            files.extend(sorted(p for p in entry.rglob("*.yaml") if p.is_file()))
-        elif entry.is_file():
-            files.append(entry)
+        try:
+            if entry.is_dir():
+                files.extend(sorted(p for p in entry.rglob("*.yaml") if p.is_file()))
+            elif entry.is_file():
+                files.append(entry)
+        except (OSError, ValueError, RuntimeError):
+            continue  # unreadable entries are reported by the architecture's library check
     return files
 
 

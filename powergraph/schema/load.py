@@ -47,11 +47,27 @@ class Source:
 # --------------------------------------------------------------------------- raw files, extends
 
 
+def _resolved(path: Path) -> Path:
+    """``path.resolve()``; a path that cannot be resolved (NUL byte, too long, symlink loop) is
+    kept as given, so that the check that follows reports it as missing, located."""
+    try:
+        return path.resolve()
+    except (OSError, ValueError, RuntimeError):
+        return path
+
+
+def _is_file(path: Path) -> bool:
+    try:
+        return path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
 def _resolve_paths(data: Any, base_dir: Path) -> None:
     """Make CSV paths and library entries absolute, relative to the file that names them."""
     if isinstance(data, dict):
         if isinstance(data.get("csv"), str):
-            data["csv"] = str((base_dir / data["csv"]).resolve())
+            data["csv"] = str(_resolved(base_dir / data["csv"]))
         for value in data.values():
             _resolve_paths(value, base_dir)
     elif isinstance(data, list):
@@ -64,8 +80,8 @@ def _read_mission(data: dict[str, Any], smap: SourceMap, path: Path) -> None:
     from powergraph.schema.mission import MISSION_FORMAT
 
     where = smap.locate(("mission",)) or (str(path), 1, 1)
-    mission_path = (path.parent / data["mission"]).resolve()
-    if not mission_path.is_file():
+    mission_path = _resolved(path.parent / data["mission"])
+    if not _is_file(mission_path):
         raise SchemaError([Problem(f"mission file not found: {mission_path}", ("mission",), *where)])
     mission, mission_smap = read_yaml(mission_path)
     if not isinstance(mission, dict) or mission.get("format") != MISSION_FORMAT:
@@ -117,7 +133,7 @@ def _load_raw(path: Path, chain: list[Path]) -> tuple[dict[str, Any], SourceMap,
     if isinstance(data.get("mission"), str):
         _read_mission(data, smap, path)
     if isinstance(data.get("library"), list):
-        data["library"] = [str((path.parent / e).resolve()) if isinstance(e, str) else e
+        data["library"] = [str(_resolved(path.parent / e)) if isinstance(e, str) else e
                            for e in data["library"]]
     base_name = data.get("extends")
     if base_name is None:
@@ -125,13 +141,13 @@ def _load_raw(path: Path, chain: list[Path]) -> tuple[dict[str, Any], SourceMap,
     where = smap.locate(("extends",)) or (str(path), 1, 1)
     if not isinstance(base_name, str):
         raise SchemaError([Problem("'extends' takes a file path", ("extends",), *where)])
-    base_path = (path.parent / base_name).resolve()
+    base_path = _resolved(path.parent / base_name)
     if base_path in chain:
         cycle = " → ".join(p.name for p in [*chain, base_path])
         raise SchemaError([Problem(f"'extends' makes a cycle: {cycle}", ("extends",), *where)])
     if len(chain) > MAX_EXTENDS_DEPTH:
         raise SchemaError([Problem("'extends' chain is too long", ("extends",), *where)])
-    if not base_path.is_file():
+    if not _is_file(base_path):
         raise SchemaError([Problem(f"base architecture not found: {base_path}", ("extends",), *where)])
     base, base_smap, files = _load_raw(base_path, [*chain, base_path])
     merged, msmap = _merge_architectures(base, base_smap, data, smap)
@@ -457,14 +473,28 @@ def _translate(error: dict[str, Any], source: Source, presets: dict[str, Preset]
 def read_source(path: str | Path) -> Source:
     """Read an architecture file with its bases, paths resolved, presets applied (not validated)."""
     p = Path(path)
-    data, smap, files = _load_raw(p.resolve() if p.exists() else p, [p.resolve()])
+    exists = _is_file(p)
+    data, smap, files = _load_raw(_resolved(p) if exists else p, [_resolved(p)])
     # Positions name the file as the user gave it where we can.
-    top = str(p.resolve()) if p.exists() else str(p)
+    top = str(_resolved(p)) if exists else str(p)
     smap = _rename_file(smap, top, str(path))
     source = Source(str(path), data, smap, files)
     libraries = [builtin_library_dir()]
     if isinstance(data.get("library"), list):
-        libraries += [Path(e) for e in data["library"] if isinstance(e, str)]
+        missing = []
+        for i, entry in enumerate(data["library"]):
+            if not isinstance(entry, str):
+                continue  # the schema reports it
+            try:
+                found = Path(entry).exists()
+            except (OSError, ValueError):
+                found = False
+            if not found:
+                missing.append(source.problem(f"library folder or file not found: {entry}",
+                                              ("library", i)))
+            libraries.append(Path(entry))
+        if missing:
+            raise SchemaError(missing)
     library = load_library(libraries)
     presets = library.presets
     problems = _check_names(source)

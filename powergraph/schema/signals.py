@@ -173,9 +173,13 @@ def _read_csv_columns(path: str, time_column: str, column: str) -> tuple[np.ndar
     """Read two numeric columns of a CSV file (header row; ``#`` comments, blank lines skipped)."""
     where = Path(path)
     shown = str(where.absolute())
-    if not where.exists():
+    try:
+        exists, is_file = where.exists(), where.is_file()
+    except (OSError, ValueError):  # a name too long, a NUL byte
+        exists = is_file = False
+    if not exists:
         raise _CsvProblem("csv", f"CSV file not found: {shown}")
-    if not where.is_file():
+    if not is_file:
         raise _CsvProblem("csv", f"not a file: {shown}")
     try:
         with where.open(encoding="utf-8-sig", newline="") as handle:
@@ -188,12 +192,16 @@ def _read_csv_columns(path: str, time_column: str, column: str) -> tuple[np.ndar
         raise _CsvProblem(
             "csv", f"cannot read CSV file {shown}: not UTF-8 text ({exc.reason})"
         ) from exc
-    except OSError as exc:
-        raise _CsvProblem("csv", f"cannot read CSV file {shown}: {exc.strerror or exc}") from exc
+    except (OSError, ValueError) as exc:  # ValueError: a NUL byte in the path
+        message = getattr(exc, "strerror", None) or exc
+        raise _CsvProblem("csv", f"cannot read CSV file {shown}: {message}") from exc
     if not numbered:
         raise _CsvProblem("csv", f"CSV file {shown} is empty (no header row)")
 
-    rows = list(_csv.reader(line for _, line in numbered))
+    try:
+        rows = list(_csv.reader(line for _, line in numbered))
+    except _csv.Error as exc:  # e.g. a field longer than the csv module's limit
+        raise _CsvProblem("csv", f"cannot read CSV file {shown}: {exc}") from exc
     header = [name.strip() for name in rows[0]]
     indices: dict[str, int] = {}
     for field, name in (("time_column", time_column), ("column", column)):

@@ -12,11 +12,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from powergraph.errors import Loc, Problem, YamlError
 
-MAX_FILE_BYTES = 50 * 1024 * 1024
+MAX_FILE_BYTES = 16 * 1024 * 1024  # large data belongs in CSV files
 MAX_ITEMS = 2_000_000  # scalars and containers after alias expansion
 MAX_DEPTH = 64
 
@@ -191,6 +192,30 @@ def _expanded_size(node: yaml.Node, memo: dict[int, int], depth: int) -> int:
     return size
 
 
+def _prescan(text: str, file: str) -> Problem | None:
+    """Refuse, before any parser runs, what would make it recurse or allocate without bound:
+    flow brackets or block sequence dashes nested deeper than ``MAX_DEPTH`` (libyaml recurses
+    in C), and documents with more scalar separators than ``MAX_ITEMS``."""
+    if text.count(",") + text.count("\n") > 2 * MAX_ITEMS:
+        return Problem(f"the document holds more than {MAX_ITEMS:,} items; put large data in a "
+                       "CSV file", (), file, 1, 1)
+    raw = np.frombuffer(text.encode("utf-8", errors="replace"), dtype=np.uint8)
+    opening = (raw == ord("[")) | (raw == ord("{"))
+    closing = (raw == ord("]")) | (raw == ord("}"))
+    if opening.any():
+        depth = np.cumsum(opening.astype(np.int32) - closing.astype(np.int32))
+        deepest = int(np.argmax(depth))
+        if depth[deepest] > MAX_DEPTH:
+            line = text.encode("utf-8", errors="replace")[:deepest].count(b"\n") + 1
+            return Problem(f"nesting deeper than {MAX_DEPTH} levels", (), file, line, 1)
+    for number, row in enumerate(text.splitlines(), 1):
+        stripped = row.lstrip(" -")
+        dashes = row[: len(row) - len(stripped)].count("-")
+        if dashes > MAX_DEPTH:
+            return Problem(f"nesting deeper than {MAX_DEPTH} levels", (), file, number, 1)
+    return None
+
+
 def parse_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
     """Parse one YAML document into plain data and its :class:`SourceMap`.
 
@@ -200,7 +225,11 @@ def parse_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
         On syntax errors, duplicate keys, several documents, or documents too large or too deep.
     """
     if len(text.encode("utf-8", errors="replace")) > MAX_FILE_BYTES:
-        raise YamlError([Problem(f"file larger than {MAX_FILE_BYTES // 2**20} MiB", (), file, 1, 1)])
+        raise YamlError([Problem(f"file larger than {MAX_FILE_BYTES // 2**20} MiB; put large "
+                                 "data in a CSV file", (), file, 1, 1)])
+    problem = _prescan(text, file)
+    if problem is not None:
+        raise YamlError([problem])
     loader = _Loader(text)
     try:
         root = loader.get_single_node()
@@ -232,6 +261,9 @@ def parse_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
     except _TooBig as exc:
         _, line, col = _position(file, exc.mark)
         raise YamlError([Problem(exc.message, exc.loc, file, line, col)]) from None
+    except (ValueError, KeyError, AttributeError, TypeError, OverflowError) as exc:
+        # an explicit tag PyYAML cannot construct (!!int x, !!timestamp yesterday...)
+        raise YamlError([Problem(f"invalid YAML value: {exc}", (), file, 1, 1)]) from None
     except yaml.constructor.ConstructorError as exc:
         _, line, col = _position(file, exc.problem_mark)
         raise YamlError([Problem(f"invalid YAML value: {exc.problem}", (), file, line, col)]) from None
@@ -258,5 +290,7 @@ def read_yaml(path: str | Path) -> tuple[Any, SourceMap]:
     except UnicodeDecodeError as exc:
         raise YamlError([Problem(f"not UTF-8 text ({exc.reason})", (), str(path), 1, 1)]) from None
     except OSError as exc:
-        raise YamlError([Problem(f"cannot read: {exc.strerror}", (), str(path), 1, 1)]) from None
+        raise YamlError([Problem(f"cannot read: {exc.strerror or exc}", (), str(path), 1, 1)]) from None
+    except (ValueError, RuntimeError) as exc:  # a NUL byte in the name, a symlink loop
+        raise YamlError([Problem(f"cannot read: {exc}", (), str(path), 1, 1)]) from None
     return parse_yaml(text, str(path))

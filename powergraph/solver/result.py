@@ -125,7 +125,13 @@ class Result:
         shape = (*self.sample_shape, self.time.size)
         out = {}
         for name in self.nodes:  # node by node: no copy of every series into one array
-            table = node_criteria(self.time, np.broadcast_to(self.power(name), shape), window_s)
+            with np.errstate(all="ignore"):
+                table = node_criteria(self.time, np.broadcast_to(self.power(name), shape),
+                                      window_s)
+            if not all(np.all(np.isfinite(v)) for v in table.values()):
+                raise ModelError("the criteria of this node overflow (its energy is beyond the "
+                                 "range of floating point numbers): check its numbers",
+                                 ("nodes", name))
             out[name] = {key: _scalar(values) for key, values in table.items()}
         return out
 

@@ -154,13 +154,18 @@ def _sum(arrays: list[Array], zero: Array) -> Array:
 
 def solve_network(network: Network, ctx: SolveContext) -> Result:
     """Solve a prepared network on the context's grid and sample shape."""
-    network.evaluate_shares(ctx)
-    received = network.efforts(ctx)
-    first = network.backward(ctx, received, {}, first_pass=True)
-    limits = {name: flow.supply_ratio for name, flow in first.flows.items()
-              if flow.supply_ratio is not None and network.nodes[name].role == "source"
-              and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
-    final = network.backward(ctx, received, limits, first_pass=False) if limits else first
+    with np.errstate(all="ignore"):  # overflow shows as non-finite powers, checked below
+        network.evaluate_shares(ctx)
+        received = network.efforts(ctx)
+        first = network.backward(ctx, received, {}, first_pass=True)
+        limits = {name: flow.supply_ratio for name, flow in first.flows.items()
+                  if flow.supply_ratio is not None and network.nodes[name].role == "source"
+                  and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
+        final = network.backward(ctx, received, limits, first_pass=False) if limits else first
+    for name in reversed(network.order):  # consumers first: report where it starts
+        if not np.all(np.isfinite(final.flows[name].input_W)):
+            raise ModelError("the power of this node is not finite (an overflow: check its "
+                             "numbers and those of its consumers)", network.nodes[name].loc)
     return _result(network, ctx, final, first, limits)
 
 
