@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
@@ -19,9 +19,9 @@ from powergraph.nodes.base import (
     register,
     voltage_of,
 )
-from powergraph.nodes.laws.electromechanical import ema_inverse
+from powergraph.nodes.laws.electromechanical import EmaState, ema_inverse
 from powergraph.schema.base import Strict
-from powergraph.schema.nodes import ConsumerParams
+from powergraph.schema.nodes import ConsumerParams, NodeParams
 from powergraph.schema.signals import Signal
 
 
@@ -132,16 +132,17 @@ class Ema(ElectricalConsumer):
     """
 
     type_name = "ema"
-    Params = EmaParams
+    Params: ClassVar[type[NodeParams]] = EmaParams
     params: EmaParams
 
-    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+    def inverse_state(self, ctx: SolveContext) -> EmaState:
+        """The inverse model on the node's profile (uncertainty applied to the current)."""
         p = self.params
         loc = (*self.loc, "profile")
         phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
         moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
         motor = p.motor
-        state = ema_inverse(
+        return ema_inverse(
             ctx.time_s, phi.value, phi.d1, phi.d2, moment,
             resistance_ohm=motor.resistance_ohm, inductance_H=motor.inductance_H,
             torque_constant_Nm_per_A=motor.torque_constant_Nm_per_A,
@@ -151,6 +152,9 @@ class Ema(ElectricalConsumer):
             electronics_efficiency=p.electronics_efficiency, regeneration=p.regeneration,
             current_transform=lambda current: ctx.uncertain_flow(self.name, current),
         )
+
+    def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        state = self.inverse_state(ctx)
         variables = {
             "current_A": as_array(ctx, state.current_A),
             "motor_voltage_V": as_array(ctx, state.voltage_V),

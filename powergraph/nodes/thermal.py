@@ -18,9 +18,9 @@ import numpy as np
 from pydantic import Field, PositiveFloat
 
 from powergraph.nodes.base import Effort, Flow, SolveContext, as_array, register
-from powergraph.nodes.consumers import ElectricalConsumer, EmaParams
+from powergraph.nodes.consumers import Ema, EmaParams
 from powergraph.nodes.laws.efficiency import constant_efficiency
-from powergraph.nodes.laws.electromechanical import dc_motor_voltage, ema_inverse
+from powergraph.nodes.laws.electromechanical import dc_motor_voltage
 from powergraph.nodes.laws.thermal import (
     COPPER_ALPHA_PER_K,
     winding_resistance,
@@ -59,7 +59,7 @@ class ThermalEmaParams(EmaParams):
 
 
 @register
-class ThermalEma(ElectricalConsumer):
+class ThermalEma(Ema):
     """Inverse EMA whose winding resistance follows a winding temperature integrated over time.
 
     Same parameters as ``ema`` plus ``thermal``; uncertainty acts on the motor current, which
@@ -89,20 +89,8 @@ class ThermalEma(ElectricalConsumer):
         demand ``output_W`` is zero and ``limit`` does not apply)."""
         p = self.params
         th = p.thermal
-        loc = (*self.loc, "profile")
-        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
-        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
         motor = p.motor
-        state = ema_inverse(
-            ctx.time_s, phi.value, phi.d1, phi.d2, moment,
-            resistance_ohm=motor.resistance_ohm, inductance_H=motor.inductance_H,
-            torque_constant_Nm_per_A=motor.torque_constant_Nm_per_A,
-            inertia_kgm2=motor.inertia_kgm2, viscous_Nms_per_rad=motor.viscous_Nms_per_rad,
-            gear_ratio=p.gear.ratio, gear_efficiency=p.gear.efficiency,
-            surface_inertia_kgm2=p.surface_inertia_kgm2,
-            electronics_efficiency=p.electronics_efficiency, regeneration=p.regeneration,
-            current_transform=lambda current: ctx.uncertain_flow(self.name, current),
-        )
+        state = self.inverse_state(ctx)
         ambient = self._ambient_K(ctx)
         t0 = th.initial_temperature_K if th.initial_temperature_K is not None else float(ambient[0])
         temperature = winding_temperature(
