@@ -317,14 +317,28 @@ def _expand_systems(source: Source, systems: dict[str, System], depth: int = 0) 
 # --------------------------------------------------------------------------- presets
 
 
+def _by_node(smap: SourceMap) -> dict[Loc, SourceMap]:
+    """The positions grouped by their first two parts (``("nodes", name)``), in one pass."""
+    groups: dict[Loc, SourceMap] = {}
+    for table_name in ("values", "keys"):
+        for loc, pos in getattr(smap, table_name).items():
+            group = groups.setdefault(tuple(loc[:2]), SourceMap())
+            getattr(group, table_name)[loc] = pos
+    return groups
+
+
 def _apply_presets(source: Source, presets: dict[str, Preset]) -> None:
     nodes = source.data.get("nodes")
     if not isinstance(nodes, dict):
         return
+    # Work node by node on each node's own positions: linear in the file's size, not quadratic.
+    groups = _by_node(source.smap)
+    changed = False
     for name, node in list(nodes.items()):
         if not isinstance(node, dict):
             continue
         chain: list[str] = []
+        loc = ("nodes", name)
         while isinstance(node.get("type"), str) and node["type"] not in PARAM_MODELS \
                 and node["type"] in presets:
             preset = presets[node["type"]]
@@ -333,7 +347,6 @@ def _apply_presets(source: Source, presets: dict[str, Preset]) -> None:
                     f"presets refer to each other in a cycle: {' → '.join([*chain, preset.name])}",
                     ("nodes", name, "type"))])
             chain.append(preset.name)
-            loc = ("nodes", name)
             merged = copy.deepcopy(preset.body)
             own = {k: v for k, v in node.items() if k != "type"}
             # A value the node sets itself no longer comes from the preset's reference.
@@ -341,16 +354,21 @@ def _apply_presets(source: Source, presets: dict[str, Preset]) -> None:
             if isinstance(refs, dict):
                 for key in own:
                     refs.pop(key, None)
+            node_smap = groups.get(loc, SourceMap())
             smap = preset.source.moved((), loc)
-            node_smap = source.smap.moved(loc, loc)
             deep_merge(merged, own, loc, smap, node_smap)
-            smap.keys[loc] = source.smap.keys.get(loc, (source.file, 1, 1))
-            smap.values[(*loc, "type")] = source.smap.values.get((*loc, "type"), (source.file, 1, 1))
-            source.smap.drop(loc)
-            source.smap.update(smap)
+            smap.keys[loc] = node_smap.keys.get(loc, (source.file, 1, 1))
+            smap.values[(*loc, "type")] = node_smap.values.get((*loc, "type"), (source.file, 1, 1))
+            groups[loc] = smap
+            changed = True
             nodes[name] = node = merged
         if chain:
             source.presets[name] = chain
+    if changed:
+        rebuilt = SourceMap()
+        for group in groups.values():
+            rebuilt.update(group)
+        source.smap.values, source.smap.keys = rebuilt.values, rebuilt.keys
 
 
 # --------------------------------------------------------------------------- pydantic errors

@@ -424,10 +424,6 @@ def _many_nodes(bus_type: str, n_nodes: int = 150, n_points: int = 40_000) -> st
             f"value: [{values}]}}}}}}}}\n")
 
 
-@pytest.mark.xfail(strict=True, reason="SourceMap.moved/drop scan the whole source map once per node: "
-                                       "preset expansion (and extends) cost nodes x positions: 2000 "
-                                       "preset nodes take 8 s to validate, 5000 more than 30 s; 200 "
-                                       "preset nodes and a 1M-value table: 46 s")
 def test_bug_preset_expansion_scales_with_nodes_times_file_size(tmp_path):
     import powergraph as pg
 
@@ -444,7 +440,9 @@ def test_bug_preset_expansion_scales_with_nodes_times_file_size(tmp_path):
 def test_known_bug_signatures_are_named_in_the_xfails():
     """Every tolerated signature has a strict xfail above (keep the registry honest)."""
     here = Path(__file__).read_text()
-    # The other bugs found by the fuzzers are fixed: their tests above now pass as regular tests.
+    # The bugs found by the fuzzers are fixed: their tests above pass as regular tests. Still
+    # tolerated in the random layers: timeouts of very large documents (alias expansions near the
+    # item limit), whose preset part the test below now guards.
     tests = {"slow-large-documents": "preset_expansion_scales_with_nodes_times_file_size"}
     assert set(tests) == set(mu.KNOWN_BUGS)
     for name in tests.values():
