@@ -77,21 +77,24 @@ systems:
   spoilers_hydraulic:
     description: >
       Five spoiler panels per wing on servo actuators (roll spoilers above a 5 deg aileron dead
-      band, speed brake in the descent, ground spoilers after touch-down: the generated history
-      gives every panel all three functions)
+      band on the wing whose aileron goes up, speed brake in the descent, ground spoilers after
+      touch-down: the generated history gives every panel all three functions)
     inputs: [supply_a, supply_b, supply_c]
     nodes:
       spoiler_left_1: {type: a320_spoiler_servo, from: supply_a, profile: &spoiler
-        {position_rad: {flight_controls: {seed: 11}}, hinge_moment_Nm: {flight_controls: {seed: 11}}}}
+        {position_rad: {flight_controls: {seed: 11, side: left}},
+         hinge_moment_Nm: {flight_controls: {seed: 11, side: left}}}}
       spoiler_left_2: {type: a320_spoiler_servo, from: supply_c, profile: *spoiler}
       spoiler_left_3: {type: a320_spoiler_servo, from: supply_b, profile: *spoiler}
       spoiler_left_4: {type: a320_spoiler_servo, from: supply_c, profile: *spoiler}
       spoiler_left_5: {type: a320_spoiler_servo, from: supply_a, profile: *spoiler}
-      spoiler_right_1: {type: a320_spoiler_servo, from: supply_a, profile: *spoiler}
-      spoiler_right_2: {type: a320_spoiler_servo, from: supply_c, profile: *spoiler}
-      spoiler_right_3: {type: a320_spoiler_servo, from: supply_b, profile: *spoiler}
-      spoiler_right_4: {type: a320_spoiler_servo, from: supply_c, profile: *spoiler}
-      spoiler_right_5: {type: a320_spoiler_servo, from: supply_a, profile: *spoiler}
+      spoiler_right_1: {type: a320_spoiler_servo, from: supply_a, profile: &spoiler_right
+        {position_rad: {flight_controls: {seed: 11, side: right}},
+         hinge_moment_Nm: {flight_controls: {seed: 11, side: right}}}}
+      spoiler_right_2: {type: a320_spoiler_servo, from: supply_c, profile: *spoiler_right}
+      spoiler_right_3: {type: a320_spoiler_servo, from: supply_b, profile: *spoiler_right}
+      spoiler_right_4: {type: a320_spoiler_servo, from: supply_c, profile: *spoiler_right}
+      spoiler_right_5: {type: a320_spoiler_servo, from: supply_a, profile: *spoiler_right}
 
   spoilers_electric:
     description: >
@@ -104,11 +107,11 @@ systems:
       spoiler_left_3: {type: a320e_spoiler_ema, from: supply_b, profile: *spoiler}
       spoiler_left_4: {type: a320e_spoiler_ema, from: supply_c, profile: *spoiler}
       spoiler_left_5: {type: a320e_spoiler_ema, from: supply_a, profile: *spoiler}
-      spoiler_right_1: {type: a320e_spoiler_ema, from: supply_a, profile: *spoiler}
-      spoiler_right_2: {type: a320e_spoiler_ema, from: supply_c, profile: *spoiler}
-      spoiler_right_3: {type: a320e_spoiler_ema, from: supply_b, profile: *spoiler}
-      spoiler_right_4: {type: a320e_spoiler_ema, from: supply_c, profile: *spoiler}
-      spoiler_right_5: {type: a320e_spoiler_ema, from: supply_a, profile: *spoiler}
+      spoiler_right_1: {type: a320e_spoiler_ema, from: supply_a, profile: *spoiler_right}
+      spoiler_right_2: {type: a320e_spoiler_ema, from: supply_c, profile: *spoiler_right}
+      spoiler_right_3: {type: a320e_spoiler_ema, from: supply_b, profile: *spoiler_right}
+      spoiler_right_4: {type: a320e_spoiler_ema, from: supply_c, profile: *spoiler_right}
+      spoiler_right_5: {type: a320e_spoiler_ema, from: supply_a, profile: *spoiler_right}
       electronics_a: {type: actuator_electronics, from: supply_a, profile: {power_W: 120}}
       electronics_b: {type: actuator_electronics, from: supply_b, profile: {power_W: 60}}
       electronics_c: {type: actuator_electronics, from: supply_c, profile: {power_W: 120}}

@@ -336,7 +336,7 @@ def _flight_controls(signal: FlightControlSignal, t: np.ndarray) -> SignalValue:
                          loc=("flight_controls",))
     spec = signal.flight_controls
     phases = mission.boundaries(signal.start_s)
-    angle = surface_history(t, phases, spec.surface, spec.seed, spec.scale)
+    angle = surface_history(t, phases, spec.surface, spec.seed, spec.scale, spec.side)
     if spec.output == "position_rad":
         return SignalValue(*angle)
     q = dynamic_pressure_Pa(isa_pressure_Pa(mission.profile("altitude_m", t, signal.start_s)),

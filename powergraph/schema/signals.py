@@ -366,6 +366,9 @@ class FlightControlSpec(Strict):
     seed: int = 0
     scale: float = Field(1.0, description="multiplies the history (e.g. -1 for the other wing)")
     output: Literal["position_rad", "hinge_moment_Nm"] = "position_rad"
+    side: Literal["both", "left", "right"] = Field(
+        "both", description="spoilers: the wing; roll spoilers rise on the wing whose aileron "
+                            "goes up (both: on either roll)")
     hinge_stiffness_Nm_per_rad: float = Field(
         0.0, description="aerodynamic hinge stiffness at the reference dynamic pressure, N·m/rad")
     hinge_bias_Nm: float = Field(0.0, description="hinge moment at zero angle at q_ref, N·m")

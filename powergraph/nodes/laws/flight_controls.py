@@ -126,7 +126,8 @@ def _turbulence(t: np.ndarray, phases: list[tuple[str, float, float]], table: di
 
 
 def surface_history(time_s: np.ndarray, phases: list[tuple[str, float, float]], surface: str,
-                    seed: int, scale: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                    seed: int, scale: float = 1.0,
+                    side: str = "both") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Surface angle φ(t) [rad] and its two derivatives for one surface over the mission.
 
     Parameters
@@ -141,10 +142,13 @@ def surface_history(time_s: np.ndarray, phases: list[tuple[str, float, float]], 
         Seed of the manoeuvre timing, sizes and turbulence.
     scale : float
         Multiplies the whole history (e.g. −1 for the opposite wing's aileron).
+    side : {"both", "left", "right"}
+        Spoilers only: roll spoilers rise on the wing whose aileron goes up (the left aileron
+        follows the history, the right one its opposite); ``both``: on either roll.
     """
     t = np.asarray(time_s, dtype=float)
     if surface == "spoiler":
-        return _spoiler(t, phases, seed, scale)
+        return _spoiler(t, phases, seed, scale, side)
     if surface not in ACTIVITY:
         raise ValueError(f"unknown surface '{surface}' (aileron, elevator, rudder or spoiler)")
     rng = np.random.default_rng([seed, sorted(ACTIVITY).index(surface)])
@@ -154,17 +158,20 @@ def surface_history(time_s: np.ndarray, phases: list[tuple[str, float, float]], 
 
 
 def _spoiler(t: np.ndarray, phases: list[tuple[str, float, float]], seed: int,
-             scale: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+             scale: float, side: str = "both") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Roll spoiler: −2·(|a| − 5°) above a 5° aileron dead band (smoothed, C2), plus the speed
     brake (−20° for a third of the descent) and the ground spoilers (−35° after touchdown), the
     sum saturated smoothly at the 35° travel."""
     a, da, dda = surface_history(t, phases, "aileron", seed)
     band = 5 * DEG
     width = 1 * DEG  # C2 blend of the dead band over ±1°
-    x = (np.abs(a) - band) / width + 0.5
+    # e: the up-going deflection that raises this wing's roll spoilers (aileron positive down;
+    # the left aileron follows the history a, the right one −a)
+    sign = {"both": np.sign(a), "left": -np.ones_like(a), "right": np.ones_like(a)}[side]
+    e = sign * a
+    x = (e - band) / width + 0.5
     s, ds, dds = _smoothstep(x)
-    excess = np.abs(a) - band
-    sign = np.sign(a)
+    excess = e - band
     # f(a) = S(x)·excess: product rule, with d|a|/dt = sign·da
     dabs, ddabs = sign * da, sign * dda
     value = -2 * s * excess

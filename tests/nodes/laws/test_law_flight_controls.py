@@ -79,3 +79,16 @@ nodes:
                                                              "{stop_s: 10, step_s: 0.05}")
     with pytest.raises(pg.InputError, match="needs a mission"):
         pg.load(write(no_mission, "b.yaml"))
+
+
+def test_roll_spoilers_rise_on_the_wing_whose_aileron_goes_up(phases):
+    t = np.arange(7262.0, 7558.0, 0.05)  # approach: rolls, no speed brake, no ground spoilers
+    a, _, _ = surface_history(t, phases, "aileron", seed=7)
+    left, _, _ = surface_history(t, phases, "spoiler", seed=7, side="left")
+    right, _, _ = surface_history(t, phases, "spoiler", seed=7, side="right")
+    both, _, _ = surface_history(t, phases, "spoiler", seed=7)
+    band = 5 * DEG
+    assert np.all(left[a > -band + 1.01 * DEG] == 0)  # left aileron down or in the band
+    assert np.all(right[a < band - 1.01 * DEG] == 0)
+    np.testing.assert_allclose(left + right, both, atol=1e-12)  # each roll raises one wing
+    assert left.min() < -2 * DEG and right.min() < -2 * DEG  # both wings do roll, in turn
