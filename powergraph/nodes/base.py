@@ -200,6 +200,27 @@ class Node:
         return getattr(self.params, "rating_W", None)
 
 
+CURRENT_KINDS = {"ac": ELECTRICAL_AC, "dc": ELECTRICAL_DC}
+
+
+def supply_domains(kind: str) -> tuple[str, ...]:
+    """The domains of an electrical port of kind ``ac``, ``dc`` or ``any``."""
+    return ELECTRICAL if kind == "any" else (CURRENT_KINDS[kind],)
+
+
+class ElectricalInput:
+    """Mix-in for nodes whose params are :class:`~powergraph.schema.nodes.ElectricalInputParams`:
+    the input port follows ``supply`` and the graph checks ``supply_voltage_V``."""
+
+    params: Any
+
+    def input_domains(self) -> tuple[str, ...]:
+        return supply_domains(self.params.supply)
+
+    def rated_voltage_V(self) -> float | None:
+        return self.params.supply_voltage_V
+
+
 NODE_TYPES: dict[str, type[Node]] = {}
 
 

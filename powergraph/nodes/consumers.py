@@ -9,9 +9,8 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from powergraph.nodes.base import (
     ELECTRICAL,
-    ELECTRICAL_AC,
-    ELECTRICAL_DC,
     Effort,
+    ElectricalInput,
     Flow,
     Node,
     SolveContext,
@@ -21,7 +20,7 @@ from powergraph.nodes.base import (
 )
 from powergraph.nodes.laws.electromechanical import EmaState, ema_inverse
 from powergraph.schema.base import Strict
-from powergraph.schema.nodes import ConsumerParams, NodeParams
+from powergraph.schema.nodes import ConsumerParams, ElectricalInputParams, NodeParams
 from powergraph.schema.signals import Signal
 
 
@@ -38,12 +37,8 @@ class LoadProfile(Strict):
         return self
 
 
-class ElectricalConsumerParams(ConsumerParams):
+class ElectricalConsumerParams(ConsumerParams, ElectricalInputParams):
     """Fields of every electrical consumer: what supply it takes (checked against its feeder)."""
-
-    supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
-    supply_voltage_V: PositiveFloat | None = Field(
-        None, description="supply voltage it is rated for, V (checked against the feeder's)")
 
 
 class LoadParams(ElectricalConsumerParams):
@@ -51,19 +46,12 @@ class LoadParams(ElectricalConsumerParams):
     profile: LoadProfile
 
 
-class ElectricalConsumer(Node):
+class ElectricalConsumer(ElectricalInput, Node):
     """Base of the electrical consumers: ports from ``supply`` and ``supply_voltage_V``."""
 
     role = "consumer"
     input_domain = ELECTRICAL
     params: ElectricalConsumerParams
-
-    def input_domains(self) -> tuple[str, ...]:
-        supply = self.params.supply
-        return ELECTRICAL if supply == "any" else (ELECTRICAL_AC if supply == "ac" else ELECTRICAL_DC,)
-
-    def rated_voltage_V(self) -> float | None:
-        return self.params.supply_voltage_V
 
 
 @register

@@ -10,8 +10,6 @@ from pydantic import Field, field_validator
 from powergraph.errors import ModelError
 from powergraph.nodes.base import (
     ELECTRICAL,
-    ELECTRICAL_AC,
-    ELECTRICAL_DC,
     MECHANICAL,
     SAME_AS_INPUT,
     Effort,
@@ -20,13 +18,12 @@ from powergraph.nodes.base import (
     SolveContext,
     constant_of,
     register,
+    supply_domains,
 )
 from powergraph.nodes.losses import input_power
 from powergraph.schema.efficiency import EfficiencyParams
 from powergraph.schema.nodes import FedParams
 from powergraph.schema.signals import Signal
-
-KIND = {"ac": ELECTRICAL_AC, "dc": ELECTRICAL_DC}
 
 
 def _positive_voltage(value: Any) -> Any:
@@ -95,7 +92,7 @@ class Generator(_VoltageSource):
     params: GeneratorParams
 
     def output_domains(self, input_domain: str | None) -> tuple[str, ...]:
-        return (KIND[self.params.kind],)
+        return supply_domains(self.params.kind)
 
 
 @register
@@ -110,10 +107,10 @@ class Converter(_VoltageSource):
     params: ConverterParams
 
     def input_domains(self) -> tuple[str, ...]:
-        return ELECTRICAL if self.params.input == "any" else (KIND[self.params.input],)
+        return supply_domains(self.params.input)
 
     def output_domains(self, input_domain: str | None) -> tuple[str, ...]:
-        return (KIND[self.params.output],)
+        return supply_domains(self.params.output)
 
 
 @register

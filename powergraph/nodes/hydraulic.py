@@ -28,13 +28,12 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, field_validator, mo
 from powergraph.errors import ModelError
 from powergraph.nodes.base import (
     ELECTRICAL,
-    ELECTRICAL_AC,
-    ELECTRICAL_DC,
     HYDRAULIC,
     MECHANICAL,
     SAME_AS_INPUT,
     Array,
     Effort,
+    ElectricalInput,
     Flow,
     Node,
     SolveContext,
@@ -58,7 +57,7 @@ from powergraph.nodes.laws.hydraulic import (
 from powergraph.nodes.losses import input_power
 from powergraph.schema.base import Strict
 from powergraph.schema.efficiency import EfficiencyParams
-from powergraph.schema.nodes import ConsumerParams, FedParams
+from powergraph.schema.nodes import ConsumerParams, ElectricalInputParams, FedParams
 from powergraph.schema.signals import Signal
 
 
@@ -175,19 +174,16 @@ class EnginePump(_Pump):
         return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
 
 
-class MotorPumpParams(_PumpParams):
+class MotorPumpParams(_PumpParams, ElectricalInputParams):
     type: Literal["motor_pump"]
     motor_efficiency: float = Field(
         gt=0, le=1, description="η_mot: electric motor (and drive) efficiency, in (0, 1]")
     max_flow_m3_per_s: PositiveFloat | None = Field(
         None, description="rated delivered flow, m³/s (reported when exceeded)")
-    supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
-    supply_voltage_V: PositiveFloat | None = Field(
-        None, description="supply voltage it is rated for, V (checked against the feeder's)")
 
 
 @register
-class MotorPump(_Pump):
+class MotorPump(ElectricalInput, _Pump):
     """Electric motor pump (AC or DC) at regulated pressure: P_el = p·Q/(η_v·η_m·η_mot) + P_0.
 
     Reports ``flow_m3_per_s``, ``current_A`` (supply current at the feeding voltage) and, with
@@ -198,13 +194,6 @@ class MotorPump(_Pump):
     Params = MotorPumpParams
     input_domain = ELECTRICAL
     params: MotorPumpParams
-
-    def input_domains(self) -> tuple[str, ...]:
-        supply = self.params.supply
-        return ELECTRICAL if supply == "any" else (ELECTRICAL_AC if supply == "ac" else ELECTRICAL_DC,)
-
-    def rated_voltage_V(self) -> float | None:
-        return self.params.supply_voltage_V
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params

@@ -6,9 +6,9 @@ Node types live in :mod:`powergraph.nodes`; each registers its parameter model h
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
-from pydantic import ConfigDict, Field, field_validator
+from pydantic import ConfigDict, Field, PositiveFloat, field_validator
 
 from powergraph.schema.base import Strict
 from powergraph.schema.signals import Signal
@@ -67,6 +67,15 @@ class FedParams(NodeParams):
         if isinstance(self.feeders, str):
             return {self.feeders: 1.0}
         return dict(self.feeders)
+
+
+class ElectricalInputParams(Strict):
+    """Fields of a node fed with electrical power: what supply it takes (checked against its
+    feeder by the graph checks)."""
+
+    supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
+    supply_voltage_V: PositiveFloat | None = Field(
+        None, description="supply voltage it is rated for, V (checked against the feeder's)")
 
 
 class ConsumerParams(FedParams):
