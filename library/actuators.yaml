@@ -40,3 +40,5 @@ presets:
       motor: >
         Modelica.Electrical.Machines.Utilities.ParameterRecords.DcPermanentMagnetData defaults:
         Va 100 V, Ia 100 A, 1 425 rpm, Ra 0.05 ohm, La 1.5 mH, Jr 0.15 kg m2 (shared/REFERENCES.md)
+      gear: "the MSL DCPM_Start example drives its load directly (ratio 1, lossless)"
+      electronics_efficiency: "the MSL example feeds the armature from an ideal voltage source"

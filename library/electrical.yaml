@@ -43,6 +43,7 @@ presets:
     references:
       rating_W: A320 family type training material, three TRs of 200 A (shared/REFERENCES.md); 28 V x 200 A
       losses: engineering estimate (no-load magnetising loss and rectifier conduction loss)
+      voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
   dc_bus:
     type: bus
     description: DC distribution bus, lossless (cables modelled separately)
@@ -160,6 +161,7 @@ presets:
         engineering estimate: annealed copper AWG 1/0 at 20 deg C, 0.3224 mOhm/m (standard AWG
         table); tinned stranded aircraft wire is a few per cent higher
       max_drop_fraction: engineering estimate (about 4 V of 115 V)
+      phases: "three-phase 115/200 VAC generation (shared/REFERENCES.md)"
   dc_cable_awg8:
     type: cable
     description: >
@@ -180,3 +182,5 @@ presets:
       open, the demand behind it is unserved. For a transfer to another generator use
       time-varying shares on the bus instead (see powergraph/nodes/distribution.py).
     closed: 1
+    references:
+      closed: "modelling choice, not a literature figure (closed by default; an architecture switches it over time)"

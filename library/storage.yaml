@@ -17,3 +17,5 @@ presets:
       open_circuit_voltage_V: engineering estimate of a 20-cell Ni-Cd discharge curve
       resistance_ohm: engineering estimate
       soc_min: engineering choice (reserve kept for emergency use)
+      voltage_V: "28 VDC network of the A320 family (shared/REFERENCES.md)"
+      soc_initial: "modelling choice, not a literature figure (charged before the flight)"

@@ -117,6 +117,7 @@ presets:
     profile: {power_W: 3000}
     references:
       profile: engineering estimate (two windshields about 1 kW each, side windows and probes)
+      supply_voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
   a320_cabin_systems:
     type: electrical_load
     description: >
@@ -127,6 +128,7 @@ presets:
     profile: {power_W: 3000}
     references:
       profile: engineering estimate (two recirculation fans about 0.8 kW each plus about 1.4 kW)
+      supply_voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
   dc_loads_28vdc:
     type: electrical_load
     description: Miscellaneous 28 VDC consumers (battery charging, relays, cargo and cabin DC loads)
@@ -135,3 +137,4 @@ presets:
     profile: {current_A: 20}
     references:
       profile: engineering estimate (about 0.6 kW)
+      supply_voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"

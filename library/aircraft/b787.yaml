@@ -68,6 +68,7 @@ presets:
         engineering estimate: annealed copper AWG 4/0 at 20 deg C, 0.1608 mOhm/m (standard AWG
         table); the aircraft uses aluminium feeders of equivalent resistance
       max_drop_fraction: engineering estimate (about 8 V of 235 V)
+      phases: "three-phase AC feeders (787 235 VAC generation; shared/REFERENCES.md)"
   b787_tru:
     type: converter
     description: 787 transformer-rectifier unit, 235 VAC to 28 VDC, 240 A
@@ -79,6 +80,7 @@ presets:
     references:
       rating_W: engineering estimate (28 V x 240 A)
       losses: engineering estimate (as tru_200a, library/electrical.yaml, with a better rectifier)
+      voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
   b787_atu:
     type: converter
     description: >
@@ -229,6 +231,7 @@ presets:
     profile: {power_W: 12000}
     references:
       profile: engineering estimate (about 50 W per seat)
+      supply_voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
   b787_cabin_systems:
     type: electrical_load
     description: >
@@ -239,6 +242,7 @@ presets:
     profile: {power_W: 10000}
     references:
       profile: engineering estimate (recirculation fans about 6 kW plus about 4 kW)
+      supply_voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
   b787_window_heat:
     type: electrical_load
     description: Flight-deck window and probe heating of a 787-class aircraft, 115 VAC
@@ -247,3 +251,4 @@ presets:
     profile: {power_W: 4000}
     references:
       profile: engineering estimate
+      supply_voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"

@@ -50,6 +50,7 @@ presets:
     references:
       rating_W: engineering estimate
       losses: engineering estimate (about 93 % at rated power)
+      voltage_V: "28 VDC bus of the A320 family (shared/REFERENCES.md)"
   hvdc_inverter_115vac:
     type: converter
     description: Static inverter, +/-270 VDC to 115 VAC 400 Hz three-phase, 40 kVA, for legacy AC equipment and galleys
@@ -62,6 +63,8 @@ presets:
     references:
       rating_W: engineering estimate (taken as kW at unity power factor)
       losses: engineering estimate (about 96 % at rated power)
+      voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      frequency_Hz: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
   li_ion_hvdc:
     type: battery
     description: >
@@ -81,6 +84,9 @@ presets:
       capacity_Ah: engineering estimate
       resistance_ohm: engineering estimate (96 cells of about 1 mOhm)
       soc_min: engineering choice (reserve kept for emergency use)
+      voltage_V: "+/-270 VDC distribution as on the 787 (Sinnett 2007; shared/REFERENCES.md)"
+      soc_initial: "modelling choice, not a literature figure (charged before the flight)"
+      max_step_s: "modelling choice, not a literature figure (integrator step)"
   a320e_apu:
     type: apu
     description: >

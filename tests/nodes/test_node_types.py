@@ -151,6 +151,18 @@ def test_in_json_schema(type_name):
     assert f'"const": "{type_name}"' in text or f'"{type_name}"' in text
 
 
+def _has_number(value: Any) -> bool:
+    if isinstance(value, bool):
+        return False
+    if isinstance(value, (int, float)):
+        return True
+    if isinstance(value, dict):
+        return any(_has_number(v) for v in value.values())
+    if isinstance(value, list):
+        return any(_has_number(v) for v in value)
+    return False
+
+
 @pytest.mark.parametrize("type_name", TYPES)
 def test_presets_cite_existing_fields(type_name):
     fields = {f.alias or n for n, f in NODE_TYPES[type_name].Params.model_fields.items()}
@@ -158,8 +170,13 @@ def test_presets_cite_existing_fields(type_name):
         if preset.body["type"] != type_name:
             continue
         assert preset.body.get("description"), f"preset {name} needs a description"
-        for key in preset.body.get("references", {}):
+        refs = preset.body.get("references", {})
+        for key in refs:
             assert key.split(".")[0] in fields, f"preset {name} cites unknown field {key}"
+        cited = {key.split(".")[0] for key in refs}
+        for key, value in preset.body.items():
+            if key not in ("type", "description", "references") and _has_number(value):
+                assert key in cited, f"preset {name}: give the source of '{key}' in references"
 
 
 @pytest.mark.parametrize("type_name", TYPES)
