@@ -57,6 +57,9 @@ _BLOCK_BYTES = 1024 * 1024
 # ----------------------------------------------------------------------------- input checks
 
 
+#: The keys of :func:`node_criteria`, in the order tables show them.
+CRITERIA: tuple[str, ...] = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
+
 _LAST_GRID: list[Any] = []  # (t, h) of the last read-only grid checked
 
 

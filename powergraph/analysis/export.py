@@ -18,10 +18,10 @@ from typing import Any
 
 import numpy as np
 
+from powergraph.analysis.criteria import CRITERIA
 from powergraph.errors import InputError, Problem
 from powergraph.solver.result import Result
 
-CRITERIA = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
 FORMATS = (".csv", ".parquet", ".nc")
 
 

@@ -27,14 +27,13 @@ from typing import Any
 
 import numpy as np
 
-from powergraph.analysis.criteria import node_criteria
+from powergraph.analysis.criteria import CRITERIA, node_criteria
 from powergraph.errors import PowergraphError, SolverError
 from powergraph.nodes.base import SolveContext
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
 from powergraph.solver.solve import Network, solve_network
 
-CRITERIA = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
 TARGET_CHUNK_ELEMENTS = 1 << 17  # samples × points per array: keeps a chunk's arrays in cache
 
 

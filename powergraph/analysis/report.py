@@ -5,10 +5,9 @@ from __future__ import annotations
 from typing import Any
 
 from powergraph.analysis.breakdown import domain_criteria, phase_criteria
+from powergraph.analysis.criteria import CRITERIA as CRITERIA_KEYS
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.result import Result
-
-CRITERIA_KEYS = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
 
 
 def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> dict[str, Any]:

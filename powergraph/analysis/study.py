@@ -23,6 +23,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from powergraph.analysis.criteria import CRITERIA
 from powergraph.errors import InputError, Problem
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.checks import check_architecture
@@ -31,8 +32,6 @@ from powergraph.schema.load import Source, validate_source
 from powergraph.schema.yamlload import SourceMap
 from powergraph.solver.graph import check_graph
 from powergraph.solver.solve import solve
-
-CRITERIA = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
 
 
 def _split_path(data: dict[str, Any], path: str) -> tuple[Any, ...]:
