@@ -19,13 +19,10 @@ import numpy as np
 
 from powergraph.analysis.criteria import node_criteria
 from powergraph.errors import ModelError
+from powergraph.nodes.base import MECHANICAL, domain_family
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.checks import iter_signals
 from powergraph.solver.result import Result
-
-MECHANICAL = "mechanical"
-DOMAIN_NAMES = {"electrical_ac": "electrical", "electrical_dc": "electrical",
-                "hydraulic": "hydraulic", "pneumatic": "pneumatic", "mechanical": "mechanical"}
 
 
 def domain_power(result: Result) -> dict[str, np.ndarray]:
@@ -48,7 +45,7 @@ def domain_power(result: Result) -> dict[str, np.ndarray]:
             continue
         if r.input_domain != MECHANICAL:
             continue
-        served = [DOMAIN_NAMES.get(d, d) for d in r.output_domains if d != MECHANICAL]
+        served = [domain_family(d) for d in r.output_domains if d != MECHANICAL]
         if served:
             add(served[0], r.input_W)
         elif r.role == "consumer":

@@ -290,13 +290,14 @@ def _groups(result: Result, groups: Mapping[str, str] | None) -> dict[str, list[
 def domain_groups(result: Result) -> dict[str, str]:
     """Consumer → the domain it is fed with ("electrical", "hydraulic", "pneumatic"...); the
     losses of each converter go with the domain it delivers."""
-    names = {"electrical_ac": "electrical", "electrical_dc": "electrical"}
+    from powergraph.nodes.base import domain_family
+
     out = {}
     for name, r in result.nodes.items():
         if r.role == "consumer" and r.input_domain:
-            out[name] = names.get(r.input_domain, r.input_domain)
+            out[name] = domain_family(r.input_domain)
         elif r.role == "converter" and r.output_domains:
-            out[name] = names.get(r.output_domains[0], r.output_domains[0]) + " losses"
+            out[name] = domain_family(r.output_domains[0]) + " losses"
     return out
 
 

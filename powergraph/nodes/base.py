@@ -43,6 +43,12 @@ DOMAINS = (MECHANICAL, ELECTRICAL_AC, ELECTRICAL_DC, HYDRAULIC, PNEUMATIC)
 SAME_AS_INPUT = "same_as_input"  # output domain of buses, cables, switches
 
 
+def domain_family(domain: str) -> str:
+    """The domain without its electrical kind: ``electrical_ac`` and ``electrical_dc`` →
+    ``electrical``; the others unchanged (for totals and plots by domain)."""
+    return "electrical" if domain.startswith("electrical") else domain
+
+
 @dataclass
 class Flow:
     """What the backward pass gives for one node.
