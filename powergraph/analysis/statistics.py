@@ -175,13 +175,13 @@ class MonteCarloResult:
         """``time_s,node,nominal_W,lower_W,median_W,upper_W``, one row per node and time."""
         path.parent.mkdir(parents=True, exist_ok=True)
         with path.open("w", newline="") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(["time_s", "node", "nominal_W", "lower_W", "median_W", "upper_W"])
+            handle.write("time_s,node,nominal_W,lower_W,median_W,upper_W\n")
             for node in self.run.bands:
                 lower, median, upper = self.band(node, level)
                 nominal = np.broadcast_to(self.nominal.power(node), self.time.shape)
-                for row in zip(self.time, nominal, lower, median, upper, strict=True):
-                    writer.writerow([f"{row[0]:.9g}", node, *(f"{v:.9g}" for v in row[1:])])
+                block = np.column_stack([self.time, nominal, lower, median, upper])
+                label = node.replace("%", "%%")  # the node name is a literal of the format
+                np.savetxt(handle, block, fmt=f"%.9g,{label},%.9g,%.9g,%.9g,%.9g")
 
     def write_samples_csv(self, path: Path) -> None:
         """Every sample's parameters, criteria and fuel: one row per sample."""
