@@ -13,6 +13,7 @@ Arrays have time on the last axis; leading axes are Monte Carlo samples (``ctx.s
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, NamedTuple
 
@@ -49,19 +50,65 @@ def domain_family(domain: str) -> str:
     return "electrical" if domain.startswith("electrical") else domain
 
 
+class LazyVariables(Mapping[str, "Array"]):
+    """Variables whose names are known at once but whose values are computed on first access.
+
+    A solve needs only the powers; a node's other histories (an actuator's current, voltage,
+    torques...) are formed by ``compute`` (one call returning all of them) when a caller first
+    asks for one, as PyBaMM's solutions process their variables on demand. ``eager`` values are
+    available at once. ``compute`` must be deterministic: it may be called again from another
+    thread that asked at the same moment.
+    """
+
+    def __init__(self, names: Iterable[str], compute: Callable[[], Mapping[str, Array]],
+                 eager: Mapping[str, Array] | None = None):
+        self._eager = dict(eager or {})
+        self._names = tuple(n for n in names if n not in self._eager)
+        self._compute: Callable[[], Mapping[str, Array]] | None = compute
+        self._values: Mapping[str, Array] | None = None
+
+    def __getitem__(self, name: str) -> Array:
+        if name in self._eager:
+            return self._eager[name]
+        if name not in self._names:
+            raise KeyError(name)
+        values = self._values
+        if values is None:
+            assert self._compute is not None
+            values = self._compute()
+            self._values, self._compute = values, None
+        return values[name]
+
+    def __iter__(self) -> Iterator[str]:
+        yield from self._eager
+        yield from self._names
+
+    def __len__(self) -> int:
+        return len(self._eager) + len(self._names)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._eager or name in self._names
+
+    @property
+    def computed(self) -> bool:
+        """Whether the deferred values have been formed."""
+        return self._values is not None or not self._names
+
+
 @dataclass
 class Flow:
     """What the backward pass gives for one node.
 
     ``input_W`` is the power drawn from the feeders (for a source: the power it takes in to
     deliver ``output_W``, e.g. the battery's chemical power); input = output + loss + dissipated.
-    ``variables`` holds flow and effort variables over time (``current_A``, ``torque_Nm``...).
+    ``variables`` holds flow and effort variables over time (``current_A``, ``torque_Nm``...),
+    possibly as :class:`LazyVariables`.
     """
 
     input_W: Array
     loss_W: Array | float = 0.0
     dissipated_W: Array | float = 0.0
-    variables: dict[str, Array] = field(default_factory=dict)
+    variables: Mapping[str, Array] = field(default_factory=dict)
     supply_ratio: Array | None = None  # dynamic sources: the fraction of the demand they can meet
     # demand the node cannot pass upstream (an open contactor): input = output + loss +
     # dissipated − unserved; reported as an "unserved" violation

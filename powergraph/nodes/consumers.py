@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
@@ -12,15 +12,17 @@ from powergraph.nodes.base import (
     Effort,
     ElectricalInput,
     Flow,
+    LazyVariables,
     Node,
     SolveContext,
     as_array,
     register,
     voltage_of,
 )
-from powergraph.nodes.laws.electromechanical import EmaState, ema_inverse
+from powergraph.nodes.laws.electromechanical import EmaState, ema_input_power, ema_inverse
 from powergraph.schema.base import Strict
 from powergraph.schema.nodes import ConsumerParams, ElectricalInputParams, NodeParams
+from powergraph.nodes.signals import SignalValue
 from powergraph.schema.signals import Signal
 
 
@@ -75,10 +77,14 @@ class Load(ElectricalConsumer):
             power = voltage * current
         else:
             power = ctx.signal((*loc, "power_W"), profile.power_W).value
-            current = None if voltage is None else power / voltage
-            if uncertain and current is not None and voltage is not None:
-                current = ctx.uncertain_flow(self.name, current)
-                power = voltage * current
+            if voltage is None:
+                return Flow(as_array(ctx, power))
+            if not uncertain:  # the current is formed only when asked for
+                supply = voltage
+                return Flow(as_array(ctx, power), variables=LazyVariables(
+                    ["current_A"], lambda: {"current_A": as_array(ctx, power / supply)}))
+            current = ctx.uncertain_flow(self.name, power / voltage)
+            power = voltage * current
         variables = {"current_A": as_array(ctx, current)} if current is not None else {}
         return Flow(as_array(ctx, power), variables=variables)
 
@@ -123,35 +129,52 @@ class Ema(ElectricalConsumer):
     Params: ClassVar[type[NodeParams]] = EmaParams
     params: EmaParams
 
-    def inverse_state(self, ctx: SolveContext) -> EmaState:
-        """The inverse model on the node's profile (uncertainty applied to the current)."""
+    def _inputs(self, ctx: SolveContext) -> tuple[SignalValue, np.ndarray, dict[str, Any]]:
         p = self.params
         loc = (*self.loc, "profile")
         phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
         moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
         motor = p.motor
-        return ema_inverse(
-            ctx.time_s, phi.value, phi.d1, phi.d2, moment,
+        kwargs: dict[str, Any] = dict(
             resistance_ohm=motor.resistance_ohm, inductance_H=motor.inductance_H,
             torque_constant_Nm_per_A=motor.torque_constant_Nm_per_A,
             inertia_kgm2=motor.inertia_kgm2, viscous_Nms_per_rad=motor.viscous_Nms_per_rad,
             gear_ratio=p.gear.ratio, gear_efficiency=p.gear.efficiency,
             surface_inertia_kgm2=p.surface_inertia_kgm2,
             electronics_efficiency=p.electronics_efficiency, regeneration=p.regeneration,
-            current_transform=lambda current: ctx.uncertain_flow(self.name, current),
         )
+        if ctx.has_flow_uncertainty(self.name):
+            kwargs["current_transform"] = lambda current: ctx.uncertain_flow(self.name, current)
+        return phi, moment, kwargs
+
+    def inverse_state(self, ctx: SolveContext) -> EmaState:
+        """The inverse model on the node's profile (uncertainty applied to the current)."""
+        phi, moment, kwargs = self._inputs(ctx)
+        return ema_inverse(ctx.time_s, phi.value, phi.d1, phi.d2, moment, **kwargs)
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
-        state = self.inverse_state(ctx)
-        variables = {
-            "current_A": as_array(ctx, state.current_A),
-            "motor_voltage_V": as_array(ctx, state.voltage_V),
-            "motor_torque_Nm": as_array(ctx, state.motor_torque_Nm),
-            "motor_speed_rad_per_s": as_array(ctx, state.motor_speed_rad_per_s),
-            "surface_power_W": as_array(ctx, state.surface_power_W),
-            # regenerated power burnt in the drive's braking resistor (regeneration: false)
-            "braking_W": as_array(ctx, state.dissipated_W),
-        }
-        if "voltage_V" in upstream:
-            variables["supply_current_A"] = as_array(ctx, state.input_power_W / upstream["voltage_V"])
-        return Flow(as_array(ctx, state.input_power_W), variables=variables)
+        phi, moment, kwargs = self._inputs(ctx)
+        power = as_array(ctx, ema_input_power(ctx.time_s, phi.d1, phi.d2, moment, **kwargs))
+        voltage = upstream.get("voltage_V")
+
+        def histories() -> dict[str, np.ndarray]:
+            state = self.inverse_state(ctx)
+            out = {
+                "current_A": as_array(ctx, state.current_A),
+                "motor_voltage_V": as_array(ctx, state.voltage_V),
+                "motor_torque_Nm": as_array(ctx, state.motor_torque_Nm),
+                "motor_speed_rad_per_s": as_array(ctx, state.motor_speed_rad_per_s),
+                "surface_power_W": as_array(ctx, state.surface_power_W),
+                # regenerated power burnt in the drive's braking resistor (regeneration: false)
+                "braking_W": as_array(ctx, state.dissipated_W),
+            }
+            if voltage is not None:
+                out["supply_current_A"] = as_array(ctx, power / voltage)
+            return out
+
+        names = [*EMA_VARIABLES, *(["supply_current_A"] if voltage is not None else [])]
+        return Flow(power, variables=LazyVariables(names, histories))
+
+
+EMA_VARIABLES = ("current_A", "motor_voltage_V", "motor_torque_Nm", "motor_speed_rad_per_s",
+                 "surface_power_W", "braking_W")

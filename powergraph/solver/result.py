@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -28,7 +29,8 @@ class NodeResult:
     output_W: Array
     loss_W: Array
     dissipated_W: Array
-    variables: dict[str, Array] = field(default_factory=dict)
+    # flow and effort variables; some node types form theirs on first access (LazyVariables)
+    variables: Mapping[str, Array] = field(default_factory=dict)
     power_variable: str | None = None
     input_domain: str | None = None  # the domain it is fed with (None for a source)
     output_domains: tuple[str, ...] = ()

@@ -11,15 +11,16 @@ axes (Monte Carlo samples) broadcast. They never write into their inputs.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from powergraph.nodes.laws.efficiency import constant_efficiency
+from powergraph.nodes.laws.grid import grid_info
 
-__all__ = ["EmaState", "dc_motor_voltage", "ema_inverse"]
+__all__ = ["EmaState", "dc_motor_voltage", "ema_input_power", "ema_inverse"]
 
 FloatArray = NDArray[np.float64]
 
@@ -102,7 +103,14 @@ def _check(cond: bool, message: str) -> None:
         raise ValueError(message)
 
 
-def _param(value: ArrayLike, name: str, *, positive: bool = False, at_most_one: bool = False):
+def _param(value: ArrayLike, name: str, *, positive: bool = False,
+           at_most_one: bool = False) -> FloatArray:
+    if isinstance(value, (int, float)) and not isinstance(value, bool):  # the usual case: fast
+        v = float(value)
+        ok = math.isfinite(v) and (v > 0.0 if positive else v >= 0.0) and not (at_most_one
+                                                                              and v > 1.0)
+        if ok:
+            return np.asarray(v)
     v = np.asarray(value, dtype=float)
     _check(bool(np.all(np.isfinite(v))), f"{name} must be finite")
     if positive:
@@ -114,17 +122,195 @@ def _param(value: ArrayLike, name: str, *, positive: bool = False, at_most_one: 
     return v
 
 
-def _time_derivative(y: FloatArray, time_s: FloatArray) -> FloatArray:
-    """dy/dt along the last axis on the (possibly non-uniform) grid ``time_s``."""
-    n = time_s.shape[-1]
+class _Plant(NamedTuple):
+    """Validated EMA parameters (0-d arrays, or arrays broadcasting against the profiles)."""
+
+    r: FloatArray
+    ind: FloatArray
+    k: FloatArray
+    j_m: FloatArray
+    b: FloatArray
+    n_g: FloatArray
+    eta_g: FloatArray
+    j_s: FloatArray
+    eta_pe: FloatArray
+
+    def shapes(self) -> list[tuple[int, ...]]:
+        return [np.shape(v) for v in self]
+
+
+def _plant(resistance_ohm: ArrayLike, inductance_H: ArrayLike, torque_constant_Nm_per_A: ArrayLike,
+           inertia_kgm2: ArrayLike, viscous_Nms_per_rad: ArrayLike, gear_ratio: ArrayLike,
+           gear_efficiency: ArrayLike, surface_inertia_kgm2: ArrayLike,
+           electronics_efficiency: ArrayLike) -> _Plant:
+    return _Plant(
+        r=_param(resistance_ohm, "resistance_ohm"),
+        ind=_param(inductance_H, "inductance_H"),
+        k=_param(torque_constant_Nm_per_A, "torque_constant_Nm_per_A", positive=True),
+        j_m=_param(inertia_kgm2, "inertia_kgm2"),
+        b=_param(viscous_Nms_per_rad, "viscous_Nms_per_rad"),
+        n_g=_param(gear_ratio, "gear_ratio", positive=True),
+        eta_g=_param(gear_efficiency, "gear_efficiency", positive=True, at_most_one=True),
+        j_s=_param(surface_inertia_kgm2, "surface_inertia_kgm2"),
+        eta_pe=_param(electronics_efficiency, "electronics_efficiency", positive=True,
+                      at_most_one=True),
+    )
+
+
+def _grid(time_s: ArrayLike) -> FloatArray:
+    t = np.asarray(time_s, dtype=float)
+    _check(t.ndim == 1 and t.size >= 1, "time_s must be a non-empty one-dimensional grid")
+    if t.flags.writeable:  # a read-only grid is a solve's, checked when it was made
+        _check(bool(np.all(np.isfinite(t))), "time_s must be finite")
+        _check(t.size < 2 or bool(np.all(np.diff(t) > 0.0)), "time_s must be strictly increasing")
+    return t
+
+
+def _shape(t: FloatArray, arrays: list[FloatArray], plant: _Plant) -> tuple[int, ...]:
+    try:
+        shape = np.broadcast_shapes(t.shape, *(a.shape for a in arrays), *plant.shapes())
+    except ValueError as exc:
+        raise ValueError(
+            f"ema_inverse: profiles and parameters do not broadcast against the time grid "
+            f"of {t.size} points ({exc})"
+        ) from None
+    _check(shape[-1] == t.size, "ema_inverse: the profiles' last axis must be the time axis")
+    return shape
+
+
+def _is_zero(x: FloatArray) -> bool:
+    return x.ndim == 0 and float(x) == 0.0
+
+
+def _motor_current(dphi: FloatArray, ddphi: FloatArray, tau_load: FloatArray, p: _Plant,
+                   shape: tuple[int, ...]) -> FloatArray:
+    """I = τ_m/k = τ_s·g/k + (J_m·N/k)·φ̈ + (b·N/k)·φ̇ (g: the gear branch factor) in a fresh array
+    of ``shape``, by in-place operations (a handful of passes, one scratch array)."""
+    current = np.empty(shape)
+    scratch = np.empty(shape)
+    if _is_zero(p.j_s):
+        tau_s = tau_load
+    else:
+        tau_s = np.multiply(ddphi, p.j_s, out=current)
+        tau_s += tau_load
+    drive_gain = 1.0 / (p.n_g * p.eta_g * p.k)
+    if np.all(p.eta_g == 1.0):  # both branches are the same: no branch switch to find
+        np.multiply(tau_s, drive_gain, out=current)
+    else:
+        driving = np.multiply(tau_s, dphi, out=scratch) >= 0.0
+        np.multiply(tau_s, np.where(driving, drive_gain, p.eta_g / (p.n_g * p.k)), out=current)
+    for coefficient, signal in ((p.j_m * p.n_g / p.k, ddphi), (p.b * p.n_g / p.k, dphi)):
+        if not _is_zero(coefficient):
+            current += np.multiply(signal, coefficient, out=scratch)
+    return current
+
+
+def _transformed(current: FloatArray, transform: Callable[[FloatArray], ArrayLike] | None,
+                 shape: tuple[int, ...], n: int) -> tuple[FloatArray, tuple[int, ...]]:
+    if transform is None:
+        return current, shape
+    out = np.asarray(transform(current), dtype=float)
+    try:
+        shape = np.broadcast_shapes(shape, out.shape)
+    except ValueError:
+        raise ValueError(
+            f"ema_inverse: current_transform returned shape {out.shape}, which does not "
+            f"broadcast against {shape}"
+        ) from None
+    _check(shape[-1] == n, "ema_inverse: current_transform must keep the time axis last")
+    if out.shape != shape or not out.flags.writeable or out is current:
+        out = np.array(np.broadcast_to(out, shape))
+    return out, shape
+
+
+def _current_rate(current: FloatArray, t: FloatArray) -> FloatArray:
+    """dI/dt along the last axis: second-order central differences inside, second-order
+    one-sided at the ends (as ``np.gradient(..., edge_order=2)``), first order for two points, 0
+    for one. On a uniform grid the differences are formed in place."""
+    n = t.shape[-1]
+    info = grid_info(t)
+    if n >= 3 and info.uniform:
+        h = info.step_s
+        rate = np.empty(current.shape)
+        inner = rate[..., 1:-1]
+        np.subtract(current[..., 2:], current[..., :-2], out=inner)
+        inner /= 2.0 * h
+        rate[..., 0] = (-1.5 * current[..., 0] + 2.0 * current[..., 1] - 0.5 * current[..., 2]) / h
+        rate[..., -1] = (0.5 * current[..., -3] - 2.0 * current[..., -2]
+                         + 1.5 * current[..., -1]) / h
+        return rate
     if n >= 3:
-        steps = np.diff(time_s)
-        if np.ptp(steps) <= 1e-9 * steps[0]:  # uniform grid: the scalar step is much faster
-            return np.gradient(y, float(steps.mean()), axis=-1, edge_order=2)
-        return np.gradient(y, time_s, axis=-1, edge_order=2)
+        return np.asarray(np.gradient(current, t, axis=-1, edge_order=2))
     if n == 2:
-        return np.gradient(y, time_s, axis=-1, edge_order=1)
-    return np.zeros_like(y)
+        return np.asarray(np.gradient(current, t, axis=-1, edge_order=1))
+    return np.zeros(current.shape)
+
+
+def _motor_voltage(current: FloatArray, rate: FloatArray, dphi: FloatArray, p: _Plant,
+                   out: FloatArray) -> FloatArray:
+    """U = L·dI/dt + R·I + (k·N)·φ̇ into ``out`` (which may be ``rate``)."""
+    voltage = np.multiply(rate, p.ind, out=out)
+    voltage += p.r * current
+    voltage += (p.k * p.n_g) * dphi
+    return voltage
+
+
+def _electronics(p_m: FloatArray, eta_pe: FloatArray, regeneration: bool) -> FloatArray:
+    """P_in from the motor power P_m, in place: P_m/η_pe motoring; P_m·η_pe regenerating with
+    ``regeneration``, else 0 (the surplus −P_m is burnt in the drive). Each element's operation
+    depends on its own sign only, so a sample's result does not depend on the batch around it."""
+    if p_m.size == 0 or float(p_m.min()) >= 0.0:
+        return np.divide(p_m, eta_pe, out=p_m)
+    if regeneration:
+        return np.divide(p_m, np.where(p_m >= 0.0, eta_pe, 1.0 / eta_pe), out=p_m)
+    np.maximum(p_m, 0.0, out=p_m)
+    return np.divide(p_m, eta_pe, out=p_m)
+
+
+def ema_input_power(
+    time_s: ArrayLike,
+    rate_rad_per_s: ArrayLike,
+    acceleration_rad_per_s2: ArrayLike,
+    hinge_moment_Nm: ArrayLike,
+    *,
+    resistance_ohm: ArrayLike,
+    inductance_H: ArrayLike,
+    torque_constant_Nm_per_A: ArrayLike,
+    inertia_kgm2: ArrayLike,
+    viscous_Nms_per_rad: ArrayLike = 0.0,
+    gear_ratio: ArrayLike,
+    gear_efficiency: ArrayLike,
+    surface_inertia_kgm2: ArrayLike = 0.0,
+    electronics_efficiency: ArrayLike,
+    regeneration: bool = False,
+    current_transform: Callable[[FloatArray], ArrayLike] | None = None,
+) -> FloatArray:
+    """P_in of :func:`ema_inverse` alone, in about twenty in-place passes over the grid.
+
+    The equations and floating-point operations of :func:`ema_inverse` (whose ``input_power_W``
+    is bitwise this result) without forming the other histories: what a solve needs from an
+    actuator, the rest being computed when asked for. Parameters as for :func:`ema_inverse`,
+    without the position (only its derivatives act).
+
+    Returns
+    -------
+    ndarray
+        P_in, electrical power drawn from the feeding network [W], of the broadcast shape.
+    """
+    t = _grid(time_s)
+    p = _plant(resistance_ohm, inductance_H, torque_constant_Nm_per_A, inertia_kgm2,
+               viscous_Nms_per_rad, gear_ratio, gear_efficiency, surface_inertia_kgm2,
+               electronics_efficiency)
+    dphi = np.asarray(rate_rad_per_s, dtype=float)
+    ddphi = np.asarray(acceleration_rad_per_s2, dtype=float)
+    tau_load = np.asarray(hinge_moment_Nm, dtype=float)
+    shape = _shape(t, [dphi, ddphi, tau_load], p)
+    current, shape = _transformed(_motor_current(dphi, ddphi, tau_load, p, shape),
+                                  current_transform, shape, t.size)
+    rate = _current_rate(current, t)
+    p_m = _motor_voltage(current, rate, dphi, p, out=rate)
+    p_m *= current
+    return _electronics(p_m, p.eta_pe, regeneration)
 
 
 def ema_inverse(
@@ -236,74 +422,29 @@ def ema_inverse(
         If ``time_s`` is not a 1-D strictly increasing finite grid, a profile's last axis does not
         match it, or a parameter is out of range.
     """
-    t = np.asarray(time_s, dtype=float)
-    _check(t.ndim == 1 and t.size >= 1, "time_s must be a non-empty one-dimensional grid")
-    if t.flags.writeable:  # a read-only grid is a solve's, checked when it was made
-        _check(bool(np.all(np.isfinite(t))), "time_s must be finite")
-        _check(t.size < 2 or bool(np.all(np.diff(t) > 0.0)), "time_s must be strictly increasing")
-
-    r = _param(resistance_ohm, "resistance_ohm")
-    ind = _param(inductance_H, "inductance_H")
-    k = _param(torque_constant_Nm_per_A, "torque_constant_Nm_per_A", positive=True)
-    j_m = _param(inertia_kgm2, "inertia_kgm2")
-    b = _param(viscous_Nms_per_rad, "viscous_Nms_per_rad")
-    n_g = _param(gear_ratio, "gear_ratio", positive=True)
-    eta_g = _param(gear_efficiency, "gear_efficiency", positive=True, at_most_one=True)
-    j_s = _param(surface_inertia_kgm2, "surface_inertia_kgm2")
-    eta_pe = _param(
-        electronics_efficiency, "electronics_efficiency", positive=True, at_most_one=True
-    )
-
+    t = _grid(time_s)
+    p = _plant(resistance_ohm, inductance_H, torque_constant_Nm_per_A, inertia_kgm2,
+               viscous_Nms_per_rad, gear_ratio, gear_efficiency, surface_inertia_kgm2,
+               electronics_efficiency)
     phi = np.asarray(position_rad, dtype=float)
     dphi = np.asarray(rate_rad_per_s, dtype=float)
     ddphi = np.asarray(acceleration_rad_per_s2, dtype=float)
     tau_load = np.asarray(hinge_moment_Nm, dtype=float)
+    shape = _shape(t, [phi, dphi, ddphi, tau_load], p)
 
-    try:
-        shape = np.broadcast_shapes(
-            t.shape,
-            phi.shape,
-            dphi.shape,
-            ddphi.shape,
-            tau_load.shape,
-            r.shape,
-            ind.shape,
-            k.shape,
-            j_m.shape,
-            b.shape,
-            n_g.shape,
-            eta_g.shape,
-            j_s.shape,
-            eta_pe.shape,
-        )
-    except ValueError as exc:
-        raise ValueError(
-            f"ema_inverse: profiles and parameters do not broadcast against the time grid "
-            f"of {t.size} points ({exc})"
-        ) from None
-    _check(shape[-1] == t.size, "ema_inverse: the profiles' last axis must be the time axis")
-
-    tau_s = j_s * ddphi + tau_load
+    tau_s = p.j_s * ddphi + tau_load
     driving = tau_s * dphi >= 0.0
-    tau_g = np.where(driving, tau_s / (n_g * eta_g), tau_s * eta_g / n_g)
-    tau_m = j_m * n_g * ddphi + b * n_g * dphi + tau_g
-    omega_m = n_g * dphi
-    current = np.broadcast_to(tau_m / k, shape)
-    if current_transform is not None:
-        current = np.asarray(current_transform(current), dtype=float)
-        try:
-            shape = np.broadcast_shapes(shape, current.shape)
-        except ValueError:
-            raise ValueError(
-                f"ema_inverse: current_transform returned shape {current.shape}, which does not "
-                f"broadcast against {shape}"
-            ) from None
-        _check(shape[-1] == t.size, "ema_inverse: current_transform must keep the time axis last")
-        current = np.broadcast_to(current, shape)
-    current_rate = _time_derivative(current, t)
-    voltage = dc_motor_voltage(current, current_rate, omega_m, r, ind, k)
+    tau_g = np.where(driving, tau_s / (p.n_g * p.eta_g), tau_s * p.eta_g / p.n_g)
+    tau_m = p.j_m * p.n_g * ddphi + p.b * p.n_g * dphi + tau_g
+    omega_m = p.n_g * dphi
+    # the current, its rate and the powers with the operations of ema_input_power
+    current, shape = _transformed(_motor_current(dphi, ddphi, tau_load, p, shape),
+                                  current_transform, shape, t.size)
+    current_rate = _current_rate(current, t)
+    voltage = _motor_voltage(current, current_rate, dphi, p, out=np.empty(shape))
     p_m = voltage * current
-    flow = constant_efficiency(p_m, eta_pe, bidirectional=regeneration)
+    p_in = _electronics(p_m.copy(), p.eta_pe, regeneration)
+    dissipated = np.zeros(shape) if regeneration else np.maximum(-p_m, 0.0)
 
     def full(x: ArrayLike) -> FloatArray:
         a = np.asarray(x, dtype=float)
@@ -321,6 +462,6 @@ def ema_inverse(
         voltage_V=full(voltage),
         motor_power_W=full(p_m),
         surface_power_W=full(tau_s * dphi),
-        input_power_W=full(flow.input_W),
-        dissipated_W=full(flow.dissipated_W),
+        input_power_W=full(p_in),
+        dissipated_W=full(dissipated),
     )

@@ -5,7 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from powergraph.nodes.laws.electromechanical import EmaState, dc_motor_voltage, ema_inverse
+from powergraph.nodes.laws.electromechanical import (
+    EmaState,
+    dc_motor_voltage,
+    ema_input_power,
+    ema_inverse,
+)
 
 
 def test_dc_motor_voltage_by_hand():
@@ -190,6 +195,37 @@ def test_ema_closed_form_sine(gear_efficiency, regeneration):
         np.testing.assert_array_equal(s.dissipated_W, 0.0)
     else:
         assert np.all(s.input_power_W >= 0) and (s.dissipated_W > 0).any()
+
+
+@pytest.mark.parametrize("regeneration", [False, True])
+@pytest.mark.parametrize("gear_efficiency", [1.0, 0.75])
+@pytest.mark.parametrize("grid", ["uniform", "non-uniform"])
+def test_ema_input_power_is_bitwise_the_full_model(gear_efficiency, regeneration, grid):
+    """The solve's fast path (power only) gives exactly the full state's input power, also with
+    per-sample parameters and a Monte Carlo current transform."""
+    t = np.arange(0.0, 1.0 + STEP_S / 2, STEP_S)
+    if grid == "non-uniform":
+        t = t + 2e-4 * np.sin(7.0 * t)
+    profile, _, ref = closed_form(t, gear_efficiency, regeneration)
+    _, d1, d2, tau = profile
+    cases = [
+        ({}, None),
+        ({"torque_constant_Nm_per_A": np.array([[0.08], [0.1]])}, None),
+        ({"surface_inertia_kgm2": 0.0, "viscous_Nms_per_rad": 0.0},
+         lambda i: np.array([[1.0], [1.1]]) * i + np.array([[0.0], [0.5]])),
+    ]
+    for override, transform in cases:
+        kw = dict(MOTOR, gear_efficiency=gear_efficiency, regeneration=regeneration,
+                  current_transform=transform) | override
+        full = ema_inverse(t, profile[0], d1, d2, tau, **kw)
+        fast = ema_input_power(t, d1, d2, tau, **kw)
+        assert fast.shape == full.input_power_W.shape
+        np.testing.assert_array_equal(fast, full.input_power_W)
+    # and it is the closed form (the comparison of test_ema_closed_form_sine, smooth case)
+    if gear_efficiency == 1.0 and grid == "uniform":
+        fast = ema_input_power(t, d1, d2, tau, gear_efficiency=1.0, regeneration=regeneration,
+                               **MOTOR)
+        assert_rms_close("input_power_W", fast, ref["input_power_W"], np.ones(t.shape, bool))
 
 
 def test_ema_gear_branch_switch_makes_current_discontinuous():
