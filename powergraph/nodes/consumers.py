@@ -20,9 +20,9 @@ from powergraph.nodes.base import (
     voltage_of,
 )
 from powergraph.nodes.laws.electromechanical import EmaState, ema_input_power, ema_inverse
+from powergraph.nodes.signals import SignalValue
 from powergraph.schema.base import Strict
 from powergraph.schema.nodes import ConsumerParams, ElectricalInputParams, NodeParams
-from powergraph.nodes.signals import SignalValue
 from powergraph.schema.signals import Signal
 
 
