@@ -201,12 +201,13 @@ class Precooler(PneumaticConverter):
 
     def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
         flow = super().backward(ctx, output_W, upstream)
-        flow.variables["heat_rejected_W"] = as_array(ctx, flow.loss_W)
+        variables = {**flow.variables, "heat_rejected_W": as_array(ctx, flow.loss_W)}
         if self.params.effectiveness is not None:
             setpoint = ctx.signal((*self.loc, "outlet_temperature_K"),
                                   self.params.outlet_temperature_K).value
-            flow.variables["temperature_excess_K"] = as_array(
-                ctx, np.maximum(flow.variables["outlet_temperature_K"] - setpoint, 0.0))
+            variables["temperature_excess_K"] = as_array(
+                ctx, np.maximum(variables["outlet_temperature_K"] - setpoint, 0.0))
+        flow.variables = variables
         return flow
 
 
@@ -336,5 +337,5 @@ class WingAntiIce(PneumaticConsumer):
         mass_flow = _located((*self.loc, "active"), consumer_mass_flow_kg_per_s,
                              ctx.uncertain_flow(self.name, flow), active)
         result = self.draw(ctx, upstream, mass_flow)
-        result.variables["active"] = as_array(ctx, active)
+        result.variables = {**result.variables, "active": as_array(ctx, active)}
         return result
