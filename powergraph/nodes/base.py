@@ -153,9 +153,15 @@ class SolveContext:
         except (ArithmeticError, ValueError) as exc:  # extreme numbers (a 1e308 cutoff...)
             raise ModelError(f"this signal cannot be evaluated on the grid ({exc}); check its "
                              "numbers", loc) from None
-        if not np.all(np.isfinite(value.value)):
-            raise ModelError("this signal is not finite on the grid (overflow?); check its "
-                             "numbers", loc)
+        def check(values: Array) -> None:
+            if not np.all(np.isfinite(values)):
+                raise ModelError("this signal is not finite on the grid (overflow?); check its "
+                                 "numbers", loc)
+
+        if value.formed:
+            check(value.value)
+        else:  # checked when a node first asks for it
+            value.check = check
         self._signals[loc] = value
         return value
 

@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from powergraph.errors import ModelError
+from powergraph.nodes.laws.grid import grid_info
 from powergraph.schema.signals import (
     CsvSignal,
     FlightControlSignal,
@@ -76,20 +77,41 @@ class SignalValue:
     d2 : numpy.ndarray
         d²u/dt², in the unit of the signal per second squared [1/s²].
 
-    The derivatives are computed on first access when the evaluation gave a way to do so (most
-    consumers only need the value). For constant signals the arrays are read-only broadcast
-    views; never write into any of them (evaluations are shared between nodes and samples).
+    Each is computed on first access when the evaluation gave a way to do so (most consumers
+    need only the value, an actuator only the derivatives of its position). For constant signals
+    the arrays are read-only broadcast views; never write into any of them (evaluations are
+    shared between nodes and samples). ``check``, when given, is called on the value once it is
+    formed (the solve context's finiteness check).
     """
 
-    __slots__ = ("_d1", "_d2", "_later", "value")
+    __slots__ = ("_d1", "_d2", "_later", "_make", "_value", "check")
 
-    def __init__(self, value: np.ndarray, d1: np.ndarray | None = None,
+    def __init__(self, value: np.ndarray | None = None, d1: np.ndarray | None = None,
                  d2: np.ndarray | None = None,
-                 later: Callable[[], tuple[np.ndarray, np.ndarray]] | None = None):
+                 later: Callable[[], tuple[np.ndarray, np.ndarray]] | None = None, *,
+                 make_value: Callable[[], np.ndarray] | None = None):
         if (d1 is None or d2 is None) and later is None:
             raise ValueError("give d1 and d2, or a function computing them")
-        self.value = value
+        if value is None and make_value is None:
+            raise ValueError("give the value, or a function computing it")
+        self._value, self._make = value, make_value
         self._d1, self._d2, self._later = d1, d2, later
+        self.check: Callable[[np.ndarray], None] | None = None
+
+    @property
+    def value(self) -> np.ndarray:
+        if self._value is None:
+            assert self._make is not None
+            value = self._make()
+            if self.check is not None:
+                self.check(value)
+            self._value, self._make = value, None
+        return self._value
+
+    @property
+    def formed(self) -> bool:
+        """Whether the value has been computed already."""
+        return self._value is not None
 
     def _derive(self) -> None:
         assert self._later is not None
@@ -301,16 +323,7 @@ def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
         zero = np.broadcast_to(np.float64(0.0), t.shape)
         return SignalValue(np.broadcast_to(np.asarray(signal, dtype=float), t.shape), zero, zero)
     if isinstance(signal, SineSignal):
-        spec = signal.sine
-        omega = 2.0 * math.pi * spec.frequency_Hz
-        angle = omega * t + spec.phase_rad
-        sin = np.sin(angle)
-        amplitude = spec.amplitude
-
-        def sine_derivatives() -> tuple[np.ndarray, np.ndarray]:
-            return (amplitude * omega) * np.cos(angle), (-amplitude * omega**2) * sin
-
-        return SignalValue(spec.offset + amplitude * sin, later=sine_derivatives)
+        return _sine(signal, t)
     if isinstance(signal, (TableSignal, CsvSignal)):
         times, values = _data(signal)
         return _interpolate(times, values, signal.interpolation, signal.extrapolation, t)
@@ -377,52 +390,173 @@ def _by_phase(signal: PhaseSignal, t: np.ndarray) -> SignalValue:
     return SignalValue(value, d1, d2)
 
 
+def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
+    """u = offset + A·sin θ, u' = A·ω·cos θ, u'' = −A·ω²·sin θ, θ = ω·t + φ, each formed on
+    first access (sin θ once for u and u'')."""
+    spec = signal.sine
+    omega = 2.0 * math.pi * spec.frequency_Hz
+    amplitude = spec.amplitude
+    sines: list[np.ndarray] = []
+
+    def sin() -> np.ndarray:
+        if not sines:
+            sines.append(sin_cos(omega, spec.phase_rad, t, cosine=False)[0])
+        return sines[0]
+
+    def value() -> np.ndarray:
+        out = np.multiply(sin(), amplitude)
+        out += spec.offset
+        return out
+
+    def derivatives() -> tuple[np.ndarray, np.ndarray]:
+        cos = sin_cos(omega, spec.phase_rad, t, sine=False)[1]
+        cos *= amplitude * omega
+        return cos, np.multiply(sin(), -amplitude * omega**2)
+
+    return SignalValue(make_value=value, later=derivatives)
+
+
+#: Sines on a uniform grid are formed from tables of this many angle steps (angle addition).
+_SINE_BLOCK = 1024
+
+
+def sin_cos(omega_rad_per_s: float, phase_rad: float, t: np.ndarray, *, sine: bool = True,
+            cosine: bool = True) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """sin θ and cos θ of θ = ω·t + φ on the grid ``t`` (either may be skipped: None).
+
+    On a uniform grid (:func:`~powergraph.nodes.laws.grid.grid_info`) t_k = t_0 + k·h with
+    k = q·M + r (M = :data:`_SINE_BLOCK`), and by the angle-addition formulas
+
+    .. math:: \\sin θ_k = \\sin α_q \\cos β_r + \\cos α_q \\sin β_r, \\qquad
+              \\cos θ_k = \\cos α_q \\cos β_r − \\sin α_q \\sin β_r
+
+    with α_q = ω·t_0 + φ + q·M·ω·h and β_r = r·ω·h: the trigonometric functions are evaluated
+    at ~2·(n/M + M) points instead of n, and each result is three array operations. The error is
+    a few ulps of 1 beyond that of the angle itself (whose round-off, ~ε·ω·t, is that of ω·t + φ
+    formed directly). Elsewhere numpy's sin and cos of ω·t + φ.
+    """
+    n = t.shape[-1]
+    info = grid_info(t)
+    if not info.uniform or n < 4 * _SINE_BLOCK:
+        angle = omega_rad_per_s * t + phase_rad
+        return (np.sin(angle) if sine else None), (np.cos(angle) if cosine else None)
+    m = _SINE_BLOCK
+    rows = -(-n // m)
+    step = omega_rad_per_s * info.step_s
+    beta = np.arange(m) * step
+    alpha = (omega_rad_per_s * float(t[0]) + phase_rad) + (np.arange(rows) * m) * step
+    sin_a, cos_a = np.sin(alpha)[:, None], np.cos(alpha)[:, None]
+    sin_b, cos_b = np.sin(beta), np.cos(beta)
+    scratch = np.empty((rows, m))
+    out: list[np.ndarray | None] = []
+    for wanted, first, second, sign in ((sine, (sin_a, cos_b), (cos_a, sin_b), 1.0),
+                                        (cosine, (cos_a, cos_b), (sin_a, sin_b), -1.0)):
+        if not wanted:
+            out.append(None)
+            continue
+        block = np.multiply(*first)
+        np.multiply(*second, out=scratch)
+        if sign > 0:
+            block += scratch
+        else:
+            block -= scratch
+        out.append(block.reshape(-1)[:n])
+    return out[0], out[1]
+
+
+class _Pieces:
+    """A piecewise cubic in local form over a sorted grid: on piece j (a run of consecutive grid
+    points), u = ((a_j·τ + b_j)·τ + c_j)·τ + d_j with τ = t − o_j.
+
+    The pieces are the data intervals plus one before and one after the data (extrapolation);
+    the grid points of each piece are counted once (``np.searchsorted`` of the breakpoints in
+    the sorted grid), so evaluating is ``np.repeat`` of the per-piece coefficients and a Horner
+    scheme: a few passes, no search per grid point.
+    """
+
+    def __init__(self, t: np.ndarray, boundaries: np.ndarray, origin: np.ndarray,
+                 coefficients: np.ndarray):
+        self.t = t
+        self.counts = np.diff(boundaries, prepend=0, append=t.shape[-1])
+        self.origin = origin
+        self.coefficients = coefficients  # (4, pieces): a, b, c, d
+
+    def _local(self) -> np.ndarray:
+        tau = np.repeat(self.origin, self.counts)
+        return np.subtract(self.t, tau, out=tau)
+
+    def _horner(self, tau: np.ndarray, coefficients: list[np.ndarray]) -> np.ndarray:
+        out = np.repeat(coefficients[0], self.counts)
+        for c in coefficients[1:]:
+            out *= tau
+            out += np.repeat(c, self.counts)
+        return out
+
+    def value(self) -> np.ndarray:
+        a, b, c, d = self.coefficients
+        if not a.any() and not b.any():
+            if not c.any():
+                return np.repeat(d, self.counts)
+            return self._horner(self._local(), [c, d])
+        return self._horner(self._local(), [a, b, c, d])
+
+    def derivatives(self) -> tuple[np.ndarray, np.ndarray]:
+        a, b, c, _ = self.coefficients
+        if not a.any() and not b.any():
+            zero = np.broadcast_to(np.float64(0.0), self.t.shape)
+            return np.repeat(c, self.counts), zero
+        tau = self._local()
+        return self._horner(tau, [3.0 * a, 2.0 * b, c]), self._horner(tau, [6.0 * a, 2.0 * b])
+
+
+def _pieces(times: np.ndarray, coefficients: np.ndarray, t: np.ndarray, extend: bool,
+            ends: tuple[float, float], *, right_closed: bool = True) -> _Pieces:
+    """:class:`_Pieces` of data intervals ``[times[j], times[j+1])`` with local coefficients
+    ``coefficients[:, j]``; before and after the data the end intervals continue (``extend``)
+    or the end values ``ends`` hold. ``right_closed``: the last data point belongs to the last
+    interval (else to the piece after the data)."""
+    m = times.size - 1
+    boundaries = np.searchsorted(t, times, side="left")
+    if right_closed:
+        boundaries[-1] = np.searchsorted(t, times[-1], side="right")
+    zeros = np.zeros((3, 1))
+    if extend:
+        left, right = coefficients[:, :1], coefficients[:, -1:]
+        origin = np.concatenate([times[:1], times[:-1], times[m - 1 : m]])
+    else:
+        left = np.concatenate([zeros, [[ends[0]]]])
+        right = np.concatenate([zeros, [[ends[1]]]])
+        origin = np.concatenate([times[:1], times[:-1], times[-1:]])
+    return _Pieces(t, boundaries, origin, np.concatenate([left, coefficients, right], axis=1))
+
+
 def _interpolate(
     times: np.ndarray, values: np.ndarray, interpolation: str, extrapolation: str, t: np.ndarray
 ) -> SignalValue:
-    """Interpolate samples at ``t``; "error" extrapolation (checked before) acts as "hold"."""
+    """Interpolate samples at the (sorted) grid ``t``; "error" extrapolation (checked before)
+    acts as "hold". Breakpoint ``t_k`` belongs to the interval after it; the last data point to
+    the last interval (``hold``: to the value after it)."""
     extend = extrapolation == "extend"
-
-    def outside() -> np.ndarray:
-        return (t < times[0]) | (t > times[-1])
-
     if interpolation == "cubic":
         from scipy.interpolate import CubicSpline  # imported here: keeps `import powergraph` fast
 
         spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
-        where = t if extend else np.clip(t, times[0], times[-1])
-
-        def spline_derivatives() -> tuple[np.ndarray, np.ndarray]:
-            d1, d2 = spline(where, 1), spline(where, 2)
-            if not extend:
-                d1[outside()] = 0.0
-                d2[outside()] = 0.0
-            return d1, d2
-
-        return SignalValue(spline(where), later=spline_derivatives)
-    if interpolation == "linear":
+        ends = (float(spline(times[0])), float(spline(times[-1])))
+        pieces = _pieces(times, np.asarray(spline.c, dtype=float), t, extend, ends)
+    elif interpolation == "linear":
         slopes = np.diff(values) / np.diff(times)
-
-        def segments() -> np.ndarray:
-            return np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 2)
-
-        def linear_derivatives() -> tuple[np.ndarray, np.ndarray]:
-            d1 = slopes[segments()]
-            if not extend:
-                d1[outside()] = 0.0
-            return d1, np.zeros_like(t)
-
-        if extend:
-            segment = segments()
-            value = values[segment] + slopes[segment] * (t - times[segment])
-        else:
-            value = np.interp(t, times, values)
-        return SignalValue(value, later=linear_derivatives)
-    if interpolation == "hold":
-        sample = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 1)
+        zero = np.zeros_like(slopes)
+        pieces = _pieces(times, np.stack([zero, zero, slopes, values[:-1]]), t, extend,
+                         (float(values[0]), float(values[-1])))
+    elif interpolation == "hold":
+        zeros = np.zeros((3, values.size - 1))
+        pieces = _pieces(times, np.concatenate([zeros, values[None, :-1]]), t, False,
+                         (float(values[0]), float(values[-1])), right_closed=False)
         zero = np.broadcast_to(np.float64(0.0), t.shape)
-        return SignalValue(values[sample], zero, zero)
-    raise ValueError(f"unknown interpolation {interpolation!r}")
+        return SignalValue(make_value=pieces.value, d1=zero, d2=zero)
+    else:
+        raise ValueError(f"unknown interpolation {interpolation!r}")
+    return SignalValue(make_value=pieces.value, later=pieces.derivatives)
 
 
 def _raw_value(signal: Signal, t: np.ndarray) -> np.ndarray:
@@ -469,9 +603,15 @@ def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
 
     The input is linear between breakpoints B (t₀, the samples inside the grid, t_end). On a
     segment u = u_j + s_j·τ the cascade w' = ω(u − w), y' = ω(w − y) has the particular solution
-    w_p = u − s_j/ω, y_p = u − 2s_j/ω, and the deviations decay as e_w(τ) = e_w0·e^{−ωτ},
-    e_y(τ) = (e_y0 + ω·e_w0·τ)·e^{−ωτ}. States are carried from breakpoint to breakpoint (a short
-    loop), then evaluated at every grid time at once.
+    w_p = u − s_j/ω, y_p = u − 2s_j/ω, and the deviations decay as e_w(τ) = A_j·e^{−ωτ},
+    e_y(τ) = (B_j + ω·A_j·τ)·e^{−ωτ}. States are carried from breakpoint to breakpoint (a short
+    loop), then, with D = e^{−ωτ} and Z = (B_j + ω·A_j·τ)·D, at every grid time at once:
+
+    .. math:: y = u_j − 2s_j/ω + s_j·τ + Z, \\qquad y' = s_j + ω·(A_j·D − Z), \\qquad
+              y'' = ω²·(Z − 2·A_j·D)
+
+    each formed when first asked for. On a uniform grid D is a per-segment factor times a table
+    of e^{−ω·h·i} (no exponential per grid point).
     """
     times, _ = _data(signal)
     inside = times[(times > t[0]) & (times < t[-1])]
@@ -481,29 +621,76 @@ def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
     b = np.concatenate([[t[0]], inside, [t[-1]]])
     u = _raw_value(signal, b)
     slope = np.diff(u) / np.diff(b)
-    w_k = np.empty(b.size - 1)
-    y_k = np.empty(b.size - 1)
-    w, y = float(u[0]), float(u[0])  # steady state at t₀
-    for j in range(b.size - 1):
-        w_k[j], y_k[j] = w, y
-        sj, dt = float(slope[j]), float(b[j + 1] - b[j])
-        ew = w - (u[j] - sj / omega)
-        ey = y - (u[j] - 2.0 * sj / omega)
+    a_k, b_k = _breakpoint_states(u.tolist(), slope.tolist(), np.diff(b).tolist(), omega)
+    starts = np.searchsorted(t, b[:-1], side="left")  # first grid point of each segment
+    counts = np.diff(starts, append=t.shape[-1])
+    c_k = u[:-1] - 2.0 * slope / omega
+
+    def tau() -> np.ndarray:
+        out = np.repeat(b[:-1], counts)
+        return np.subtract(t, out, out=out)
+
+    def decay(local: np.ndarray) -> np.ndarray:
+        info = grid_info(t)
+        if not info.uniform:
+            out = np.multiply(local, -omega)
+            return np.exp(out, out=out)
+        # e^{−ω·τ} = e^{−ω·(t[start] − b_j)} · e^{−ω·h·i}, i the index within the segment
+        first = np.exp(-omega * (t[np.minimum(starts, t.size - 1)] - b[:-1]))
+        table = np.exp(-omega * info.step_s * np.arange(max(int(counts.max()), 1)))
+        index = np.arange(t.size)
+        index -= np.repeat(starts, counts)
+        out = table.take(index)
+        out *= np.repeat(first, counts)
+        return out
+
+    def z_and_ad(local: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        d = decay(local)
+        a = np.repeat(a_k, counts)
+        z = np.multiply(a, local)
+        z *= omega
+        z += np.repeat(b_k, counts)
+        z *= d
+        a *= d
+        return z, a
+
+    def value() -> np.ndarray:
+        local = tau()
+        z, _ = z_and_ad(local)
+        y = np.repeat(slope, counts)
+        y *= local
+        y += np.repeat(c_k, counts)
+        y += z
+        return y
+
+    def derivatives() -> tuple[np.ndarray, np.ndarray]:
+        z, ad = z_and_ad(tau())
+        d1 = np.subtract(ad, z)
+        d1 *= omega
+        d1 += np.repeat(slope, counts)
+        z -= ad
+        z -= ad
+        z *= omega**2
+        return d1, z
+
+    return SignalValue(make_value=value, later=derivatives)
+
+
+def _breakpoint_states(u: list[float], slope: list[float], span: list[float],
+                       omega: float) -> tuple[np.ndarray, np.ndarray]:
+    """A_j = w(b_j) − (u_j − s_j/ω) and B_j = y(b_j) − (u_j − 2s_j/ω) of every segment, from
+    the steady state at b₀ (w = y = u₀), carried segment by segment (plain floats: fast)."""
+    w = y = u[0]
+    a_out, b_out = [], []
+    for uj, uk, sj, dt in zip(u[:-1], u[1:], slope, span, strict=True):
+        ew = w - (uj - sj / omega)
+        ey = y - (uj - 2.0 * sj / omega)
+        a_out.append(ew)
+        b_out.append(ey)
         decay = math.exp(-omega * dt)
-        w = u[j + 1] - sj / omega + ew * decay
-        y = u[j + 1] - 2.0 * sj / omega + (ey + omega * ew * dt) * decay
-    k = np.clip(np.searchsorted(b, t, side="right") - 1, 0, b.size - 2)
-    tau = t - b[k]
-    sk, uk = slope[k], u[k]
-    ew = w_k[k] - (uk - sk / omega)
-    ey = y_k[k] - (uk - 2.0 * sk / omega)
-    decay = np.exp(-omega * tau)
-    u_t = uk + sk * tau
-    w_t = u_t - sk / omega + ew * decay
-    y_t = u_t - 2.0 * sk / omega + (ey + omega * ew * tau) * decay
-    dy = omega * (w_t - y_t)
-    ddy = omega**2 * (u_t - y_t) - 2.0 * omega * dy
-    return SignalValue(y_t, dy, ddy)
+        w = uk - sj / omega + ew * decay
+        y = uk - 2.0 * sj / omega + (ey + omega * ew * dt) * decay
+    return np.array(a_out), np.array(b_out)
 
 
 def _filtered(signal: Signal, t: np.ndarray, cutoff_Hz: float) -> SignalValue:

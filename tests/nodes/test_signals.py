@@ -334,3 +334,118 @@ def test_bad_grid():
     single = evaluate(sine(2.0, 1.0, 0.5, cutoff_Hz=1.0), np.array([0.0]))
     assert single.value[0] == pytest.approx(2.0 * math.sin(0.5))
     assert single.d1[0] == 0.0 and single.d2[0] == 0.0
+
+
+# --- piecewise evaluation and sines on long grids against per-point references ----------------
+
+
+def _reference(times, values, interpolation, extrapolation, t):
+    """Value and slope by a search per grid point (numpy's interp, scipy's CubicSpline)."""
+    from scipy.interpolate import CubicSpline
+
+    x, y = np.asarray(times, float), np.asarray(values, float)
+    extend = extrapolation == "extend"
+    inside = (t >= x[0]) & (t <= x[-1])
+    if interpolation == "hold":
+        k = np.clip(np.searchsorted(x, t, side="right") - 1, 0, x.size - 1)
+        return y[k], np.zeros_like(t), np.zeros_like(t)
+    if interpolation == "linear":
+        k = np.clip(np.searchsorted(x, t, side="right") - 1, 0, x.size - 2)
+        s = np.diff(y)[k] / np.diff(x)[k]
+        v = y[k] + s * (t - x[k]) if extend else np.interp(t, x, y)
+        d1 = s if extend else np.where(inside, s, 0.0)
+        return v, d1, np.zeros_like(t)
+    spline = CubicSpline(x, y, bc_type="not-a-knot")
+    where = t if extend else np.clip(t, x[0], x[-1])
+    d1, d2 = spline(where, 1), spline(where, 2)
+    if not extend:
+        d1, d2 = np.where(inside, d1, 0.0), np.where(inside, d2, 0.0)
+    return spline(where), d1, d2
+
+
+@pytest.mark.parametrize(("interpolation", "extrapolation"),
+                         [("linear", "hold"), ("linear", "extend"), ("cubic", "hold"),
+                          ("cubic", "extend"), ("hold", "hold")])
+@pytest.mark.parametrize("grid", ["uniform", "random"])
+def test_tables_match_a_search_per_point(interpolation, extrapolation, grid):
+    rng = np.random.default_rng(11)
+    times = np.sort(rng.uniform(0.0, 100.0, 40))
+    times[[5, 20]] = [30.0, 60.0]  # knots exactly on grid points
+    times = np.unique(times)
+    values = rng.normal(size=times.size)
+    if grid == "uniform":
+        t = np.linspace(-10.0, 110.0, 12001)  # step 0.01: reaches outside on both sides
+    else:
+        t = np.sort(np.concatenate([rng.uniform(-10.0, 110.0, 5000), times, [times[-1]]]))
+        t = np.unique(t)
+    out = evaluate(table(times, values, interpolation, extrapolation), t)
+    for got, want in zip(out, _reference(times, values, interpolation, extrapolation, t),
+                         strict=True):
+        scale = max(1.0, float(np.max(np.abs(want))))
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-11 * scale)
+
+
+def test_table_inside_the_grid_only_and_single_interval():
+    t = np.linspace(0.0, 10.0, 1001)
+    for times in ([2.0, 3.0], [0.0, 10.0], [2.005, 2.006]):  # the last: no grid point inside
+        values = [1.0, -1.0]
+        for interpolation in ("linear", "hold"):
+            out = evaluate(table(times, values, interpolation, "hold"), t)
+            want = _reference(times, values, interpolation, "hold", t)
+            np.testing.assert_allclose(out.value, want[0], atol=1e-12)
+            np.testing.assert_allclose(out.d1, want[1], atol=1e-9)
+
+
+@pytest.mark.parametrize("frequency_Hz", [0.013, 0.37, 2.0])
+def test_sine_on_a_long_uniform_grid_matches_numpy(frequency_Hz):
+    """The angle-addition evaluation (uniform grids of ≥ 4096 points) against np.sin/np.cos."""
+    t = 3.0 + 0.1 * np.arange(72001)
+    t.flags.writeable = False
+    spec = sine(2.5, frequency_Hz, 1.3, offset=0.5)
+    out = evaluate(spec, t)
+    w = 2 * math.pi * frequency_Hz
+    angle = w * t + 1.3
+    # the angle itself is only known to ~ε·ω·t: compare to that plus a few ulps
+    atol = 2.5 * (8 * np.finfo(float).eps * float(np.max(np.abs(angle))) + 1e-15)
+    np.testing.assert_allclose(out.value, 0.5 + 2.5 * np.sin(angle), rtol=0, atol=atol)
+    np.testing.assert_allclose(out.d1, 2.5 * w * np.cos(angle), rtol=0, atol=w * atol)
+    np.testing.assert_allclose(out.d2, -2.5 * w**2 * np.sin(angle), rtol=0, atol=w**2 * atol)
+    jittered = t + 1e-7 * np.sin(t)  # not uniform: numpy's functions directly
+    np.testing.assert_array_equal(evaluate(spec, jittered).value,
+                                  0.5 + 2.5 * np.sin(w * jittered + 1.3))
+
+
+def test_lazy_parts_are_formed_once_and_only_when_asked():
+    calls = []
+
+    def value():
+        calls.append("value")
+        return np.zeros(3)
+
+    def later():
+        calls.append("derivatives")
+        return np.ones(3), np.ones(3)
+
+    out = SignalValue(make_value=value, later=later)
+    assert not out.formed and calls == []
+    np.testing.assert_array_equal(out.d1 + out.d2 + out.d1, 3.0)
+    assert calls == ["derivatives"]
+    np.testing.assert_array_equal(out.value + out.value, 0.0)
+    assert out.formed and calls == ["derivatives", "value"]
+
+
+def test_filtered_linear_table_decay_table_matches_the_exponentials(monkeypatch):
+    """The exact filtered-linear evaluation on a uniform grid (e^{−ωτ} from a per-segment factor
+    and a table) against the same evaluation taking e^{−ωτ} point by point."""
+    from powergraph.nodes.laws.grid import GridInfo
+
+    rng = np.random.default_rng(5)
+    times = np.concatenate([[0.0], np.sort(rng.uniform(0.0, 600.0, 200)), [600.0]])
+    signal = table(times, rng.normal(size=times.size), "linear", cutoff_Hz=3.0)
+    t = np.linspace(0.0, 600.0, 60001)
+    fast = evaluate(signal, t)
+    fast_parts = (fast.value, fast.d1, fast.d2)
+    monkeypatch.setattr(signals_module, "grid_info", lambda grid: GridInfo(False, 0.01))
+    slow = evaluate(signal, t)
+    for x, y in zip(fast_parts, (slow.value, slow.d1, slow.d2), strict=True):
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-12 * max(1.0, float(np.abs(y).max())))
