@@ -400,7 +400,7 @@ def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
 
     def sin() -> np.ndarray:
         if not sines:
-            sines.append(sin_cos(omega, spec.phase_rad, t, cosine=False)[0])
+            sines.append(sinusoid(omega, spec.phase_rad, t))
         return sines[0]
 
     def value() -> np.ndarray:
@@ -409,7 +409,7 @@ def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
         return out
 
     def derivatives() -> tuple[np.ndarray, np.ndarray]:
-        cos = sin_cos(omega, spec.phase_rad, t, sine=False)[1]
+        cos = sinusoid(omega, spec.phase_rad, t, cosine=True)
         cos *= amplitude * omega
         return cos, np.multiply(sin(), -amplitude * omega**2)
 
@@ -420,9 +420,9 @@ def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
 _SINE_BLOCK = 1024
 
 
-def sin_cos(omega_rad_per_s: float, phase_rad: float, t: np.ndarray, *, sine: bool = True,
-            cosine: bool = True) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """sin θ and cos θ of θ = ω·t + φ on the grid ``t`` (either may be skipped: None).
+def sinusoid(omega_rad_per_s: float, phase_rad: float, t: np.ndarray, *,
+             cosine: bool = False) -> np.ndarray:
+    """sin θ (or cos θ) of θ = ω·t + φ on the grid ``t``.
 
     On a uniform grid (:func:`~powergraph.nodes.laws.grid.grid_info`) t_k = t_0 + k·h with
     k = q·M + r (M = :data:`_SINE_BLOCK`), and by the angle-addition formulas
@@ -431,37 +431,28 @@ def sin_cos(omega_rad_per_s: float, phase_rad: float, t: np.ndarray, *, sine: bo
               \\cos θ_k = \\cos α_q \\cos β_r − \\sin α_q \\sin β_r
 
     with α_q = ω·t_0 + φ + q·M·ω·h and β_r = r·ω·h: the trigonometric functions are evaluated
-    at ~2·(n/M + M) points instead of n, and each result is three array operations. The error is
+    at ~2·(n/M + M) points instead of n, and the result is three array operations. The error is
     a few ulps of 1 beyond that of the angle itself (whose round-off, ~ε·ω·t, is that of ω·t + φ
-    formed directly). Elsewhere numpy's sin and cos of ω·t + φ.
+    formed directly). Elsewhere (and on short grids) numpy's sin or cos of ω·t + φ.
     """
     n = t.shape[-1]
     info = grid_info(t)
     if not info.uniform or n < 4 * _SINE_BLOCK:
         angle = omega_rad_per_s * t + phase_rad
-        return (np.sin(angle) if sine else None), (np.cos(angle) if cosine else None)
+        return np.cos(angle, out=angle) if cosine else np.sin(angle, out=angle)
     m = _SINE_BLOCK
-    rows = -(-n // m)
     step = omega_rad_per_s * info.step_s
     beta = np.arange(m) * step
-    alpha = (omega_rad_per_s * float(t[0]) + phase_rad) + (np.arange(rows) * m) * step
+    alpha = (omega_rad_per_s * float(t[0]) + phase_rad) + (np.arange(-(-n // m)) * m) * step
     sin_a, cos_a = np.sin(alpha)[:, None], np.cos(alpha)[:, None]
     sin_b, cos_b = np.sin(beta), np.cos(beta)
-    scratch = np.empty((rows, m))
-    out: list[np.ndarray | None] = []
-    for wanted, first, second, sign in ((sine, (sin_a, cos_b), (cos_a, sin_b), 1.0),
-                                        (cosine, (cos_a, cos_b), (sin_a, sin_b), -1.0)):
-        if not wanted:
-            out.append(None)
-            continue
-        block = np.multiply(*first)
-        np.multiply(*second, out=scratch)
-        if sign > 0:
-            block += scratch
-        else:
-            block -= scratch
-        out.append(block.reshape(-1)[:n])
-    return out[0], out[1]
+    if cosine:
+        out = np.multiply(cos_a, cos_b)
+        out -= np.multiply(sin_a, sin_b)
+    else:
+        out = np.multiply(sin_a, cos_b)
+        out += np.multiply(cos_a, sin_b)
+    return out.reshape(-1)[:n]
 
 
 class _Pieces:
