@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from powergraph.errors import ModelError
+from powergraph.nodes.laws.grid import grid_info
 
 __all__ = [
     "average",
@@ -287,42 +288,75 @@ def _reduce(
     """Energy, peak over the checked window ``window_s`` and extremes of every row of ``p``.
 
     The rows (all leading axes flattened) are processed in memory blocks of about
-    ``_BLOCK_BYTES`` so that the cumulative energy and the window differences stay in cache and
-    the extra memory is bounded (a Monte Carlo batch needs no full-size temporaries). Every
-    operation is vectorised over the block and the time axis and is the same for a row whatever
-    the batch around it: results are bitwise independent of the blocking, of the leading shape and
-    of how a caller splits its samples. The energy is a pairwise sum ``Σ w_k P_k`` (numpy's
-    per-row reduction, not BLAS, whose kernels depend on the batch shape).
+    ``_BLOCK_BYTES`` so that the window sums stay in cache and the extra memory is bounded (a
+    Monte Carlo batch needs no full-size temporaries). Every operation is vectorised over the
+    block and the time axis and is the same for a row whatever the batch around it: results are
+    bitwise independent of the blocking, of the leading shape and of how a caller splits its
+    samples. Reductions are numpy's per-row pairwise sums (not BLAS, whose kernels depend on the
+    batch shape).
+
+    Three ways, by the data (all exact for the piecewise-linear interpolant):
+
+    - rows constant in time (a broadcast view, stride 0): closed forms, E = c·(t_e − t_0);
+    - a uniform grid: E = h·(Σ_k P_k − (P_0 + P_{n−1})/2); with a window of a whole number w of
+      steps, the window energies are h/2 times sliding sums of width w of the pair sums
+      P_k + P_{k+1}, built by doubling (⌊log₂ w⌋ + popcount(w) passes) when that is cheaper
+      than a running sum;
+    - otherwise the trapezoid weights ``Σ w_k P_k`` and the running sum E(t) with window ends
+      located between grid points (:func:`_windows`).
     """
     lead = p.shape[:-1]
     n = t.size
-    duration = t[-1] - t[0]
+    duration = float(t[-1] - t[0])
     rows = p.reshape(-1, n)
     count = rows.shape[0]
     whole = window_s is not None and window_s == duration
     energy = energy or whole
+    if rows.strides[-1] == 0:  # constant in time: nothing to sum
+        level = np.array(rows[:, 0], dtype=np.float64)
+        total = level * duration
+        peak = None if window_s is None else (total / duration if whole else level.copy())
+        return _Reduced(total.reshape(lead) if energy else None,
+                        None if peak is None else peak.reshape(lead),
+                        level.reshape(lead) if extremes else None,
+                        level.copy().reshape(lead) if extremes else None)
     plan = None if window_s is None or whole else _plan(t, h, window_s, tol)
-    w = _weights(h) if energy else None
-    step = max(1, _BLOCK_BYTES // (8 * n))
-    scratch = np.empty((min(step, count), n)) if energy or plan is not None else None
-    window_buf = None if plan is None else np.empty((min(step, count), n - plan.m))
+    info = grid_info(t)
+    steps = _whole_steps(plan, n) if info.uniform else None
+    sliding = steps is not None and steps.bit_length() + steps.bit_count() <= _MAX_DOUBLINGS
+    weights = _weights(h) if energy and not info.uniform else None
+    block_rows = max(1, min(_BLOCK_BYTES // (8 * n), count))
+    buffers = [np.empty((block_rows, n)) for _ in range(3 if sliding else 2 if plan else 1)]
     total, best, high, low = (np.empty(count) for _ in range(4))
-    for start in range(0, count, step):  # memory blocks of rows, not a loop over samples
-        block = rows[start : start + step]
+    for start in range(0, count, block_rows):  # memory blocks of rows, not a loop over samples
+        block = rows[start : start + block_rows]
         size = block.shape[0]
         stop = start + size
         if extremes:
             np.max(block, axis=-1, out=high[start:stop])
             np.min(block, axis=-1, out=low[start:stop])
-        if w is not None and scratch is not None:
-            np.sum(np.multiply(block, w, out=scratch[:size]), axis=-1, out=total[start:stop])
-        if plan is not None and scratch is not None and window_buf is not None:
-            E = _cumulative(h, block, out=scratch[:size])
-            first, grid = _windows(plan, block, E, out=window_buf[:size])
-            out = best[start:stop]
-            np.max(grid, axis=-1, out=out)  # max(x)/T == max(x/T) exactly for T > 0
-            if first is not None:
-                np.maximum(out, first[:, 0], out=out)
+        if energy and weights is None:
+            out = total[start:stop]
+            np.sum(block, axis=-1, out=out)
+            out -= 0.5 * (block[:, 0] + block[:, -1])
+            out *= info.step_s
+        elif energy and weights is not None:
+            np.sum(np.multiply(block, weights, out=buffers[0][:size]), axis=-1,
+                   out=total[start:stop])
+        if plan is None:
+            continue
+        out = best[start:stop]
+        if sliding:
+            assert steps is not None
+            sums = _sliding_sums(block, steps, [b[:size] for b in buffers])
+            np.max(sums, axis=-1, out=out)
+            out *= 0.5 * info.step_s
+            continue
+        E = _cumulative(h, block, out=buffers[0][:size])
+        first, grid = _windows(plan, block, E, out=buffers[1][:size, : n - plan.m])
+        np.max(grid, axis=-1, out=out)  # max(x)/T == max(x/T) exactly for T > 0
+        if first is not None:
+            np.maximum(out, first[:, 0], out=out)
     energy_J = total.reshape(lead) if energy else None
     peak_W = None
     if whole:
@@ -335,6 +369,53 @@ def _reduce(
         np.asarray(high.reshape(lead)) if extremes else None,
         np.asarray(low.reshape(lead)) if extremes else None,
     )
+
+
+#: Sliding sums by doubling when ⌊log₂ w⌋ + 1 + popcount(w) is at most this (w ≲ 100 steps);
+#: beyond, the running sum (one sequential pass, about as costly as six array passes) wins.
+_MAX_DOUBLINGS = 10
+
+
+def _whole_steps(plan: _Plan | None, n: int) -> int | None:
+    """The window as a whole number of grid steps when every window starts and ends on a grid
+    point (a uniform grid and T a multiple of its step), else None."""
+    if plan is None or plan.first is not None or plan.lower.a is not None:
+        return None
+    k = plan.lower.k
+    if isinstance(k, slice) and k.start == 0 and k.stop == n - plan.m and plan.m >= 1:
+        return plan.m
+    return None
+
+
+def _sliding_sums(block: FloatArray, width: int, buffers: list[FloatArray]) -> FloatArray:
+    """Σ_{j=i}^{i+w−1} (P_j + P_{j+1}) for every window start i (shape (rows, n − w)), by doubling:
+    S_{2a}(i) = S_a(i) + S_a(i + a), and S_{r+a}(i) = S_r(i) + S_a(i + r) for the set bits of w.
+    Three buffers of the block's shape; no running sum, so no cancellation."""
+    length = block.shape[-1] - 1  # of the pair sums
+    current_buffer = 0
+    current = np.add(block[:, :-1], block[:, 1:], out=buffers[0][:, :length])
+    width_now = 1
+    result: FloatArray | None = None
+    result_buffer = -1
+    reach = 0  # the width summed into result
+    while True:
+        if width & width_now:
+            if result is None:
+                result, result_buffer, reach = current, current_buffer, width_now
+            else:
+                size = length - (reach + width_now) + 1
+                result = result[:, :size]
+                result += current[:, reach : reach + size]
+                reach += width_now
+        if 2 * width_now > width:
+            break
+        size = length - 2 * width_now + 1
+        target = next(i for i in range(3) if i not in (current_buffer, result_buffer))
+        current = np.add(current[:, :size], current[:, width_now : width_now + size],
+                         out=buffers[target][:, :size])
+        current_buffer, width_now = target, 2 * width_now
+    assert result is not None and reach == width
+    return result
 
 
 def _total(t: FloatArray, h: FloatArray, p: FloatArray) -> FloatArray:

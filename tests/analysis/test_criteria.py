@@ -429,3 +429,40 @@ def test_peak_is_not_monotone_and_can_be_below_the_average():
     p = np.where((t <= 1.0) | (t >= 9.0), 1.0, 0.0)
     assert peak(t, p, 6.0) < average(t, p)
     assert peak(t, p, 6.0) < peak(t, p, 10.0)
+
+
+# ----------------------------------------------------------------------------- fast paths
+
+
+@pytest.mark.parametrize("steps", [1, 2, 3, 7, 10, 64, 97, 127, 600])
+def test_whole_step_windows_by_doubling_match_the_running_sum(monkeypatch, steps):
+    """A uniform grid and T = w·h: sliding sums by doubling (w ≲ 100) against the running-sum
+    path and the exact reference; the energy by the uniform formula against np.trapezoid."""
+    rng = np.random.default_rng(steps)
+    t = 2.0 + 0.1 * np.arange(1201)
+    p = rng.normal(1e3, 300.0, (3, t.size))
+    T = steps * 0.1
+    fast = node_criteria(t, p, T)
+    monkeypatch.setattr(criteria, "_MAX_DOUBLINGS", 0)  # force the running sum
+    slow = node_criteria(t, p, T)
+    tol = _tol(t, p, T)
+    for key in ("peak_W", "average_W", "energy_J"):
+        np.testing.assert_allclose(fast[key], slow[key], rtol=1e-12, atol=tol)
+    np.testing.assert_allclose(fast["energy_J"], np.trapezoid(p, t, axis=-1), rtol=1e-13)
+    for row in range(3):
+        _, ref = brute_moving_average(t, p[row], T)
+        np.testing.assert_allclose(fast["peak_W"][row], ref.max(), rtol=0, atol=tol)
+
+
+def test_constant_rows_in_closed_form():
+    t = np.linspace(0.0, 10.0, 101)
+    p = np.broadcast_to(np.array([[250.0], [-3.0]]), (2, t.size))  # stride 0 along time
+    c = node_criteria(t, p, 1.0)
+    materialized = node_criteria(t, np.array(p), 1.0)
+    np.testing.assert_array_equal(c["max_W"], [250.0, -3.0])
+    np.testing.assert_array_equal(c["peak_W"], [250.0, -3.0])
+    np.testing.assert_array_equal(c["energy_J"], [2500.0, -30.0])
+    for key in KEYS:
+        np.testing.assert_allclose(c[key], materialized[key], rtol=1e-14)
+    whole = node_criteria(t, p, 10.0)
+    np.testing.assert_array_equal(whole["peak_W"], whole["average_W"])
