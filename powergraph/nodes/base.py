@@ -130,7 +130,8 @@ class SolveContext:
     """The time grid, sample shape and signal evaluation shared by all nodes of one solve."""
 
     def __init__(self, time_s: Array, sample_shape: tuple[int, ...] = (),
-                 signal_cache: dict[Loc, SignalValue] | None = None, mission: Any = None):
+                 signal_cache: dict[Loc, SignalValue] | None = None, mission: Any = None,
+                 keep_signals: bool = True):
         self.mission = mission  # powergraph.schema.mission.Mission, or None (sea level, static)
         self._ambient: Ambient | None = None
         self.time_s = time_s
@@ -138,7 +139,10 @@ class SolveContext:
         self.shape = (*sample_shape, time_s.size)
         self._flow_scales: dict[str, tuple[Array, Array]] = {}
         # Signals are deterministic: Monte Carlo chunks of one run share their evaluations.
+        # A single solve may rather not keep them (keep_signals=False): a node's profiles are
+        # then freed once it is evaluated and their memory serves the next node.
         self._signals: dict[Loc, SignalValue] = {} if signal_cache is None else signal_cache
+        self._keep_signals = keep_signals or signal_cache is not None
 
     def signal(self, loc: Loc, signal: Any) -> SignalValue:
         """Evaluate a signal on the grid; problems are located at ``loc`` in the architecture."""
@@ -162,7 +166,8 @@ class SolveContext:
             check(value.value)
         else:  # checked when a node first asks for it
             value.check = check
-        self._signals[loc] = value
+        if self._keep_signals:
+            self._signals[loc] = value
         return value
 
     def ambient(self) -> Ambient:

@@ -18,6 +18,7 @@ from powergraph.errors import ModelError
 from powergraph.nodes.base import Effort, Flow, Node, SolveContext
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
+from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.result import NodeResult, Result, Violation
 
 Array = np.ndarray
@@ -154,6 +155,7 @@ def _sum(arrays: list[Array], zero: Array) -> Array:
 
 def solve_network(network: Network, ctx: SolveContext) -> Result:
     """Solve a prepared network on the context's grid and sample shape."""
+    keep_freed_memory()  # freed arrays serve the next node instead of fresh pages
     with np.errstate(all="ignore"):  # overflow shows as non-finite powers, checked below
         network.evaluate_shares(ctx)
         received = network.efforts(ctx)
@@ -253,5 +255,6 @@ def solve(arch: ArchitectureBase, *, sample_shape: tuple[int, ...] = (),
         For a located problem found while evaluating (e.g. a table not covering the grid).
     """
     network = Network(arch)
-    ctx = context or SolveContext(arch.time.grid(), sample_shape, mission=arch.mission)
+    ctx = context or SolveContext(arch.time.grid(), sample_shape, mission=arch.mission,
+                                  keep_signals=False)
     return solve_network(network, ctx)
