@@ -158,7 +158,7 @@ class SolveContext:
             raise ModelError(f"this signal cannot be evaluated on the grid ({exc}); check its "
                              "numbers", loc) from None
         def check(values: Array) -> None:
-            if not np.all(np.isfinite(values)):
+            if not all_finite(values):
                 raise ModelError("this signal is not finite on the grid (overflow?); check its "
                                  "numbers", loc)
 
@@ -293,6 +293,17 @@ def register(cls: type[Node]) -> type[Node]:
     register_params(cls.type_name, cls.Params)
     NODE_TYPES[cls.type_name] = cls
     return cls
+
+
+def all_finite(values: Any) -> bool:
+    """Whether every value is finite, in one pass and no temporary: the sum of finite numbers is
+    finite unless it overflows (values beyond ~1e304 in magnitude), which counts as not finite
+    too, as it would overflow the criteria."""
+    a = np.asarray(values)
+    if a.dtype.kind not in "fc":
+        return bool(np.all(np.isfinite(a)))
+    with np.errstate(over="ignore", invalid="ignore"):
+        return bool(np.isfinite(np.add.reduce(a, axis=None)))
 
 
 def as_array(ctx: SolveContext, value: Array | float) -> Array:

@@ -391,27 +391,20 @@ def _by_phase(signal: PhaseSignal, t: np.ndarray) -> SignalValue:
 
 
 def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
-    """u = offset + A·sin θ, u' = A·ω·cos θ, u'' = −A·ω²·sin θ, θ = ω·t + φ, each formed on
-    first access (sin θ once for u and u'')."""
+    """u = offset + A·sin θ, u' = A·ω·cos θ, u'' = −A·ω²·sin θ, θ = ω·t + φ, the value and the
+    derivatives each formed on first access from the phasor e^{iθ} (:func:`phasor`)."""
     spec = signal.sine
     omega = 2.0 * math.pi * spec.frequency_Hz
     amplitude = spec.amplitude
-    sines: list[np.ndarray] = []
-
-    def sin() -> np.ndarray:
-        if not sines:
-            sines.append(sinusoid(omega, spec.phase_rad, t))
-        return sines[0]
 
     def value() -> np.ndarray:
-        out = np.multiply(sin(), amplitude)
+        out = np.multiply(phasor(omega, spec.phase_rad, t).imag, amplitude)
         out += spec.offset
         return out
 
     def derivatives() -> tuple[np.ndarray, np.ndarray]:
-        cos = sinusoid(omega, spec.phase_rad, t, cosine=True)
-        cos *= amplitude * omega
-        return cos, np.multiply(sin(), -amplitude * omega**2)
+        z = phasor(omega, spec.phase_rad, t)
+        return np.multiply(z.real, amplitude * omega), np.multiply(z.imag, -amplitude * omega**2)
 
     return SignalValue(make_value=value, later=derivatives)
 
@@ -420,39 +413,36 @@ def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
 _SINE_BLOCK = 1024
 
 
-def sinusoid(omega_rad_per_s: float, phase_rad: float, t: np.ndarray, *,
-             cosine: bool = False) -> np.ndarray:
-    """sin θ (or cos θ) of θ = ω·t + φ on the grid ``t``.
+def phasor(omega_rad_per_s: float, phase_rad: float, t: np.ndarray) -> np.ndarray:
+    """e^{iθ} = cos θ + i·sin θ of θ = ω·t + φ on the grid ``t`` (complex, shape ``t.shape``).
 
     On a uniform grid (:func:`~powergraph.nodes.laws.grid.grid_info`) t_k = t_0 + k·h with
-    k = q·M + r (M = :data:`_SINE_BLOCK`), and by the angle-addition formulas
-
-    .. math:: \\sin θ_k = \\sin α_q \\cos β_r + \\cos α_q \\sin β_r, \\qquad
-              \\cos θ_k = \\cos α_q \\cos β_r − \\sin α_q \\sin β_r
-
-    with α_q = ω·t_0 + φ + q·M·ω·h and β_r = r·ω·h: the trigonometric functions are evaluated
-    at ~2·(n/M + M) points instead of n, and the result is three array operations. The error is
-    a few ulps of 1 beyond that of the angle itself (whose round-off, ~ε·ω·t, is that of ω·t + φ
-    formed directly). Elsewhere (and on short grids) numpy's sin or cos of ω·t + φ.
+    k = q·M + r (M = :data:`_SINE_BLOCK`), and e^{iθ_k} = e^{iα_q}·e^{iβ_r} with
+    α_q = ω·t_0 + φ + q·M·ω·h and β_r = r·ω·h (the angle-addition formulas): the trigonometric
+    functions are evaluated at ~2·(n/M + M) points instead of n, and the result is one complex
+    multiplication per point. The error is a few ulps of 1 beyond that of the angle itself
+    (whose round-off, ~ε·ω·t, is that of ω·t + φ formed directly). Elsewhere (and on short grids)
+    numpy's cos and sin of ω·t + φ.
     """
     n = t.shape[-1]
     info = grid_info(t)
     if not info.uniform or n < 4 * _SINE_BLOCK:
         angle = omega_rad_per_s * t + phase_rad
-        return np.cos(angle, out=angle) if cosine else np.sin(angle, out=angle)
+        z = np.empty(t.shape, dtype=complex)
+        np.cos(angle, out=z.real)
+        np.sin(angle, out=z.imag)
+        return z
     m = _SINE_BLOCK
     step = omega_rad_per_s * info.step_s
     beta = np.arange(m) * step
     alpha = (omega_rad_per_s * float(t[0]) + phase_rad) + (np.arange(-(-n // m)) * m) * step
-    sin_a, cos_a = np.sin(alpha)[:, None], np.cos(alpha)[:, None]
-    sin_b, cos_b = np.sin(beta), np.cos(beta)
-    if cosine:
-        out = np.multiply(cos_a, cos_b)
-        out -= np.multiply(sin_a, sin_b)
-    else:
-        out = np.multiply(sin_a, cos_b)
-        out += np.multiply(cos_a, sin_b)
-    return out.reshape(-1)[:n]
+    row = np.empty(alpha.shape, dtype=complex)
+    np.cos(alpha, out=row.real)
+    np.sin(alpha, out=row.imag)
+    column = np.empty(beta.shape, dtype=complex)
+    np.cos(beta, out=column.real)
+    np.sin(beta, out=column.imag)
+    return np.multiply(row[:, None], column).reshape(-1)[:n]
 
 
 class _Pieces:
@@ -521,6 +511,43 @@ def _pieces(times: np.ndarray, coefficients: np.ndarray, t: np.ndarray, extend: 
     return _Pieces(t, boundaries, origin, np.concatenate([left, coefficients, right], axis=1))
 
 
+def not_a_knot_spline(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Coefficients (4, n − 1) of the not-a-knot C2 cubic spline through (x, y), in the local
+    form of :class:`scipy.interpolate.CubicSpline` (``c[0]·τ³ + c[1]·τ² + c[2]·τ + c[3]`` on
+    ``[x_j, x_{j+1}]``, τ = t − x_j); the same system as scipy's (slopes s_j from the tridiagonal
+    equations, not-a-knot rows at both ends), solved with LAPACK's ``gtsv`` without scipy's
+    input checks (the table was validated). Fewer than four points: scipy's CubicSpline."""
+    n = x.size
+    if n < 4:
+        from scipy.interpolate import CubicSpline  # imported here: keeps `import powergraph` fast
+
+        return np.asarray(CubicSpline(x, y, bc_type="not-a-knot").c, dtype=float)
+    from scipy.linalg.lapack import dgtsv
+
+    dx = np.diff(x)
+    slope = np.diff(y) / dx
+    diagonal = np.empty(n)
+    upper = np.empty(n - 1)
+    lower = np.empty(n - 1)
+    b = np.empty(n)
+    diagonal[1:-1] = 2.0 * (dx[:-1] + dx[1:])
+    upper[1:] = dx[:-1]
+    lower[:-1] = dx[1:]
+    b[1:-1] = 3.0 * (dx[1:] * slope[:-1] + dx[:-1] * slope[1:])
+    d = x[2] - x[0]
+    diagonal[0], upper[0] = dx[1], d
+    b[0] = ((dx[0] + 2.0 * d) * dx[1] * slope[0] + dx[0] ** 2 * slope[1]) / d
+    d = x[-1] - x[-3]
+    diagonal[-1], lower[-1] = dx[-2], d
+    b[-1] = (dx[-1] ** 2 * slope[-2] + (2.0 * d + dx[-1]) * dx[-2] * slope[-1]) / d
+    *_, s, info = dgtsv(lower, diagonal, upper, b, overwrite_dl=1, overwrite_d=1, overwrite_du=1,
+                        overwrite_b=1)
+    if info != 0:  # a singular system cannot happen for strictly increasing x
+        raise ValueError(f"the spline system is singular (LAPACK gtsv info {info})")
+    t = (s[:-1] + s[1:] - 2.0 * slope) / dx
+    return np.stack([t / dx, (slope - s[:-1]) / dx - t, s[:-1], y[:-1]])
+
+
 def _interpolate(
     times: np.ndarray, values: np.ndarray, interpolation: str, extrapolation: str, t: np.ndarray
 ) -> SignalValue:
@@ -529,11 +556,12 @@ def _interpolate(
     the last interval (``hold``: to the value after it)."""
     extend = extrapolation == "extend"
     if interpolation == "cubic":
-        from scipy.interpolate import CubicSpline  # imported here: keeps `import powergraph` fast
-
-        spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
-        ends = (float(spline(times[0])), float(spline(times[-1])))
-        pieces = _pieces(times, np.asarray(spline.c, dtype=float), t, extend, ends)
+        coefficients = not_a_knot_spline(times, values)
+        last = coefficients[:, -1]
+        h = float(times[-1] - times[-2])
+        ends = (float(coefficients[3, 0]), float(((last[0] * h + last[1]) * h + last[2]) * h
+                                                  + last[3]))
+        pieces = _pieces(times, coefficients, t, extend, ends)
     elif interpolation == "linear":
         slopes = np.diff(values) / np.diff(times)
         zero = np.zeros_like(slopes)
@@ -559,15 +587,7 @@ def _raw_value(signal: Signal, t: np.ndarray) -> np.ndarray:
         )
     if isinstance(signal, (TableSignal, CsvSignal)) and signal.interpolation != "linear":
         times, values = _data(signal)
-        if signal.interpolation == "cubic":
-            from scipy.interpolate import CubicSpline  # imported here: keeps `import powergraph` fast
-
-            spline = CubicSpline(times, values, bc_type="not-a-knot", extrapolate=True)
-            return spline(
-                t if signal.extrapolation == "extend" else np.clip(t, times[0], times[-1])
-            )
-        sample = np.clip(np.searchsorted(times, t, side="right") - 1, 0, times.size - 1)
-        return values[sample]
+        return _interpolate(times, values, signal.interpolation, signal.extrapolation, t).value
     if isinstance(signal, (TableSignal, CsvSignal)) and signal.extrapolation != "extend":
         times, values = _data(signal)
         return np.interp(t, times, values)  # linear, held outside: no slopes needed here

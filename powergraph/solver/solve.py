@@ -15,7 +15,7 @@ import networkx as nx
 import numpy as np
 
 from powergraph.errors import ModelError
-from powergraph.nodes.base import Effort, Flow, Node, SolveContext
+from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
@@ -165,7 +165,7 @@ def solve_network(network: Network, ctx: SolveContext) -> Result:
                   and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
         final = network.backward(ctx, received, limits, first_pass=False) if limits else first
     for name in reversed(network.order):  # consumers first: report where it starts
-        if not np.all(np.isfinite(final.flows[name].input_W)):
+        if not all_finite(final.flows[name].input_W):
             raise ModelError("the power of this node is not finite (an overflow: check its "
                              "numbers and those of its consumers)", network.nodes[name].loc)
     return _result(network, ctx, final, first, limits)
@@ -179,10 +179,10 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         node, flow = network.nodes[name], final.flows[name]
         nodes[name] = NodeResult(
             type=node.type_name, role=node.role,
-            input_W=np.broadcast_to(flow.input_W, shape),
-            output_W=np.broadcast_to(final.outputs[name], shape),
-            loss_W=np.broadcast_to(flow.loss_W, shape),
-            dissipated_W=np.broadcast_to(flow.dissipated_W, shape),
+            input_W=_full(flow.input_W, shape),
+            output_W=_full(final.outputs[name], shape),
+            loss_W=_full(flow.loss_W, shape),
+            dissipated_W=_full(flow.dissipated_W, shape),
             variables=flow.variables,
             power_variable=node.power_variable,
             input_domain=network.graph.nodes[name].get("input_domain"),
@@ -191,12 +191,19 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
     result = Result(
         architecture=network.arch.name, time=ctx.time_s, nodes=nodes,
         phases=network.arch.phases(),
-        edges={k: np.broadcast_to(v, shape) for k, v in final.edges.items()},
-        unserved_W={k: np.broadcast_to(v, shape) for k, v in final.unserved.items()},
+        edges={k: _full(v, shape) for k, v in final.edges.items()},
+        unserved_W={k: _full(v, shape) for k, v in final.unserved.items()},
         sample_shape=ctx.sample_shape,
     )
     result.violations = _violations(network, ctx, result, limits)
     return result
+
+
+def _full(value: Array | float, shape: tuple[int, ...]) -> Array:
+    """``value`` as a read-only array of ``shape`` (itself when it already is one)."""
+    if isinstance(value, np.ndarray) and value.shape == shape and not value.flags.writeable:
+        return value
+    return np.broadcast_to(value, shape)
 
 
 def _intervals(time: Array, mask: Array) -> list[tuple[float, float]]:

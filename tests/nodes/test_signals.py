@@ -449,3 +449,15 @@ def test_filtered_linear_table_decay_table_matches_the_exponentials(monkeypatch)
     slow = evaluate(signal, t)
     for x, y in zip(fast_parts, (slow.value, slow.d1, slow.d2), strict=True):
         np.testing.assert_allclose(x, y, rtol=0, atol=1e-12 * max(1.0, float(np.abs(y).max())))
+
+
+@pytest.mark.parametrize("points", [2, 3, 4, 5, 17, 600])
+def test_not_a_knot_spline_is_scipys(points):
+    from scipy.interpolate import CubicSpline
+
+    rng = np.random.default_rng(points)
+    x = np.cumsum(rng.uniform(0.1, 3.0, points))
+    y = rng.normal(size=points)
+    got = signals_module.not_a_knot_spline(x, y)
+    want = CubicSpline(x, y, bc_type="not-a-knot").c
+    np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-12 * np.abs(want).max())
