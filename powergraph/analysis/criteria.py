@@ -322,8 +322,8 @@ def _reduce(
                         level.copy().reshape(lead) if extremes else None)
     plan = None if window_s is None or whole else _plan(t, h, window_s, tol)
     info = grid_info(t)
-    steps = _whole_steps(plan, n) if info.uniform else None
-    sliding = steps is not None and steps.bit_length() + steps.bit_count() <= _MAX_DOUBLINGS
+    steps = _sliding_steps(t, plan)
+    sliding = steps is not None
     weights = _weights(h) if energy and not info.uniform else None
     block_rows = max(1, min(_BLOCK_BYTES // (8 * n), count))
     buffers = [np.empty((block_rows, n)) for _ in range(3 if sliding else 2 if plan else 1)]
@@ -374,6 +374,15 @@ def _reduce(
 #: Sliding sums by doubling when ⌊log₂ w⌋ + 1 + popcount(w) is at most this (w ≲ 100 steps);
 #: beyond, the running sum (one sequential pass, about as costly as six array passes) wins.
 _MAX_DOUBLINGS = 10
+
+
+def _sliding_steps(t: FloatArray, plan: _Plan | None) -> int | None:
+    """The window in grid steps when its energies are best formed by sliding sums (a uniform
+    grid, a whole number of steps, few enough doublings), else None."""
+    steps = _whole_steps(plan, t.size) if grid_info(t).uniform else None
+    if steps is None or steps.bit_length() + steps.bit_count() > _MAX_DOUBLINGS:
+        return None
+    return steps
 
 
 def _whole_steps(plan: _Plan | None, n: int) -> int | None:
@@ -585,6 +594,12 @@ def moving_average(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> tu
         return t[-1:].copy(), np.asarray(_total(t, h, p) / T)[..., None]
     plan = _plan(t, h, T, tol)
     m = plan.m
+    steps = _sliding_steps(t, plan)
+    if steps is not None:  # the same sums as the peak of node_criteria: max(P̄_T) is its peak
+        rows = p.reshape(-1, t.size)
+        buffers = [np.empty(rows.shape) for _ in range(3)]
+        sums = _sliding_sums(rows, steps, buffers) * (0.5 * grid_info(t).step_s)
+        return t[m:].copy(), np.divide(sums, T, out=sums).reshape(*p.shape[:-1], -1)
     first, grid = _windows(plan, p, _cumulative(h, p))
     if first is None:
         return t[m:].copy(), np.divide(grid, T, out=grid)

@@ -302,8 +302,20 @@ def all_finite(values: Any) -> bool:
     a = np.asarray(values)
     if a.dtype.kind not in "fc":
         return bool(np.all(np.isfinite(a)))
+    if 0 in a.strides:  # a broadcast view: check the values it repeats, once
+        a = a[tuple(slice(0, 1) if stride == 0 else slice(None) for stride in a.strides)]
     with np.errstate(over="ignore", invalid="ignore"):
         return bool(np.isfinite(np.add.reduce(a, axis=None)))
+
+
+def product(a: Array | float, b: Array | float) -> Array:
+    """a·b, kept a broadcast view when both factors are constant in time (a constant supply
+    voltage times a constant current stays one number, not a full history)."""
+    x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if x.ndim and y.ndim and x.strides[-1] == 0 and y.strides[-1] == 0:
+        shape = np.broadcast_shapes(x.shape, y.shape)
+        return np.broadcast_to(x[..., :1] * y[..., :1], shape)
+    return np.asarray(x * y)
 
 
 def as_array(ctx: SolveContext, value: Array | float) -> Array:

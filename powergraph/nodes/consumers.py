@@ -16,6 +16,7 @@ from powergraph.nodes.base import (
     Node,
     SolveContext,
     as_array,
+    product,
     register,
     voltage_of,
 )
@@ -74,7 +75,7 @@ class Load(ElectricalConsumer):
             voltage = voltage_of(self, upstream)
             current = ctx.uncertain_flow(
                 self.name, ctx.signal((*loc, "current_A"), profile.current_A).value)
-            power = voltage * current
+            power = product(voltage, current)
         else:
             power = ctx.signal((*loc, "power_W"), profile.power_W).value
             if voltage is None:
@@ -84,7 +85,7 @@ class Load(ElectricalConsumer):
                 return Flow(as_array(ctx, power), variables=LazyVariables(
                     ["current_A"], lambda: {"current_A": as_array(ctx, power / supply)}))
             current = ctx.uncertain_flow(self.name, power / voltage)
-            power = voltage * current
+            power = product(voltage, current)
         variables = {"current_A": as_array(ctx, current)} if current is not None else {}
         return Flow(as_array(ctx, power), variables=variables)
 

@@ -317,10 +317,20 @@ def _data(signal: TableSignal | CsvSignal) -> tuple[np.ndarray, np.ndarray]:
     return signal.time_s, signal.value
 
 
+_ZERO: list[np.ndarray] = []  # the last read-only zero view made
+
+
+def _zero(shape: tuple[int, ...]) -> np.ndarray:
+    """A read-only broadcast view of 0.0 of ``shape`` (one per shape in a row of calls)."""
+    if not _ZERO or _ZERO[0].shape != shape:
+        _ZERO[:] = [np.broadcast_to(np.float64(0.0), shape)]
+    return _ZERO[0]
+
+
 def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
     """The unfiltered signal (the filter field, if any, is ignored)."""
     if _is_constant(signal):
-        zero = np.broadcast_to(np.float64(0.0), t.shape)
+        zero = _zero(t.shape)
         return SignalValue(np.broadcast_to(np.asarray(signal, dtype=float), t.shape), zero, zero)
     if isinstance(signal, SineSignal):
         return _sine(signal, t)
@@ -484,7 +494,7 @@ class _Pieces:
     def derivatives(self) -> tuple[np.ndarray, np.ndarray]:
         a, b, c, _ = self.coefficients
         if not a.any() and not b.any():
-            zero = np.broadcast_to(np.float64(0.0), self.t.shape)
+            zero = _zero(self.t.shape)
             return np.repeat(c, self.counts), zero
         tau = self._local()
         return self._horner(tau, [3.0 * a, 2.0 * b, c]), self._horner(tau, [6.0 * a, 2.0 * b])
@@ -571,7 +581,7 @@ def _interpolate(
         zeros = np.zeros((3, values.size - 1))
         pieces = _pieces(times, np.concatenate([zeros, values[None, :-1]]), t, False,
                          (float(values[0]), float(values[-1])), right_closed=False)
-        zero = np.broadcast_to(np.float64(0.0), t.shape)
+        zero = _zero(t.shape)
         return SignalValue(make_value=pieces.value, d1=zero, d2=zero)
     else:
         raise ValueError(f"unknown interpolation {interpolation!r}")

@@ -100,6 +100,10 @@ class Network:
                     flow = node.backward_domains(ctx, outputs, output, received[name])
             except ValueError as exc:  # a law refusing its inputs: say which node
                 raise ModelError(str(exc), node.loc) from exc
+            # consumers come first: the first node found not finite is where it starts
+            if not all_finite(flow.input_W):
+                raise ModelError("the power of this node is not finite (an overflow: check its "
+                                 "numbers and those of its consumers)", node.loc)
             out.flows[name] = flow
             out.outputs[name] = output
             if np.any(np.asarray(flow.unserved_W) != 0):
@@ -164,10 +168,6 @@ def solve_network(network: Network, ctx: SolveContext) -> Result:
                   if flow.supply_ratio is not None and network.nodes[name].role == "source"
                   and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
         final = network.backward(ctx, received, limits, first_pass=False) if limits else first
-    for name in reversed(network.order):  # consumers first: report where it starts
-        if not all_finite(final.flows[name].input_W):
-            raise ModelError("the power of this node is not finite (an overflow: check its "
-                             "numbers and those of its consumers)", network.nodes[name].loc)
     return _result(network, ctx, final, first, limits)
 
 

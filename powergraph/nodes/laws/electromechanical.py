@@ -223,36 +223,47 @@ def _transformed(current: FloatArray, transform: Callable[[FloatArray], ArrayLik
     return out, shape
 
 
-def _current_rate(current: FloatArray, t: FloatArray) -> FloatArray:
-    """dI/dt along the last axis: second-order central differences inside, second-order
+def _current_rate(current: FloatArray, t: FloatArray, scale: float = 1.0) -> FloatArray:
+    """scale·dI/dt along the last axis: second-order central differences inside, second-order
     one-sided at the ends (as ``np.gradient(..., edge_order=2)``), first order for two points, 0
-    for one. On a uniform grid the differences are formed in place."""
+    for one. On a uniform grid the differences are formed in place, ``scale`` folded into the
+    step (``scale = L`` gives the inductive voltage in one pass less)."""
     n = t.shape[-1]
     info = grid_info(t)
     if n >= 3 and info.uniform:
-        h = info.step_s
+        h = info.step_s / scale if scale != 0.0 else math.inf
         rate = np.empty(current.shape)
         inner = rate[..., 1:-1]
         np.subtract(current[..., 2:], current[..., :-2], out=inner)
-        inner /= 2.0 * h
+        inner *= 0.5 / h
         rate[..., 0] = (-1.5 * current[..., 0] + 2.0 * current[..., 1] - 0.5 * current[..., 2]) / h
         rate[..., -1] = (0.5 * current[..., -3] - 2.0 * current[..., -2]
                          + 1.5 * current[..., -1]) / h
         return rate
     if n >= 3:
-        return np.asarray(np.gradient(current, t, axis=-1, edge_order=2))
-    if n == 2:
-        return np.asarray(np.gradient(current, t, axis=-1, edge_order=1))
-    return np.zeros(current.shape)
+        rate = np.asarray(np.gradient(current, t, axis=-1, edge_order=2))
+    elif n == 2:
+        rate = np.asarray(np.gradient(current, t, axis=-1, edge_order=1))
+    else:
+        return np.zeros(current.shape)
+    if scale != 1.0:
+        rate *= scale
+    return rate
 
 
-def _motor_voltage(current: FloatArray, rate: FloatArray, dphi: FloatArray, p: _Plant,
-                   out: FloatArray) -> FloatArray:
-    """U = L·dI/dt + R·I + (k·N)·φ̇ into ``out`` (which may be ``rate``)."""
-    voltage = np.multiply(rate, p.ind, out=out)
-    voltage += p.r * current
-    voltage += (p.k * p.n_g) * dphi
-    return voltage
+def _inductive_voltage(current: FloatArray, t: FloatArray, p: _Plant) -> FloatArray:
+    """L·dI/dt in a fresh array (L folded into the difference quotient when it is a number)."""
+    if p.ind.ndim == 0:
+        return _current_rate(current, t, scale=float(p.ind))
+    return np.multiply(_current_rate(current, t), p.ind)
+
+
+def _motor_voltage(current: FloatArray, inductive: FloatArray, dphi: FloatArray,
+                   p: _Plant) -> FloatArray:
+    """U = L·dI/dt + R·I + (k·N)·φ̇, formed in place in ``inductive`` (= L·dI/dt)."""
+    inductive += p.r * current
+    inductive += (p.k * p.n_g) * dphi
+    return inductive
 
 
 def _electronics(p_m: FloatArray, eta_pe: FloatArray, regeneration: bool) -> FloatArray:
@@ -307,8 +318,7 @@ def ema_input_power(
     shape = _shape(t, [dphi, ddphi, tau_load], p)
     current, shape = _transformed(_motor_current(dphi, ddphi, tau_load, p, shape),
                                   current_transform, shape, t.size)
-    rate = _current_rate(current, t)
-    p_m = _motor_voltage(current, rate, dphi, p, out=rate)
+    p_m = _motor_voltage(current, _inductive_voltage(current, t, p), dphi, p)
     p_m *= current
     return _electronics(p_m, p.eta_pe, regeneration)
 
@@ -441,7 +451,7 @@ def ema_inverse(
     current, shape = _transformed(_motor_current(dphi, ddphi, tau_load, p, shape),
                                   current_transform, shape, t.size)
     current_rate = _current_rate(current, t)
-    voltage = _motor_voltage(current, current_rate, dphi, p, out=np.empty(shape))
+    voltage = _motor_voltage(current, _inductive_voltage(current, t, p), dphi, p)
     p_m = voltage * current
     p_in = _electronics(p_m.copy(), p.eta_pe, regeneration)
     dissipated = np.zeros(shape) if regeneration else np.maximum(-p_m, 0.0)
