@@ -13,6 +13,7 @@ Arrays have time on the last axis; leading axes are Monte Carlo samples (``ctx.s
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, NamedTuple
@@ -150,8 +151,7 @@ class SolveContext:
         if cached is not None:
             return cached
         try:
-            with np.errstate(all="ignore"):
-                value = evaluate(signal, self.time_s)
+            value = evaluate(signal, self.time_s)  # under the solve's np.errstate
         except ModelError as exc:
             raise ModelError(exc.message, (*loc, *exc.loc)) from None
         except (ArithmeticError, ValueError) as exc:  # extreme numbers (a 1e308 cutoff...)
@@ -296,16 +296,18 @@ def register(cls: type[Node]) -> type[Node]:
 
 
 def all_finite(values: Any) -> bool:
-    """Whether every value is finite, in one pass and no temporary: the sum of finite numbers is
-    finite unless it overflows (values beyond ~1e304 in magnitude), which counts as not finite
-    too, as it would overflow the criteria."""
+    """Whether every value is finite: its largest and smallest are (NaN propagates through both;
+    two fast reductions, no temporary, no floating-point warnings)."""
     a = np.asarray(values)
     if a.dtype.kind not in "fc":
         return bool(np.all(np.isfinite(a)))
+    if a.size == 0:
+        return True
     if 0 in a.strides:  # a broadcast view: check the values it repeats, once
         a = a[tuple(slice(0, 1) if stride == 0 else slice(None) for stride in a.strides)]
-    with np.errstate(over="ignore", invalid="ignore"):
-        return bool(np.isfinite(np.add.reduce(a, axis=None)))
+    if a.dtype.kind == "c":
+        return all_finite(a.real) and all_finite(a.imag)
+    return math.isfinite(float(a.max())) and math.isfinite(float(a.min()))
 
 
 def product(a: Array | float, b: Array | float) -> Array:
@@ -320,6 +322,12 @@ def product(a: Array | float, b: Array | float) -> Array:
 
 def as_array(ctx: SolveContext, value: Array | float) -> Array:
     """``value`` broadcast to the full (samples × time) shape, as a read-only view."""
+    if isinstance(value, np.ndarray) and value.shape == ctx.shape and value.dtype == np.float64:
+        if not value.flags.writeable:
+            return value
+        view = value.view()
+        view.flags.writeable = False
+        return view
     return np.broadcast_to(np.asarray(value, dtype=float), ctx.shape)
 
 

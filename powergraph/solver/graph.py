@@ -73,11 +73,10 @@ def build_graph(arch: ArchitectureBase, nodes: dict[str, Node] | None = None) ->
                 graph.add_edge(feeder, name, share=share)
     if problems:
         raise GraphError(problems)
-    try:
-        cycle = nx.find_cycle(graph)
-    except nx.NetworkXNoCycle:
+    if nx.is_directed_acyclic_graph(graph):
         _check_domains(arch, nodes, graph)
         return graph
+    cycle = nx.find_cycle(graph)
     path = " → ".join([edge[0] for edge in cycle] + [cycle[0][0]])
     raise GraphError([_problem(arch, f"power cannot flow in a loop: {path}", (*nodes[v].loc, "from"))
                       for _, v in cycle])
@@ -86,7 +85,10 @@ def build_graph(arch: ArchitectureBase, nodes: dict[str, Node] | None = None) ->
 def _check_domains(arch: ArchitectureBase, nodes: dict[str, Node], graph: nx.DiGraph) -> None:
     problems: list[Problem] = []
     failed: set[str] = set()  # nodes already reported: do not report their consumers again
-    for name in nx.lexicographical_topological_sort(graph):
+    # Lexicographic tie-breaking: results do not depend on the order of nodes in the file.
+    order = list(nx.lexicographical_topological_sort(graph))
+    graph.graph["order"] = order
+    for name in order:
         node = nodes[name]
         accepted = node.input_domains()
         received: str | None = None

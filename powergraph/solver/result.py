@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -126,15 +127,17 @@ class Result:
 
         shape = (*self.sample_shape, self.time.size)
         out = {}
-        for name in self.nodes:  # node by node: no copy of every series into one array
-            with np.errstate(all="ignore"):
-                table = node_criteria(self.time, np.broadcast_to(self.power(name), shape),
-                                      window_s)
-            if not all(np.all(np.isfinite(v)) for v in table.values()):
-                raise ModelError("the criteria of this node overflow (its energy is beyond the "
-                                 "range of floating point numbers): check its numbers",
-                                 ("nodes", name))
-            out[name] = {key: _scalar(values) for key, values in table.items()}
+        with np.errstate(all="ignore"):
+            for name in self.nodes:  # node by node: no copy of every series into one array
+                power = self.power(name)
+                if power.shape != shape:
+                    power = np.broadcast_to(power, shape)
+                table = node_criteria(self.time, power, window_s)
+                if not _finite(table.values()):
+                    raise ModelError("the criteria of this node overflow (its energy is beyond "
+                                     "the range of floating point numbers): check its numbers",
+                                     ("nodes", name))
+                out[name] = {key: _scalar(values) for key, values in table.items()}
         return out
 
     # ------------------------------------------------------------------ checks
@@ -155,6 +158,17 @@ class Result:
         for unserved in self.unserved_W.values():
             total += unserved
         return total
+
+
+def _finite(values: Any) -> bool:
+    """Whether every criterion (a float or an array over samples) is finite."""
+    for v in values:
+        if isinstance(v, float) or np.ndim(v) == 0:
+            if not math.isfinite(float(v)):
+                return False
+        elif not np.all(np.isfinite(v)):
+            return False
+    return True
 
 
 def _scalar(value: Any) -> Any:

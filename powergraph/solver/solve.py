@@ -33,8 +33,8 @@ class Network:
         self.arch = arch
         self.nodes: dict[str, Node] = make_nodes(arch)
         self.graph: nx.DiGraph = build_graph(arch, self.nodes)
-        # Lexicographic tie-breaking: results do not depend on the order of nodes in the file.
-        self.order: list[str] = list(nx.lexicographical_topological_sort(self.graph))
+        # the lexicographic topological order of the graph checks (build_graph)
+        self.order: list[str] = self.graph.graph["order"]
         self.feeders = {n: sorted(self.graph.predecessors(n)) for n in self.order}
         self.consumers = {n: sorted(self.graph.successors(n)) for n in self.order}
         self.share_specs = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
@@ -106,8 +106,9 @@ class Network:
                                  "numbers and those of its consumers)", node.loc)
             out.flows[name] = flow
             out.outputs[name] = output
-            if np.any(np.asarray(flow.unserved_W) != 0):
-                out.unserved[name] = np.broadcast_to(flow.unserved_W, ctx.shape)
+            unserved = flow.unserved_W
+            if not (isinstance(unserved, float) and unserved == 0.0) and np.any(unserved != 0):
+                out.unserved[name] = np.broadcast_to(unserved, ctx.shape)
             self._split(name, flow.input_W, limits, out)
         return out
 
