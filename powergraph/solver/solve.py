@@ -202,9 +202,27 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
 
 def _full(value: Array | float, shape: tuple[int, ...]) -> Array:
     """``value`` as a read-only array of ``shape`` (itself when it already is one)."""
-    if isinstance(value, np.ndarray) and value.shape == shape and not value.flags.writeable:
+    if isinstance(value, np.ndarray) and value.shape == shape:
+        if value.flags.writeable:
+            value = value.view()
+            value.flags.writeable = False
         return value
+    if isinstance(value, float) and value == 0.0:
+        if _ZERO.shape != shape:
+            _ZERO.shape = shape
+            _ZERO.view = np.broadcast_to(0.0, shape)
+        return _ZERO.view
     return np.broadcast_to(value, shape)
+
+
+class _Zero:
+    """The last read-only zero view of a result (most nodes have no loss, no surplus)."""
+
+    shape: tuple[int, ...] = ()
+    view: Array = np.broadcast_to(0.0, ())
+
+
+_ZERO = _Zero()
 
 
 def _intervals(time: Array, mask: Array) -> list[tuple[float, float]]:
