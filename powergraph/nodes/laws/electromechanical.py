@@ -18,6 +18,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from powergraph import accel
 from powergraph.nodes.laws.grid import grid_info
 
 __all__ = ["EmaState", "dc_motor_voltage", "ema_input_power", "ema_inverse"]
@@ -231,7 +232,7 @@ def _current_rate(current: FloatArray, t: FloatArray, scale: float = 1.0) -> Flo
     n = t.shape[-1]
     info = grid_info(t)
     if n >= 3 and info.uniform:
-        h = info.step_s / scale if scale != 0.0 else math.inf
+        h = _scaled_step(info.step_s, scale)
         rate = np.empty(current.shape)
         inner = rate[..., 1:-1]
         np.subtract(current[..., 2:], current[..., :-2], out=inner)
@@ -249,6 +250,11 @@ def _current_rate(current: FloatArray, t: FloatArray, scale: float = 1.0) -> Flo
     if scale != 1.0:
         rate *= scale
     return rate
+
+
+def _scaled_step(step_s: float, scale: float) -> float:
+    """h/scale: the step of the difference quotient with ``scale`` folded in (inf for 0)."""
+    return step_s / scale if scale != 0.0 else math.inf
 
 
 def _inductive_voltage(current: FloatArray, t: FloatArray, p: _Plant) -> FloatArray:
@@ -278,6 +284,13 @@ def _electronics(p_m: FloatArray, eta_pe: FloatArray, regeneration: bool) -> Flo
     return np.divide(p_m, eta_pe, out=p_m)
 
 
+def _compiled_case(t: FloatArray, shape: tuple[int, ...], p: _Plant,
+                   transform: Callable[[FloatArray], ArrayLike] | None) -> bool:
+    """Whether the compiled loop covers this call (see :mod:`powergraph.accel`)."""
+    return (transform is None and shape == t.shape and t.size >= 3
+            and all(v.ndim == 0 for v in p) and grid_info(t).uniform)
+
+
 def ema_input_power(
     time_s: ArrayLike,
     rate_rad_per_s: ArrayLike,
@@ -295,13 +308,17 @@ def ema_input_power(
     electronics_efficiency: ArrayLike,
     regeneration: bool = False,
     current_transform: Callable[[FloatArray], ArrayLike] | None = None,
+    engine: str = "auto",
 ) -> FloatArray:
-    """P_in of :func:`ema_inverse` alone, in about twenty in-place passes over the grid.
+    """P_in of :func:`ema_inverse` alone: what a solve needs from an actuator, the other
+    histories being computed when asked for.
 
-    The equations and floating-point operations of :func:`ema_inverse` (whose ``input_power_W``
-    is bitwise this result) without forming the other histories: what a solve needs from an
-    actuator, the rest being computed when asked for. Parameters as for :func:`ema_inverse`,
-    without the position (only its derivatives act).
+    Parameters as for :func:`ema_inverse`, without the position (only its derivatives act), and
+    ``engine``: ``"numpy"`` forms P_in in about twenty in-place passes with the floating-point
+    operations of :func:`ema_inverse` (whose ``input_power_W`` is then bitwise this result);
+    ``"numba"`` in two compiled passes (:mod:`powergraph.accel`; one 1-D history on a uniform
+    grid, no current transform; equal to round-off); ``"auto"`` (default) the compiled loop
+    where it applies and numba is installed, numpy otherwise.
 
     Returns
     -------
@@ -316,6 +333,21 @@ def ema_input_power(
     ddphi = np.asarray(acceleration_rad_per_s2, dtype=float)
     tau_load = np.asarray(hinge_moment_Nm, dtype=float)
     shape = _shape(t, [dphi, ddphi, tau_load], p)
+    if engine not in ("auto", "numpy", "numba"):
+        raise ValueError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
+    compiled = _compiled_case(t, shape, p, current_transform)
+    if engine == "numba" and not (compiled and accel.available()):
+        raise ValueError("the numba engine needs numba, one history on a uniform grid of at "
+                         "least 3 points, numbers as parameters and no current transform")
+    if compiled and engine != "numpy" and accel.available():
+        n_k = p.n_g * p.k
+        return accel.ema_input_power_uniform(
+            np.broadcast_to(dphi, shape), np.broadcast_to(ddphi, shape),
+            np.broadcast_to(tau_load, shape), j_s=float(p.j_s),
+            drive_gain=float(1.0 / (p.n_g * p.eta_g * p.k)), back_gain=float(p.eta_g / n_k),
+            c_acc=float(p.j_m * p.n_g / p.k), c_rate=float(p.b * p.n_g / p.k),
+            scaled_step_s=_scaled_step(grid_info(t).step_s, float(p.ind)), resistance=float(p.r),
+            back_emf=float(n_k), eta=float(p.eta_pe), regeneration=regeneration)
     current, shape = _transformed(_motor_current(dphi, ddphi, tau_load, p, shape),
                                   current_transform, shape, t.size)
     p_m = _motor_voltage(current, _inductive_voltage(current, t, p), dphi, p)

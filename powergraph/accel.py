@@ -1,0 +1,96 @@
+"""Optional compiled loops (numba) for the hottest kernel of a solve: the inverse actuator.
+
+numpy remains the reference implementation; the loops compute the same equations with the same
+floating-point operations in two passes over memory instead of twenty numpy passes (each numpy
+pass streams a whole history through the cache, which is what bounds a solve on an ordinary
+machine). They are used when
+numba is installed (the ``fast`` extra, in ``all``) and ``POWERGRAPH_NUMBA`` is not ``0``, for
+the cases they cover (one history per node on a uniform grid); anything else takes the numpy
+path. Results are bitwise numpy's (no fast-math, no fused multiply-add; tested).
+
+Compiled code is cached on disk next to this module (numba's ``cache=True``): the first solve
+after installing compiles for about a second, later processes load it.
+
+Like pvlib's optional numba solar position, this module imports numba only when first asked.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+__all__ = ["available", "ema_input_power_uniform"]
+
+_KERNELS: dict[str, Any] = {}
+_STATE: list[bool] = []
+
+
+def available() -> bool:
+    """Whether the compiled loops can be used (numba importable, not switched off)."""
+    if not _STATE:
+        ok = os.environ.get("POWERGRAPH_NUMBA", "1") != "0"
+        if ok:
+            try:
+                import numba  # noqa: F401
+            except Exception:  # not installed, or broken: the numpy path
+                ok = False
+        _STATE.append(ok)
+    return _STATE[0]
+
+
+def _kernel(name: str) -> Callable[..., Any]:
+    if name not in _KERNELS:
+        _KERNELS.update(_compile())
+    return _KERNELS[name]
+
+
+def _compile() -> dict[str, Any]:
+    from numba import njit
+
+    @njit(cache=True, nogil=True)
+    def ema(dphi, ddphi, tau, j_s, drive_gain, back_gain, c_acc, c_rate, scaled_step,
+            resistance, back_emf, eta, regeneration, out):  # pragma: no cover (compiled)
+        n = out.size
+        current = np.empty(n)
+        for k in range(n):
+            tau_s = j_s * ddphi[k] + tau[k]
+            gain = drive_gain if tau_s * dphi[k] >= 0.0 else back_gain
+            current[k] = tau_s * gain + c_acc * ddphi[k] + c_rate * dphi[k]
+        inner = 0.5 / scaled_step
+        for k in range(n):
+            if k == 0:
+                di = (-1.5 * current[0] + 2.0 * current[1] - 0.5 * current[2]) / scaled_step
+            elif k == n - 1:
+                di = (0.5 * current[n - 3] - 2.0 * current[n - 2]
+                      + 1.5 * current[n - 1]) / scaled_step
+            else:
+                di = (current[k + 1] - current[k - 1]) * inner
+            power = (di + resistance * current[k] + back_emf * dphi[k]) * current[k]
+            if power >= 0.0:
+                out[k] = power / eta
+            elif regeneration:
+                out[k] = power / (1.0 / eta)
+            else:
+                out[k] = 0.0
+        return out
+
+    return {"ema": ema}
+
+
+def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray, *,
+                            j_s: float, drive_gain: float, back_gain: float, c_acc: float,
+                            c_rate: float, scaled_step_s: float, resistance: float,
+                            back_emf: float, eta: float, regeneration: bool) -> np.ndarray:
+    """P_in of :func:`powergraph.nodes.laws.electromechanical.ema_input_power` for 1-D histories
+    of n ≥ 3 points on a uniform grid, with the coefficients combined as the numpy path combines
+    them (I = τ_s·g + c_acc·φ̈ + c_rate·φ̇; L·dI/dt as differences over ``scaled_step_s`` = h/L;
+    U = L·dI/dt + R·I + back_emf·φ̇) and the same operations in the same order: the result is
+    bitwise numpy's (no fast-math, no fused multiply-add)."""
+    out = np.empty(tau.shape[-1])
+    kernel = _kernel("ema")
+    result = kernel(dphi, ddphi, tau, j_s, drive_gain, back_gain, c_acc, c_rate, scaled_step_s,
+                    resistance, back_emf, eta, bool(regeneration), out)
+    return np.asarray(result)

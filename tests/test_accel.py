@@ -1,0 +1,70 @@
+"""The optional compiled loops (numba) against the numpy reference: bitwise where promised."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from powergraph import accel
+from powergraph.nodes.laws.electromechanical import ema_input_power
+
+needs_numba = pytest.mark.skipif(not accel.available(), reason="numba not installed")
+
+PLANT = dict(resistance_ohm=0.3, torque_constant_Nm_per_A=0.31, inertia_kgm2=3.1e-4,
+             gear_ratio=150.0, electronics_efficiency=0.95)
+
+
+@needs_numba
+@pytest.mark.parametrize("inductance_H", [0.0, 0.00123])
+@pytest.mark.parametrize("gear_efficiency", [1.0, 0.87])
+@pytest.mark.parametrize("regeneration", [False, True])
+@pytest.mark.parametrize("inertia", [(0.0, 0.0), (2.1, 1.3e-4)])
+def test_compiled_ema_power_is_bitwise_numpys(inductance_H, gear_efficiency, regeneration,
+                                               inertia):
+    rng = np.random.default_rng(3)
+    t = np.linspace(0.0, 100.0, 20001)
+    d1 = rng.uniform(0.5, 2.0) * np.cos(t) + 0.1 * rng.normal(size=t.size)
+    d2 = -np.sin(t)
+    tau = 100.0 + 80.0 * np.sin(0.3 * t)
+    kw = dict(PLANT, inductance_H=inductance_H, gear_efficiency=gear_efficiency,
+              regeneration=regeneration, surface_inertia_kgm2=inertia[0],
+              viscous_Nms_per_rad=inertia[1])
+    numpy_power = ema_input_power(t, d1, d2, tau, engine="numpy", **kw)
+    compiled = ema_input_power(t, d1, d2, tau, engine="numba", **kw)
+    np.testing.assert_array_equal(compiled, numpy_power)
+    assert (numpy_power < 0).any() == regeneration or not regeneration
+    # read-only broadcast views (constant profiles) are accepted as they are
+    held = np.broadcast_to(50.0, t.shape)
+    zero = np.broadcast_to(0.0, t.shape)
+    np.testing.assert_array_equal(ema_input_power(t, zero, zero, held, engine="numba", **kw),
+                                  ema_input_power(t, zero, zero, held, engine="numpy", **kw))
+
+
+def test_engine_choice_is_checked():
+    t = np.linspace(0.0, 1.0, 11)
+    kw = dict(PLANT, inductance_H=1e-3, gear_efficiency=0.9)
+    with pytest.raises(ValueError, match="engine"):
+        ema_input_power(t, t, t, t, engine="fortran", **kw)
+    with pytest.raises(ValueError, match="numba engine needs"):  # a transform: numpy only
+        ema_input_power(t, t, t, t, engine="numba", current_transform=lambda i: 2 * i, **kw)
+
+
+def test_switched_off_by_the_environment():
+    root = Path(__file__).resolve().parents[1]
+    code = "from powergraph import accel; print(accel.available())"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "POWERGRAPH_NUMBA": "0"}, check=True, cwd=root)
+    assert out.stdout.strip() == "False"
+
+
+def test_import_powergraph_does_not_import_numba():
+    root = Path(__file__).resolve().parents[1]
+    code = "import sys, powergraph; print('numba' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=root)
+    assert out.stdout.strip() == "False"
