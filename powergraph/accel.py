@@ -1,4 +1,5 @@
-"""Optional compiled loops (numba) for the hottest kernel of a solve: the inverse actuator.
+"""Optional compiled loops (numba) for the hottest kernels of a solve: the inverse actuator and
+piecewise-cubic signals (tables, splines).
 
 numpy remains the reference implementation; the loops compute the same equations with the same
 floating-point operations in two passes over memory instead of twenty numpy passes (each numpy
@@ -22,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["available", "ema_input_power_uniform"]
+__all__ = ["available", "ema_input_power_uniform", "piecewise_cubic"]
 
 _KERNELS: dict[str, Any] = {}
 _STATE: list[bool] = []
@@ -77,7 +78,30 @@ def _compile() -> dict[str, Any]:
                 out[k] = 0.0
         return out
 
-    return {"ema": ema}
+    @njit(cache=True, nogil=True)
+    def pieces_value(t, counts, origin, a, b, c, d, out):  # pragma: no cover (compiled)
+        k = 0
+        for j in range(counts.size):
+            o, aj, bj, cj, dj = origin[j], a[j], b[j], c[j], d[j]
+            for i in range(k, k + counts[j]):
+                tau = t[i] - o
+                out[i] = ((aj * tau + bj) * tau + cj) * tau + dj
+            k += counts[j]
+        return out
+
+    @njit(cache=True, nogil=True)
+    def pieces_derivatives(t, counts, origin, a3, b2, c, a6, d1, d2):  # pragma: no cover
+        k = 0
+        for j in range(counts.size):
+            o, p, q, r, s = origin[j], a3[j], b2[j], c[j], a6[j]
+            for i in range(k, k + counts[j]):
+                tau = t[i] - o
+                d1[i] = (p * tau + q) * tau + r
+                d2[i] = s * tau + q
+            k += counts[j]
+        return d1, d2
+
+    return {"ema": ema, "pieces_value": pieces_value, "pieces_derivatives": pieces_derivatives}
 
 
 def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray, *,
@@ -94,3 +118,19 @@ def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray
     result = kernel(dphi, ddphi, tau, j_s, drive_gain, back_gain, c_acc, c_rate, scaled_step_s,
                     resistance, back_emf, eta, bool(regeneration), out)
     return np.asarray(result)
+
+
+def piecewise_cubic(t: np.ndarray, counts: np.ndarray, origin: np.ndarray,
+                    coefficients: np.ndarray, derivatives: bool
+                    ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """u = ((a·τ + b)·τ + c)·τ + d, or (u', u'') = ((3a·τ + 2b)·τ + c, 6a·τ + 2b), τ = t − o_j,
+    on runs of ``counts[j]`` consecutive grid points per piece j: bitwise the Horner scheme of
+    :class:`powergraph.nodes.signals._Pieces` in one pass."""
+    a, b, c, d = (np.ascontiguousarray(x) for x in coefficients)
+    counts = counts.astype(np.int64, copy=False)
+    if not derivatives:
+        out = np.empty(t.shape[-1])
+        return np.asarray(_kernel("pieces_value")(t, counts, origin, a, b, c, d, out))
+    d1, d2 = np.empty(t.shape[-1]), np.empty(t.shape[-1])
+    _kernel("pieces_derivatives")(t, counts, origin, 3.0 * a, 2.0 * b, c, 6.0 * a, d1, d2)
+    return d1, d2

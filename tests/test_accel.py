@@ -68,3 +68,25 @@ def test_import_powergraph_does_not_import_numba():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, cwd=root)
     assert out.stdout.strip() == "False"
+
+
+@needs_numba
+@pytest.mark.parametrize(("interpolation", "extrapolation"),
+                         [("cubic", "hold"), ("cubic", "extend"), ("linear", "hold"),
+                          ("linear", "extend"), ("hold", "hold")])
+def test_compiled_tables_are_bitwise_numpys(monkeypatch, interpolation, extrapolation):
+    from powergraph.nodes.signals import evaluate
+    from powergraph.schema.signals import TableSignal
+
+    rng = np.random.default_rng(8)
+    times = np.unique(np.concatenate([[10.0, 50.0], rng.uniform(5.0, 95.0, 60)]))
+    signal = TableSignal.model_validate({
+        "table": {"time_s": times.tolist(), "value": rng.normal(size=times.size).tolist()},
+        "interpolation": interpolation, "extrapolation": extrapolation})
+    t = np.linspace(0.0, 100.0, 30001)
+    compiled = evaluate(signal, t)
+    got = (compiled.value, compiled.d1, compiled.d2)
+    monkeypatch.setattr(accel, "_STATE", [False])
+    reference = evaluate(signal, t)
+    for a, b in zip(got, (reference.value, reference.d1, reference.d2), strict=True):
+        np.testing.assert_array_equal(a, b)

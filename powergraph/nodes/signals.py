@@ -35,6 +35,7 @@ from collections.abc import Callable, Iterator
 import numpy as np
 from numpy.typing import ArrayLike
 
+from powergraph import accel
 from powergraph.errors import ModelError
 from powergraph.nodes.laws.grid import grid_info
 from powergraph.schema.signals import (
@@ -485,6 +486,9 @@ class _Pieces:
 
     def value(self) -> np.ndarray:
         a, b, c, d = self.coefficients
+        if accel.available() and (a.any() or b.any() or c.any()):  # one compiled pass
+            return np.asarray(accel.piecewise_cubic(self.t, self.counts, self.origin,
+                                                    self.coefficients, derivatives=False))
         if not a.any() and not b.any():
             if not c.any():
                 return np.repeat(d, self.counts)
@@ -496,6 +500,10 @@ class _Pieces:
         if not a.any() and not b.any():
             zero = _zero(self.t.shape)
             return np.repeat(c, self.counts), zero
+        if accel.available():  # one compiled pass for both
+            d1, d2 = accel.piecewise_cubic(self.t, self.counts, self.origin, self.coefficients,
+                                           derivatives=True)
+            return d1, d2
         tau = self._local()
         return self._horner(tau, [3.0 * a, 2.0 * b, c]), self._horner(tau, [6.0 * a, 2.0 * b])
 
