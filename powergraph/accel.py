@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["available", "ema_input_power_uniform", "piecewise_cubic"]
+__all__ = ["available", "ema_input_power_uniform", "piecewise_cubic", "sine_by_blocks"]
 
 _KERNELS: dict[str, Any] = {}
 _STATE: list[bool] = []
@@ -101,7 +101,24 @@ def _compile() -> dict[str, Any]:
             k += counts[j]
         return d1, d2
 
-    return {"ema": ema, "pieces_value": pieces_value, "pieces_derivatives": pieces_derivatives}
+    @njit(cache=True, nogil=True)
+    def sine_parts(cos_a, sin_a, cos_b, sin_b, n, scale_cos, scale_sin, offset, out_cos,
+                   out_sin):  # pragma: no cover (compiled)
+        m = cos_b.size
+        for q in range(cos_a.size):
+            ca, sa = cos_a[q], sin_a[q]
+            start = q * m
+            stop = min(start + m, n)
+            for k in range(start, stop):
+                r = k - start
+                if out_cos.size:
+                    out_cos[k] = (ca * cos_b[r] - sa * sin_b[r]) * scale_cos
+                if out_sin.size:
+                    out_sin[k] = (sa * cos_b[r] + ca * sin_b[r]) * scale_sin + offset
+        return out_cos, out_sin
+
+    return {"ema": ema, "pieces_value": pieces_value, "pieces_derivatives": pieces_derivatives,
+            "sine_parts": sine_parts}
 
 
 def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray, *,
@@ -134,3 +151,19 @@ def piecewise_cubic(t: np.ndarray, counts: np.ndarray, origin: np.ndarray,
     d1, d2 = np.empty(t.shape[-1]), np.empty(t.shape[-1])
     _kernel("pieces_derivatives")(t, counts, origin, 3.0 * a, 2.0 * b, c, 6.0 * a, d1, d2)
     return d1, d2
+
+
+def sine_by_blocks(alpha_rad: np.ndarray, beta_rad: np.ndarray, n: int, *, cosine_scale: float | None,
+                   sine_scale: float | None, offset: float = 0.0
+                   ) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """c·cos θ_k and s·sin θ_k + offset for θ_{q·M+r} = α_q + β_r (k < n), by the angle-addition
+    formulas of :func:`powergraph.nodes.signals.phasor` in one pass (either may be skipped:
+    None). Equal to the numpy evaluation to an ulp or two (numpy's complex product may fuse)."""
+    empty = np.empty(0)
+    out_cos = np.empty(n) if cosine_scale is not None else empty
+    out_sin = np.empty(n) if sine_scale is not None else empty
+    _kernel("sine_parts")(np.cos(alpha_rad), np.sin(alpha_rad), np.cos(beta_rad),
+                          np.sin(beta_rad), n, cosine_scale or 0.0, sine_scale or 0.0,
+                          float(offset), out_cos, out_sin)
+    return (out_cos if cosine_scale is not None else None,
+            out_sin if sine_scale is not None else None)

@@ -90,3 +90,22 @@ def test_compiled_tables_are_bitwise_numpys(monkeypatch, interpolation, extrapol
     reference = evaluate(signal, t)
     for a, b in zip(got, (reference.value, reference.d1, reference.d2), strict=True):
         np.testing.assert_array_equal(a, b)
+
+
+@needs_numba
+def test_compiled_sines_match_numpys(monkeypatch):
+    from powergraph.nodes.signals import evaluate
+    from powergraph.schema.signals import SineSignal
+
+    signal = SineSignal.model_validate({"sine": {"amplitude": 2.5, "frequency_Hz": 0.37,
+                                                 "phase_rad": 1.3, "offset": 0.5}})
+    t = 3.0 + 0.1 * np.arange(72001)
+    t.flags.writeable = False
+    compiled = evaluate(signal, t)
+    got = (compiled.value, compiled.d1, compiled.d2)
+    monkeypatch.setattr(accel, "_STATE", [False])
+    reference = evaluate(signal, t)
+    w = 2 * np.pi * 0.37
+    for a, b, scale in zip(got, (reference.value, reference.d1, reference.d2),
+                           (2.5, 2.5 * w, 2.5 * w**2), strict=True):
+        np.testing.assert_allclose(a, b, rtol=0, atol=4 * np.finfo(float).eps * scale)

@@ -409,11 +409,23 @@ def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
     amplitude = spec.amplitude
 
     def value() -> np.ndarray:
+        blocks = _angle_blocks(omega, spec.phase_rad, t)
+        if blocks is not None and accel.available():
+            out = accel.sine_by_blocks(*blocks, t.shape[-1], cosine_scale=None,
+                                       sine_scale=amplitude, offset=spec.offset)[1]
+            assert out is not None
+            return out
         out = np.multiply(phasor(omega, spec.phase_rad, t).imag, amplitude)
         out += spec.offset
         return out
 
     def derivatives() -> tuple[np.ndarray, np.ndarray]:
+        blocks = _angle_blocks(omega, spec.phase_rad, t)
+        if blocks is not None and accel.available():
+            d1, d2 = accel.sine_by_blocks(*blocks, t.shape[-1], cosine_scale=amplitude * omega,
+                                          sine_scale=-amplitude * omega**2)
+            assert d1 is not None and d2 is not None
+            return d1, d2
         z = phasor(omega, spec.phase_rad, t)
         return np.multiply(z.real, amplitude * omega), np.multiply(z.imag, -amplitude * omega**2)
 
@@ -422,6 +434,20 @@ def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:
 
 #: Sines on a uniform grid are formed from tables of this many angle steps (angle addition).
 _SINE_BLOCK = 1024
+
+
+def _angle_blocks(omega_rad_per_s: float, phase_rad: float,
+                  t: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """α_q and β_r of :func:`phasor` on a uniform grid of at least 4·M points, else None."""
+    n = t.shape[-1]
+    info = grid_info(t)
+    if not info.uniform or n < 4 * _SINE_BLOCK:
+        return None
+    m = _SINE_BLOCK
+    step = omega_rad_per_s * info.step_s
+    beta = np.arange(m) * step
+    alpha = (omega_rad_per_s * float(t[0]) + phase_rad) + (np.arange(-(-n // m)) * m) * step
+    return alpha, beta
 
 
 def phasor(omega_rad_per_s: float, phase_rad: float, t: np.ndarray) -> np.ndarray:
@@ -435,18 +461,15 @@ def phasor(omega_rad_per_s: float, phase_rad: float, t: np.ndarray) -> np.ndarra
     (whose round-off, ~ε·ω·t, is that of ω·t + φ formed directly). Elsewhere (and on short grids)
     numpy's cos and sin of ω·t + φ.
     """
-    n = t.shape[-1]
-    info = grid_info(t)
-    if not info.uniform or n < 4 * _SINE_BLOCK:
+    blocks = _angle_blocks(omega_rad_per_s, phase_rad, t)
+    if blocks is None:
         angle = omega_rad_per_s * t + phase_rad
         z = np.empty(t.shape, dtype=complex)
         np.cos(angle, out=z.real)
         np.sin(angle, out=z.imag)
         return z
-    m = _SINE_BLOCK
-    step = omega_rad_per_s * info.step_s
-    beta = np.arange(m) * step
-    alpha = (omega_rad_per_s * float(t[0]) + phase_rad) + (np.arange(-(-n // m)) * m) * step
+    alpha, beta = blocks
+    n = t.shape[-1]
     row = np.empty(alpha.shape, dtype=complex)
     np.cos(alpha, out=row.real)
     np.sin(alpha, out=row.imag)
