@@ -37,10 +37,37 @@ class Network:
         self.order: list[str] = self.graph.graph["order"]
         self.feeders = {n: sorted(self.graph.predecessors(n)) for n in self.order}
         self.consumers = {n: sorted(self.graph.successors(n)) for n in self.order}
+        self.backward_order = self._consumers_first()
         self.share_specs = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
                             for n in self.order}
         self.edge_domain = {e: self.graph.edges[e].get("domain", "") for e in self.graph.edges}
         self.shares: dict[str, dict[str, Any]] = {}
+
+    def _consumers_first(self) -> list[str]:
+        """Every node after all its consumers, siblings one after another: the post-order of a
+        depth-first walk from the sources over sorted consumers. A feeder's running sum of
+        draws then takes each draw while it is still in the cache (and in the order of the
+        sorted consumers, as a plain sum would)."""
+        done: set[str] = set()
+        order: list[str] = []
+        for root in self.order:
+            if root in done or self.feeders[root]:
+                continue
+            stack: list[tuple[str, int]] = [(root, 0)]
+            while stack:
+                name, index = stack.pop()
+                consumers = self.consumers[name]
+                if index < len(consumers):
+                    stack.append((name, index + 1))
+                    child = consumers[index]
+                    if child not in done:
+                        done.add(child)
+                        stack.append((child, 0))
+                    continue
+                order.append(name)
+            done.add(root)
+        assert len(order) == len(self.order)
+        return order
 
     def evaluate_shares(self, ctx: SolveContext) -> None:
         """Shares as numbers or arrays over time; time-varying ones must sum to 1 everywhere."""
@@ -83,20 +110,15 @@ class Network:
                  limits: dict[str, Array], first_pass: bool) -> _Pass:
         zero = np.broadcast_to(0.0, ctx.shape)
         out = _Pass()
-        for name in reversed(self.order):
+        for name in self.backward_order:
             node = self.nodes[name]
-            consumers = self.consumers[name]
-            draws = [out.edges[(name, c)] for c in consumers]
-            output = _sum(draws, zero)
+            outputs = out.draws.pop(name, {})
+            output = _total(list(outputs.values()), zero)
             try:
                 if node.dynamic:
                     flow: Flow = node.integrate(  # type: ignore[attr-defined]
                         ctx, output, received[name], limit=first_pass)
                 else:
-                    by_domain: dict[str, list[Array]] = {}
-                    for consumer, draw in zip(consumers, draws, strict=True):
-                        by_domain.setdefault(self.edge_domain[(name, consumer)], []).append(draw)
-                    outputs = {d: _sum(v, zero) for d, v in by_domain.items()}
                     flow = node.backward_domains(ctx, outputs, output, received[name])
             except ValueError as exc:  # a law refusing its inputs: say which node
                 raise ModelError(str(exc), node.loc) from exc
@@ -110,6 +132,8 @@ class Network:
             if not (isinstance(unserved, float) and unserved == 0.0) and np.any(unserved != 0):
                 out.unserved[name] = np.broadcast_to(unserved, ctx.shape)
             self._split(name, flow.input_W, limits, out)
+            for feeder in self.feeders[name]:  # into the feeders' running sums, while hot
+                out.draw(feeder, self.edge_domain[(feeder, name)], out.edges[(feeder, name)])
         return out
 
     def _split(self, name: str, input_W: Array, limits: dict[str, Array], out: _Pass) -> None:
@@ -145,9 +169,24 @@ class _Pass:
         self.outputs: dict[str, Array] = {}
         self.edges: dict[tuple[str, str], Array] = {}
         self.unserved: dict[str, Array] = {}
+        # per feeder and output domain: the running sum of its consumers' draws so far
+        self.draws: dict[str, dict[str, Array]] = {}
+        self._owned: set[tuple[str, str]] = set()  # sums that are arrays of their own
+
+    def draw(self, feeder: str, domain: str, power: Array) -> None:
+        """Add a consumer's draw to the feeder's running sum of ``domain``."""
+        sums = self.draws.setdefault(feeder, {})
+        total = sums.get(domain)
+        if total is None:
+            sums[domain] = power  # the first draw itself: no copy
+        elif (feeder, domain) in self._owned:
+            np.add(total, power, out=total)
+        else:
+            sums[domain] = np.add(total, power)
+            self._owned.add((feeder, domain))
 
 
-def _sum(arrays: list[Array], zero: Array) -> Array:
+def _total(arrays: list[Array], zero: Array) -> Array:
     if not arrays:
         return zero
     if len(arrays) == 1:
