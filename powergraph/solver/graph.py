@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from powergraph.errors import GraphError, Loc, Problem
 from powergraph.nodes.base import NODE_TYPES, Node
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.hints import did_you_mean
 from powergraph.schema.nodes import FedParams
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 VOLTAGE_TOLERANCE = 0.15  # a consumer rated U accepts a feeder within ±15 % of U
 
@@ -50,6 +53,8 @@ def build_graph(arch: ArchitectureBase, nodes: dict[str, Node] | None = None) ->
     power cannot feed an electrical bus, AC cannot feed a DC load); all feeders of a node deliver
     the same domain; a consumer rated for a supply voltage is fed at that voltage.
     """
+    import networkx as nx  # imported here: keeps `import powergraph` fast
+
     nodes = nodes or make_nodes(arch)
     graph = nx.DiGraph()
     problems: list[Problem] = []
@@ -83,6 +88,8 @@ def build_graph(arch: ArchitectureBase, nodes: dict[str, Node] | None = None) ->
 
 
 def _check_domains(arch: ArchitectureBase, nodes: dict[str, Node], graph: nx.DiGraph) -> None:
+    import networkx as nx
+
     problems: list[Problem] = []
     failed: set[str] = set()  # nodes already reported: do not report their consumers again
     # Lexicographic tie-breaking: results do not depend on the order of nodes in the file.

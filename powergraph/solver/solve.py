@@ -9,9 +9,8 @@ is then run a second time with its delivery fixed.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import networkx as nx
 import numpy as np
 
 from powergraph.errors import ModelError
@@ -20,6 +19,9 @@ from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.result import NodeResult, Result, Violation
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 Array = np.ndarray
 RATIO_TOLERANCE = 1e-12
