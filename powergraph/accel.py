@@ -23,7 +23,13 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["available", "ema_input_power_uniform", "piecewise_cubic", "sine_by_blocks"]
+__all__ = [
+    "available",
+    "ema_input_power_uniform",
+    "filtered_linear",
+    "piecewise_cubic",
+    "sine_by_blocks",
+]
 
 _KERNELS: dict[str, Any] = {}
 _STATE: list[bool] = []
@@ -117,8 +123,28 @@ def _compile() -> dict[str, Any]:
                     out_sin[k] = (sa * cos_b[r] + ca * sin_b[r]) * scale_sin + offset
         return out_cos, out_sin
 
+    @njit(cache=True, nogil=True)
+    def filtered_linear(t, counts, origin, first, table, omega, a_k, b_k, c_k, slope, out1,
+                        out2):  # pragma: no cover (compiled)
+        k = 0
+        omega2 = omega**2
+        for j in range(counts.size):
+            o, f, a, b, c, s = origin[j], first[j], a_k[j], b_k[j], c_k[j], slope[j]
+            for i in range(counts[j]):
+                tau = t[k + i] - o
+                d = table[i] * f
+                z = (a * tau * omega + b) * d
+                ad = a * d
+                if out2.size:
+                    out1[k + i] = (ad - z) * omega + s
+                    out2[k + i] = ((z - ad) - ad) * omega2
+                else:
+                    out1[k + i] = (s * tau + c) + z
+            k += counts[j]
+        return out1, out2
+
     return {"ema": ema, "pieces_value": pieces_value, "pieces_derivatives": pieces_derivatives,
-            "sine_parts": sine_parts}
+            "sine_parts": sine_parts, "filtered_linear": filtered_linear}
 
 
 def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray, *,
@@ -167,3 +193,17 @@ def sine_by_blocks(alpha_rad: np.ndarray, beta_rad: np.ndarray, n: int, *, cosin
                           float(offset), out_cos, out_sin)
     return (out_cos if cosine_scale is not None else None,
             out_sin if sine_scale is not None else None)
+
+
+def filtered_linear(t: np.ndarray, counts: np.ndarray, origin: np.ndarray, first: np.ndarray,
+                    table: np.ndarray, omega: float, a_k: np.ndarray, b_k: np.ndarray,
+                    c_k: np.ndarray, slope: np.ndarray, derivatives: bool
+                    ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """The filtered linear table of :func:`powergraph.nodes.signals._linear_filtered` on a
+    uniform grid (D = table[i]·first_j), its value or its two derivatives, in one pass with the
+    numpy path's operations (bitwise its result)."""
+    n = t.shape[-1]
+    out1, out2 = np.empty(n), (np.empty(n) if derivatives else np.empty(0))
+    _kernel("filtered_linear")(t, counts.astype(np.int64, copy=False), origin, first, table,
+                               float(omega), a_k, b_k, c_k, slope, out1, out2)
+    return (out1, out2) if derivatives else out1

@@ -109,3 +109,22 @@ def test_compiled_sines_match_numpys(monkeypatch):
     for a, b, scale in zip(got, (reference.value, reference.d1, reference.d2),
                            (2.5, 2.5 * w, 2.5 * w**2), strict=True):
         np.testing.assert_allclose(a, b, rtol=0, atol=4 * np.finfo(float).eps * scale)
+
+
+@needs_numba
+def test_compiled_filtered_linear_table_is_bitwise_numpys(monkeypatch):
+    from powergraph.nodes.signals import evaluate
+    from powergraph.schema.signals import TableSignal
+
+    rng = np.random.default_rng(5)
+    times = np.concatenate([[0.0], np.sort(rng.uniform(0.0, 600.0, 200)), [600.0]])
+    signal = TableSignal.model_validate({
+        "table": {"time_s": times.tolist(), "value": rng.normal(size=times.size).tolist()},
+        "interpolation": "linear", "filter": {"cutoff_Hz": 3.0}})
+    t = np.linspace(0.0, 600.0, 60001)
+    compiled = evaluate(signal, t)
+    got = (compiled.value, compiled.d1, compiled.d2)
+    monkeypatch.setattr(accel, "_STATE", [False])
+    reference = evaluate(signal, t)
+    for a, b in zip(got, (reference.value, reference.d1, reference.d2), strict=True):
+        np.testing.assert_array_equal(a, b)

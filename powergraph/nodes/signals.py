@@ -682,6 +682,15 @@ def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
         out = np.repeat(b[:-1], counts)
         return np.subtract(t, out, out=out)
 
+    def compiled(derivatives: bool) -> np.ndarray | tuple[np.ndarray, np.ndarray] | None:
+        info = grid_info(t)
+        if not (info.uniform and accel.available()):
+            return None
+        first = np.exp(-omega * (t[np.minimum(starts, t.size - 1)] - b[:-1]))
+        table = np.exp(-omega * info.step_s * np.arange(max(int(counts.max()), 1)))
+        return accel.filtered_linear(t, counts, b[:-1], first, table, omega, a_k, b_k, c_k,
+                                     slope, derivatives)
+
     def decay(local: np.ndarray) -> np.ndarray:
         info = grid_info(t)
         if not info.uniform:
@@ -707,6 +716,9 @@ def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
         return z, a
 
     def value() -> np.ndarray:
+        fast = compiled(derivatives=False)
+        if isinstance(fast, np.ndarray):
+            return fast
         local = tau()
         z, _ = z_and_ad(local)
         y = np.repeat(slope, counts)
@@ -716,6 +728,9 @@ def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
         return y
 
     def derivatives() -> tuple[np.ndarray, np.ndarray]:
+        fast = compiled(derivatives=True)
+        if isinstance(fast, tuple):
+            return fast
         z, ad = z_and_ad(tau())
         d1 = np.subtract(ad, z)
         d1 *= omega
