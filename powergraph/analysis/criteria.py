@@ -61,7 +61,7 @@ _BLOCK_BYTES = 1024 * 1024
 #: The keys of :func:`node_criteria`, in the order tables show them.
 CRITERIA: tuple[str, ...] = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
 
-_LAST_GRID: list[Any] = []  # (t, h) of the last read-only grid checked
+_LAST_GRID: list[Any] = []  # (t, h[, tolerance]) of the last read-only grid checked
 
 
 def _grid(time_s: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -103,7 +103,17 @@ def _series(time_s: ArrayLike, power_W: ArrayLike) -> tuple[FloatArray, FloatArr
 
 
 def _tolerance(t: FloatArray, h: FloatArray) -> float:
-    """Round-off tolerance on times [s]: relative to the step, plus a few ulps of ``t``."""
+    """Round-off tolerance on times [s]: relative to the step, plus a few ulps of ``t``
+    (cached with the read-only grid of :func:`_grid`)."""
+    if len(_LAST_GRID) == 3 and _LAST_GRID[0] is t and not t.flags.writeable:
+        return float(_LAST_GRID[2])
+    tol = _grid_tolerance(t, h)
+    if _LAST_GRID and _LAST_GRID[0] is t and not t.flags.writeable:
+        _LAST_GRID[2:] = [tol]
+    return tol
+
+
+def _grid_tolerance(t: FloatArray, h: FloatArray) -> float:
     tmax = max(abs(float(t[0])), abs(float(t[-1])))
     tol = _SNAP_RTOL * float(h.min()) + _SNAP_ULPS * float(np.finfo(np.float64).eps) * tmax
     return min(tol, 0.25 * float(h.min()))
