@@ -147,6 +147,17 @@ def _compile() -> dict[str, Any]:
             "sine_parts": sine_parts, "filtered_linear": filtered_linear}
 
 
+def _inputs(*arrays: np.ndarray) -> list[np.ndarray]:
+    """Read-only contiguous float64 views (a broadcast constant is copied once): numba
+    compiles one specialization per array type, and read-only is a type of its own."""
+    out = []
+    for a in arrays:
+        view = np.ascontiguousarray(a, dtype=np.float64).view()
+        view.flags.writeable = False
+        out.append(view)
+    return out
+
+
 def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray, *,
                             j_s: float, drive_gain: float, back_gain: float, c_acc: float,
                             c_rate: float, scaled_step_s: float, resistance: float,
@@ -158,8 +169,11 @@ def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray
     bitwise numpy's (no fast-math, no fused multiply-add)."""
     out = np.empty(tau.shape[-1])
     kernel = _kernel("ema")
-    result = kernel(dphi, ddphi, tau, j_s, drive_gain, back_gain, c_acc, c_rate, scaled_step_s,
-                    resistance, back_emf, eta, bool(regeneration), out)
+    # contiguous arrays only (a broadcast constant is copied): one compiled specialization
+    dphi, ddphi, tau = _inputs(dphi, ddphi, tau)
+    result = kernel(dphi, ddphi, tau, float(j_s), float(drive_gain), float(back_gain),
+                    float(c_acc), float(c_rate), float(scaled_step_s), float(resistance),
+                    float(back_emf), float(eta), bool(regeneration), out)
     return np.asarray(result)
 
 
@@ -169,13 +183,15 @@ def piecewise_cubic(t: np.ndarray, counts: np.ndarray, origin: np.ndarray,
     """u = ((a·τ + b)·τ + c)·τ + d, or (u', u'') = ((3a·τ + 2b)·τ + c, 6a·τ + 2b), τ = t − o_j,
     on runs of ``counts[j]`` consecutive grid points per piece j: bitwise the Horner scheme of
     :class:`powergraph.nodes.signals._Pieces` in one pass."""
-    a, b, c, d = (np.ascontiguousarray(x) for x in coefficients)
-    counts = counts.astype(np.int64, copy=False)
+    t, origin = _inputs(t, origin)
+    a, b, c, d = _inputs(*coefficients)
+    counts = np.ascontiguousarray(counts, dtype=np.int64)
     if not derivatives:
         out = np.empty(t.shape[-1])
         return np.asarray(_kernel("pieces_value")(t, counts, origin, a, b, c, d, out))
     d1, d2 = np.empty(t.shape[-1]), np.empty(t.shape[-1])
-    _kernel("pieces_derivatives")(t, counts, origin, 3.0 * a, 2.0 * b, c, 6.0 * a, d1, d2)
+    a3, b2, a6 = _inputs(3.0 * a, 2.0 * b, 6.0 * a)
+    _kernel("pieces_derivatives")(t, counts, origin, a3, b2, c, a6, d1, d2)
     return d1, d2
 
 
@@ -188,9 +204,9 @@ def sine_by_blocks(alpha_rad: np.ndarray, beta_rad: np.ndarray, n: int, *, cosin
     empty = np.empty(0)
     out_cos = np.empty(n) if cosine_scale is not None else empty
     out_sin = np.empty(n) if sine_scale is not None else empty
-    _kernel("sine_parts")(np.cos(alpha_rad), np.sin(alpha_rad), np.cos(beta_rad),
-                          np.sin(beta_rad), n, cosine_scale or 0.0, sine_scale or 0.0,
-                          float(offset), out_cos, out_sin)
+    _kernel("sine_parts")(*_inputs(np.cos(alpha_rad), np.sin(alpha_rad), np.cos(beta_rad),
+                                   np.sin(beta_rad)), int(n), float(cosine_scale or 0.0),
+                          float(sine_scale or 0.0), float(offset), out_cos, out_sin)
     return (out_cos if cosine_scale is not None else None,
             out_sin if sine_scale is not None else None)
 
@@ -204,6 +220,8 @@ def filtered_linear(t: np.ndarray, counts: np.ndarray, origin: np.ndarray, first
     numpy path's operations (bitwise its result)."""
     n = t.shape[-1]
     out1, out2 = np.empty(n), (np.empty(n) if derivatives else np.empty(0))
-    _kernel("filtered_linear")(t, counts.astype(np.int64, copy=False), origin, first, table,
-                               float(omega), a_k, b_k, c_k, slope, out1, out2)
+    t, origin, first, table, a_k, b_k, c_k, slope = _inputs(t, origin, first, table, a_k, b_k,
+                                                            c_k, slope)
+    _kernel("filtered_linear")(t, np.ascontiguousarray(counts, dtype=np.int64), origin, first,
+                               table, float(omega), a_k, b_k, c_k, slope, out1, out2)
     return (out1, out2) if derivatives else out1

@@ -128,3 +128,20 @@ def test_compiled_filtered_linear_table_is_bitwise_numpys(monkeypatch):
     reference = evaluate(signal, t)
     for a, b in zip(got, (reference.value, reference.d1, reference.d2), strict=True):
         np.testing.assert_array_equal(a, b)
+
+
+@needs_numba
+def test_one_compiled_specialization_per_kernel():
+    """Inputs are normalised (contiguous float64, Python scalars) so that each loop compiles
+    once, whatever mix of broadcast constants and histories a solve passes."""
+    import powergraph as pg
+
+    root = Path(__file__).resolve().parents[1]
+    pg.solve(pg.load(root / "architectures" / "ema_demo.yaml"))
+    t = np.linspace(0.0, 100.0, 20001)
+    kw = dict(PLANT, inductance_H=1e-3, gear_efficiency=0.9, regeneration=True)
+    held = np.broadcast_to(50.0, t.shape)
+    ema_input_power(t, np.cos(t), -np.sin(t), held, engine="numba", **kw)
+    ema_input_power(t, held, held, np.sin(t), engine="numba", **kw)
+    for name, kernel in accel._KERNELS.items():
+        assert len(kernel.signatures) <= 1, (name, kernel.signatures)
