@@ -147,6 +147,33 @@ def surface_history(time_s: np.ndarray, phases: list[tuple[str, float, float]], 
         follows the history, the right one its opposite); ``both``: on either roll.
     """
     t = np.asarray(time_s, dtype=float)
+    key = (tuple(phases), surface, seed, float(scale), side)
+    if not t.flags.writeable:  # a solve's grid: the same history may be asked several times
+        if _CACHE.grid is not t:
+            _CACHE.grid, _CACHE.histories = t, {}
+        cached = _CACHE.histories.get(key)
+        if cached is None:
+            cached = _history(t, phases, surface, seed, scale, side)
+            for a in cached:
+                a.flags.writeable = False
+            _CACHE.histories[key] = cached
+        return cached
+    return _history(t, phases, surface, seed, scale, side)
+
+
+class _Cache:
+    """Histories on the last read-only grid (an actuator's position and hinge moment, and the
+    spoilers' aileron history, are one history each; computing it costs ~10 ms)."""
+
+    grid: np.ndarray | None = None
+    histories: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}  # noqa: RUF012
+
+
+_CACHE = _Cache()
+
+
+def _history(t: np.ndarray, phases: list[tuple[str, float, float]], surface: str, seed: int,
+             scale: float, side: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if surface == "spoiler":
         return _spoiler(t, phases, seed, scale, side)
     if surface not in ACTIVITY:
