@@ -13,7 +13,8 @@ import pytest
 from powergraph import accel
 from powergraph.nodes.laws.electromechanical import ema_input_power
 
-needs_numba = pytest.mark.skipif(not accel.available(), reason="numba not installed")
+needs_numba = pytest.mark.skipif(not accel.available(),
+                                 reason="compiled loops off (numba missing or POWERGRAPH_NUMBA=0)")
 
 PLANT = dict(resistance_ohm=0.3, torque_constant_Nm_per_A=0.31, inertia_kgm2=3.1e-4,
              gear_ratio=150.0, electronics_efficiency=0.95)
