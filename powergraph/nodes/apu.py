@@ -17,9 +17,11 @@ from powergraph.nodes.base import (
     Flow,
     Node,
     SolveContext,
+    all_finite,
     as_array,
     register,
 )
+from powergraph.nodes.engine import FUEL_OVERFLOW
 from powergraph.nodes.laws.engine import fuel_flow_kg_per_s
 from powergraph.nodes.laws.pneumatic import mass_flow_kg_per_s, specific_work_J_per_kg
 from powergraph.schema.nodes import NodeParams
@@ -141,6 +143,8 @@ class Apu(Node):
                 self._signal(ctx, "bleed_fuel_ratio"))
         except ValueError as exc:
             raise ModelError(str(exc), self.loc) from None
+        if not all_finite(fuel):
+            raise ModelError(FUEL_OVERFLOW, self.loc)
         variables["fuel_kg_per_s"] = as_array(ctx, fuel)
         if self.params.speed_rad_per_s is not None:
             speed = self._signal(ctx, "speed_rad_per_s")

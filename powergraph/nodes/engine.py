@@ -16,6 +16,7 @@ from powergraph.nodes.base import (
     Flow,
     Node,
     SolveContext,
+    all_finite,
     as_array,
     register,
 )
@@ -23,6 +24,9 @@ from powergraph.nodes.laws.atmosphere import CP_AIR
 from powergraph.nodes.laws.engine import fuel_flow_kg_per_s
 from powergraph.schema.nodes import NodeParams
 from powergraph.schema.signals import Signal
+
+FUEL_OVERFLOW = ("the fuel flow is not finite (an overflow): check the fuel sensitivities "
+                 "shaft_sfc_kg_per_kWh and bleed_fuel_ratio")
 
 
 class EngineParams(NodeParams):
@@ -105,7 +109,10 @@ class Engine(Node):
         ratio = ctx.signal((*self.loc, "bleed_fuel_ratio"), p.bleed_fuel_ratio).value
         if np.any(np.asarray(sfc) < 0) or np.any(np.asarray(ratio) < 0):
             raise ModelError("fuel sensitivities must be >= 0", self.loc)
-        variables["fuel_kg_per_s"] = as_array(ctx, fuel_flow_kg_per_s(shaft, sfc, bleed_flow, ratio))
+        fuel = fuel_flow_kg_per_s(shaft, sfc, bleed_flow, ratio)
+        if not all_finite(fuel):
+            raise ModelError(FUEL_OVERFLOW, self.loc)
+        variables["fuel_kg_per_s"] = as_array(ctx, fuel)
         if p.speed_rad_per_s is not None:
             speed = ctx.signal((*self.loc, "speed_rad_per_s"), p.speed_rad_per_s).value
             with np.errstate(divide="ignore", invalid="ignore"):

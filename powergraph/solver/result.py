@@ -113,7 +113,11 @@ class Result:
         for engine in self.engines:
             flow = np.broadcast_to(self.fuel_flow_kg_per_s(engine), (*self.sample_shape,
                                                                       self.time.size))
-            out[engine] = _scalar(np.trapezoid(flow, self.time, axis=-1))
+            burnt = np.trapezoid(flow, self.time, axis=-1)
+            if not np.all(np.isfinite(burnt)):
+                raise ModelError("the fuel burnt by this engine overflows: check its fuel "
+                                 "sensitivities", ("nodes", engine))
+            out[engine] = _scalar(burnt)
         out["total"] = _scalar(sum((np.asarray(v) for v in out.values()), np.asarray(0.0)))
         return out
 

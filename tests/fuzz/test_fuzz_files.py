@@ -371,6 +371,19 @@ def test_bug_overflowing_power_gives_non_json(tmp_path):
         assert outcome.kind == "located" and ("not finite" in outcome.stderr or "overflow" in outcome.stderr)
 
 
+@pytest.mark.parametrize("sfc", ["1.7976931348623157e+308", "1.0e+306", "1.0e+300"])
+def test_bug_overflowing_fuel_gave_infinity_in_json(sfc, tmp_path):
+    # found by a 1500-case campaign: finite powers, but the fuel flow (or its total) overflowed
+    # and `solve --json` printed Infinity; now a located error at the engine
+    outcome = outcome_of(tmp_path, _files(B.replace("shaft_sfc_kg_per_kWh: 0.14",
+                                                    f"shaft_sfc_kg_per_kWh: {sfc}")), "solve")
+    assert_clean(outcome)
+    if outcome.exit_code == 0:  # 1e300: large but finite fuel, strict JSON
+        json.loads(outcome.stdout, parse_constant=mu._reject_constant)
+    else:
+        assert outcome.kind == "located" and "fuel" in outcome.stderr
+
+
 def test_bug_runtime_warning_next_to_located_line(tmp_path):
     signal = "{table: {time_s: [0, 5.0e-324, 10], value: [1, 2, 1]}}"
     assert_clean(outcome_of(tmp_path, _files(B.replace("power_W: 1000", f"power_W: {signal}")), "solve"))
