@@ -220,11 +220,14 @@ def _expand_systems(source: Source, systems: dict[str, System], depth: int = 0) 
                                           ("nodes",))])
     problems: list[Problem] = []
     expanded: dict[str, Any] = {}
+    # each instance's own positions, grouped in one pass: linear in the file, not quadratic
+    groups = _by_node(source.smap)
     for name, node in nodes.items():
         if not (isinstance(node, dict) and "system" in node):
             expanded[name] = node
             continue
         loc = ("nodes", name)
+        instance_smap = groups.get(loc, SourceMap())
         problems.extend(source.problem(
             f"unknown field '{key}' in a system instance{did_you_mean(str(key), INSTANCE_KEYS)} "
             f"(allowed: {', '.join(INSTANCE_KEYS)})", (*loc, key), prefer_key=True)
@@ -291,7 +294,7 @@ def _expand_systems(source: Source, systems: dict[str, System], depth: int = 0) 
                         or (source.file, 1, 1))
                 override = settings.get(sub)
                 if isinstance(override, dict):
-                    own = source.smap.moved((*loc, "set", sub), new_loc)
+                    own = instance_smap.moved((*loc, "set", sub), new_loc)
                     if "type" in override and override["type"] != body.get("type"):
                         body = copy.deepcopy(override)
                         smap = own
@@ -305,8 +308,12 @@ def _expand_systems(source: Source, systems: dict[str, System], depth: int = 0) 
                 problems.append(source.problem(f"node '{full}' of system instance '{name}' "
                                                "clashes with another node", loc))
             expanded[full] = body
-        source.smap.drop(loc)
-        source.smap.keys[loc] = source.smap.keys.get(loc, (source.file, 1, 1))
+        key_position = source.smap.keys.get(loc, (source.file, 1, 1))
+        for table, own_table in ((source.smap.values, instance_smap.values),
+                                 (source.smap.keys, instance_smap.keys)):
+            for k in own_table:  # the instance's positions (what drop(loc) would forget)
+                table.pop(k, None)
+        source.smap.keys[loc] = key_position
         source.systems[name] = system.name
     if problems:
         raise SchemaError(problems)

@@ -1525,8 +1525,10 @@ KNOWN_BUGS: dict[str, Callable[[Outcome, Case], bool]] = {
     # numpy/scipy RuntimeWarnings (overflow, divide by zero, invalid value) reach standard error:
     # Keys are printed raw in the dotted path and the message: a key holding a space or a line
     # Big documents are slow, whatever the limits say: MAX_ITEMS is checked only after the
-    # whole node graph is composed, and SourceMap.moved/drop scan every position once per node
-    # (presets, extends), so a 9^6-item alias expansion in an 80-node file takes 20-30 s.
+    # whole node graph is composed, and SourceMap.moved/drop scan every position once per call
+    # (extends), so a 9^6-item alias expansion in an 80-node file takes 20-30 s. (Presets and
+    # system instances are grouped per node in one pass: 5000 system instances, 20 000 nodes,
+    # validate in ~5 s, was > 30 s, found by a 3000-case campaign.)
     "slow-large-documents": lambda o, c: o.kind == "timeout" and bool(re.search(
         r"billion laughs|alias bomb|merge-key bomb|huge (list|table)|copies of node|top-level keys|"
         r"flat list|scalar of", c.label())),
