@@ -25,6 +25,7 @@ import numpy as np
 
 __all__ = [
     "available",
+    "breakpoint_states",
     "ema_input_power_uniform",
     "filtered_linear",
     "piecewise_cubic",
@@ -55,6 +56,8 @@ def _kernel(name: str) -> Callable[..., Any]:
 
 
 def _compile() -> dict[str, Any]:
+    import math
+
     from numba import njit
 
     @njit(cache=True, nogil=True)
@@ -143,8 +146,24 @@ def _compile() -> dict[str, Any]:
             k += counts[j]
         return out1, out2
 
+    @njit(cache=True, nogil=True)
+    def breakpoint_states(u, slope, span, omega, a_out, b_out):  # pragma: no cover (compiled)
+        w = u[0]
+        y = u[0]
+        for j in range(slope.size):
+            uj, uk, sj, dt = u[j], u[j + 1], slope[j], span[j]
+            ew = w - (uj - sj / omega)
+            ey = y - (uj - 2.0 * sj / omega)
+            a_out[j] = ew
+            b_out[j] = ey
+            decay = math.exp(-omega * dt)
+            w = uk - sj / omega + ew * decay
+            y = uk - 2.0 * sj / omega + (ey + omega * ew * dt) * decay
+        return a_out, b_out
+
     return {"ema": ema, "pieces_value": pieces_value, "pieces_derivatives": pieces_derivatives,
-            "sine_parts": sine_parts, "filtered_linear": filtered_linear}
+            "sine_parts": sine_parts, "filtered_linear": filtered_linear,
+            "breakpoint_states": breakpoint_states}
 
 
 def _inputs(*arrays: np.ndarray) -> list[np.ndarray]:
@@ -152,9 +171,10 @@ def _inputs(*arrays: np.ndarray) -> list[np.ndarray]:
     compiles one specialization per array type, and read-only is a type of its own."""
     out = []
     for a in arrays:
-        view = np.ascontiguousarray(a, dtype=np.float64).view()
-        view.flags.writeable = False
-        out.append(view)
+        if not (a.dtype == np.float64 and a.flags.c_contiguous and not a.flags.writeable):
+            a = np.ascontiguousarray(a, dtype=np.float64).view()
+            a.flags.writeable = False
+        out.append(a)
     return out
 
 
@@ -225,3 +245,13 @@ def filtered_linear(t: np.ndarray, counts: np.ndarray, origin: np.ndarray, first
     _kernel("filtered_linear")(t, np.ascontiguousarray(counts, dtype=np.int64), origin, first,
                                table, float(omega), a_k, b_k, c_k, slope, out1, out2)
     return (out1, out2) if derivatives else out1
+
+
+def breakpoint_states(u: np.ndarray, slope: np.ndarray, span: np.ndarray,
+                      omega: float) -> tuple[np.ndarray, np.ndarray]:
+    """The filter states A_j, B_j of :func:`powergraph.nodes.signals._breakpoint_states`, carried
+    from breakpoint to breakpoint by the same operations (a sequential loop: compiled)."""
+    a_out, b_out = np.empty(slope.size), np.empty(slope.size)
+    u, slope, span = _inputs(u, slope, span)
+    _kernel("breakpoint_states")(u, slope, span, float(omega), a_out, b_out)
+    return a_out, b_out

@@ -314,7 +314,7 @@ def _check_coverage(signal: Signal, t: np.ndarray) -> None:
 
 def _data(signal: TableSignal | CsvSignal) -> tuple[np.ndarray, np.ndarray]:
     if isinstance(signal, TableSignal):
-        return np.asarray(signal.table.time_s, dtype=float), np.asarray(signal.table.value, float)
+        return signal.arrays
     return signal.time_s, signal.value
 
 
@@ -673,7 +673,10 @@ def _linear_filtered(signal: TableSignal | CsvSignal, t: np.ndarray,
     b = np.concatenate([[t[0]], inside, [t[-1]]])
     u = _raw_value(signal, b)
     slope = np.diff(u) / np.diff(b)
-    a_k, b_k = _breakpoint_states(u.tolist(), slope.tolist(), np.diff(b).tolist(), omega)
+    if accel.available():
+        a_k, b_k = accel.breakpoint_states(u, slope, np.diff(b), omega)
+    else:
+        a_k, b_k = _breakpoint_states(u.tolist(), slope.tolist(), np.diff(b).tolist(), omega)
     starts = np.searchsorted(t, b[:-1], side="left")  # first grid point of each segment
     counts = np.diff(starts, append=t.shape[-1])
     c_k = u[:-1] - 2.0 * slope / omega

@@ -40,6 +40,7 @@ import csv as _csv
 import math
 import numbers
 from collections.abc import Mapping
+from functools import cached_property
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -158,6 +159,15 @@ class TableSignal(Strict):
     interpolation: Interpolation = "cubic"
     extrapolation: Extrapolation = "error"
     filter: Filter | None = None
+
+    @cached_property
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(time_s, value)`` as read-only float arrays, formed once (models are not changed
+        after validation; a variant is a new model)."""
+        time_s = np.array(self.table.time_s, dtype=float)
+        value = np.array(self.table.value, dtype=float)
+        time_s.flags.writeable = value.flags.writeable = False
+        return time_s, value
 
 
 class _CsvProblem(Exception):

@@ -168,6 +168,8 @@ def _grid(time_s: ArrayLike) -> FloatArray:
 
 
 def _shape(t: FloatArray, arrays: list[FloatArray], plant: _Plant) -> tuple[int, ...]:
+    if all(a.shape == t.shape for a in arrays) and all(v.ndim == 0 for v in plant):
+        return t.shape  # the usual case: one history per profile, numbers as parameters
     try:
         shape = np.broadcast_shapes(t.shape, *(a.shape for a in arrays), *plant.shapes())
     except ValueError as exc:
