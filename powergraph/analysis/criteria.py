@@ -343,11 +343,11 @@ def _reduce(
         size = block.shape[0]
         stop = start + size
         if extremes:
-            np.max(block, axis=-1, out=high[start:stop])
-            np.min(block, axis=-1, out=low[start:stop])
+            np.maximum.reduce(block, axis=-1, out=high[start:stop])  # ufuncs: no wrapper cost
+            np.minimum.reduce(block, axis=-1, out=low[start:stop])
         if energy and weights is None:
             out = total[start:stop]
-            np.sum(block, axis=-1, out=out)
+            np.add.reduce(block, axis=-1, out=out)
             out -= 0.5 * (block[:, 0] + block[:, -1])
             out *= info.step_s
         elif energy and weights is not None:
@@ -359,7 +359,7 @@ def _reduce(
         if sliding:
             assert steps is not None
             sums = _sliding_sums(block, steps, [b[:size] for b in buffers])
-            np.max(sums, axis=-1, out=out)
+            np.maximum.reduce(sums, axis=-1, out=out)
             out *= 0.5 * info.step_s
             continue
         E = _cumulative(h, block, out=buffers[0][:size])

@@ -136,12 +136,13 @@ class Result:
                 power = self.power(name)
                 if power.shape != shape:
                     power = np.broadcast_to(power, shape)
-                table = node_criteria(self.time, power, window_s)
+                table = {key: _scalar(v) for key, v in
+                         node_criteria(self.time, power, window_s).items()}
                 if not _finite(table.values()):
                     raise ModelError("the criteria of this node overflow (its energy is beyond "
                                      "the range of floating point numbers): check its numbers",
                                      ("nodes", name))
-                out[name] = {key: _scalar(values) for key, values in table.items()}
+                out[name] = table
         return out
 
     # ------------------------------------------------------------------ checks
@@ -166,6 +167,9 @@ class Result:
 
 def _finite(values: Any) -> bool:
     """Whether every criterion (a float or an array over samples) is finite."""
+    values = list(values)
+    if all(isinstance(v, float) for v in values):  # nominal criteria: plain floats
+        return all(map(math.isfinite, values))
     for v in values:
         if isinstance(v, float) or np.ndim(v) == 0:
             if not math.isfinite(float(v)):
