@@ -24,13 +24,13 @@ with results bitwise independent of the blocking.
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from powergraph.errors import ModelError
-from powergraph.nodes.laws.grid import grid_info
+from powergraph.nodes.laws.grid import grid_info, per_grid
 
 __all__ = [
     "average",
@@ -61,19 +61,11 @@ _BLOCK_BYTES = 1024 * 1024
 #: The keys of :func:`node_criteria`, in the order tables show them.
 CRITERIA: tuple[str, ...] = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
 
-_LAST_GRID: list[Any] = []  # (t, h[, tolerance]) of the last read-only grid checked
-
-
 def _grid(time_s: ArrayLike) -> tuple[FloatArray, FloatArray]:
-    """The validated time grid and its steps ``h_k = t_{k+1} - t_k`` (cached for a read-only
-    grid coming back, as for every node of one result)."""
+    """The validated time grid and its steps ``h_k = t_{k+1} - t_k`` (once per read-only grid,
+    as for every node of one result)."""
     t = np.asarray(time_s, dtype=np.float64)
-    if _LAST_GRID and _LAST_GRID[0] is t and not t.flags.writeable:
-        return t, _LAST_GRID[1]
-    t, h = _check(t)
-    if not t.flags.writeable:
-        _LAST_GRID[:] = [t, h]
-    return t, h
+    return per_grid(t, "criteria grid", lambda: _check(t))
 
 
 def _check(t: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -104,13 +96,8 @@ def _series(time_s: ArrayLike, power_W: ArrayLike) -> tuple[FloatArray, FloatArr
 
 def _tolerance(t: FloatArray, h: FloatArray) -> float:
     """Round-off tolerance on times [s]: relative to the step, plus a few ulps of ``t``
-    (cached with the read-only grid of :func:`_grid`)."""
-    if len(_LAST_GRID) == 3 and _LAST_GRID[0] is t and not t.flags.writeable:
-        return float(_LAST_GRID[2])
-    tol = _grid_tolerance(t, h)
-    if _LAST_GRID and _LAST_GRID[0] is t and not t.flags.writeable:
-        _LAST_GRID[2:] = [tol]
-    return tol
+    (once per read-only grid)."""
+    return per_grid(t, "criteria tolerance", lambda: _grid_tolerance(t, h))
 
 
 def _grid_tolerance(t: FloatArray, h: FloatArray) -> float:
@@ -232,18 +219,10 @@ class _Plan(NamedTuple):
     lower: _Located
 
 
-_LAST_PLAN: list[Any] = []  # (t, T, tol, plan) of the last call: nodes of one result share it
-
-
 def _plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:
-    """The :class:`_Plan` of a checked window ``T`` (1-D work only), reused while the same
-    (read-only) time grid comes back, as it does for every node of one result."""
-    if _LAST_PLAN and _LAST_PLAN[0] is t and _LAST_PLAN[1] == T and _LAST_PLAN[2] == tol \
-            and not t.flags.writeable:
-        return _LAST_PLAN[3]
-    plan = _make_plan(t, h, T, tol)
-    _LAST_PLAN[:] = [t, T, tol, plan]
-    return plan
+    """The :class:`_Plan` of a checked window ``T`` (1-D work only), once per read-only grid and
+    window, as for every node of one result."""
+    return per_grid(t, ("criteria plan", T, tol), lambda: _make_plan(t, h, T, tol))
 
 
 def _make_plan(t: FloatArray, h: FloatArray, T: float, tol: float) -> _Plan:

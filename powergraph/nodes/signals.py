@@ -37,7 +37,7 @@ from numpy.typing import ArrayLike
 
 from powergraph import accel
 from powergraph.errors import ModelError
-from powergraph.nodes.laws.grid import grid_info
+from powergraph.nodes.laws.grid import grid_info, per_grid
 from powergraph.schema.signals import (
     CsvSignal,
     FlightControlSignal,
@@ -283,22 +283,20 @@ def _foh_coefficients(x: float) -> tuple[float, float, float, float, float]:
     return p, q - g1, g1, c0, i1 - c0
 
 
-_CHECKED: list[np.ndarray] = []  # the last read-only grid found valid
-
-
 def _check_grid(t: ArrayLike) -> np.ndarray:
     t = np.asarray(t, dtype=float)
-    if _CHECKED and _CHECKED[0] is t and not t.flags.writeable:
-        return t  # a solve evaluates hundreds of signals on the same read-only grid
+    per_grid(t, "signal grid checked", lambda: _checked(t))
+    return t
+
+
+def _checked(t: np.ndarray) -> bool:
     if t.ndim != 1:
         raise ValueError(f"the time grid must be a 1-D array, got shape {t.shape}")
     if t.size and not np.all(np.isfinite(t)):
         raise ValueError("the time grid must be finite")
     if t.size > 1 and not np.all(np.diff(t) > 0):
         raise ValueError("the time grid must be strictly increasing")
-    if not t.flags.writeable:
-        _CHECKED[:] = [t]
-    return t
+    return True
 
 
 def _is_constant(signal: Signal) -> bool:

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from powergraph.nodes.laws.grid import per_grid
+
 DEG = math.pi / 180.0
 TURBULENCE_KNOT_HZ = 1.0
 Q_REF_PA = 0.7 * 23_842.0 * 0.78**2  # cruise at FL350, M 0.78: the reference dynamic pressure
@@ -147,29 +149,19 @@ def surface_history(time_s: np.ndarray, phases: list[tuple[str, float, float]], 
         follows the history, the right one its opposite); ``both``: on either roll.
     """
     t = np.asarray(time_s, dtype=float)
-    key = (tuple(phases), surface, seed, float(scale), side)
-    if not t.flags.writeable:  # a solve's grid: the same history may be asked several times
-        if _CACHE.grid is not t:
-            _CACHE.grid, _CACHE.histories = t, {}
-        cached = _CACHE.histories.get(key)
-        if cached is None:
-            cached = _history(t, phases, surface, seed, scale, side)
-            for a in cached:
-                a.flags.writeable = False
-            _CACHE.histories[key] = cached
-        return cached
-    return _history(t, phases, surface, seed, scale, side)
+    key = ("surface history", tuple(phases), surface, seed, float(scale), side)
+    # a solve asks for one history several times (an actuator's position and hinge moment, the
+    # spoilers' aileron history): once per read-only grid
+    if t.flags.writeable:
+        return _history(t, phases, surface, seed, scale, side)
+    return per_grid(t, key, lambda: _read_only(_history(t, phases, surface, seed, scale, side)))
 
 
-class _Cache:
-    """Histories on the last read-only grid (an actuator's position and hinge moment, and the
-    spoilers' aileron history, are one history each; computing it costs ~10 ms)."""
-
-    grid: np.ndarray | None = None
-    histories: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}  # noqa: RUF012
-
-
-_CACHE = _Cache()
+def _read_only(arrays: tuple[np.ndarray, np.ndarray, np.ndarray]
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    for a in arrays:
+        a.flags.writeable = False
+    return arrays
 
 
 def _history(t: np.ndarray, phases: list[tuple[str, float, float]], surface: str, seed: int,

@@ -1,18 +1,20 @@
-"""What the laws need to know about a time grid: whether it is uniform, and its step.
+"""What the laws need to know about a time grid, and one cache of facts about it.
 
-A solve evaluates hundreds of laws on one read-only grid; :func:`grid_info` examines a grid once
-and returns the cached answer while the same read-only array comes back (a writable array may
-change between calls, so it is examined every time).
+A solve evaluates hundreds of laws, signals and criteria on one read-only grid. :func:`per_grid`
+computes a fact about that grid once and returns it while the same read-only array comes back
+(its checks, steps, uniformity, plans of windows, generated histories...); a writable array may
+change between calls, so its facts are computed every time. Only the last grid's facts are kept.
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from collections.abc import Callable, Hashable
+from typing import Any, NamedTuple, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["GridInfo", "grid_info"]
+__all__ = ["GridInfo", "grid_info", "per_grid"]
 
 FloatArray = NDArray[np.float64]
 
@@ -31,7 +33,31 @@ class GridInfo(NamedTuple):
     """The mean step ``(t[-1] − t[0]) / (n − 1)`` [s] (0 for a single point)."""
 
 
-_LAST: list[tuple[FloatArray, GridInfo]] = []  # the last read-only grid examined
+T = TypeVar("T")
+
+
+class _Facts:
+    """The facts computed about the last read-only grid, by key."""
+
+    grid: Any = None
+    values: dict[Hashable, Any] = {}  # noqa: RUF012 (one shared cache, replaced per grid)
+
+
+_FACTS = _Facts()
+
+
+def per_grid(t: np.ndarray, key: Hashable, compute: Callable[[], T]) -> T:
+    """``compute()``, once per read-only grid ``t`` and ``key`` (every call for a writable
+    ``t``). A computation that raises stores nothing."""
+    if t.flags.writeable:
+        return compute()
+    if _FACTS.grid is not t:
+        _FACTS.grid, _FACTS.values = t, {}
+    try:
+        return _FACTS.values[key]
+    except KeyError:
+        value = _FACTS.values[key] = compute()
+        return value
 
 
 def grid_info(t: FloatArray) -> GridInfo:
@@ -40,19 +66,17 @@ def grid_info(t: FloatArray) -> GridInfo:
     Cost: a few passes over ``t`` the first time; nothing while the same read-only grid comes
     back.
     """
-    if _LAST and _LAST[0][0] is t and not t.flags.writeable:
-        return _LAST[0][1]
+    return per_grid(t, "grid_info", lambda: _examine(t))
+
+
+def _examine(t: FloatArray) -> GridInfo:
     n = t.shape[-1]
     if n < 2:
-        info = GridInfo(True, 0.0)
-    else:
-        step = float(t[-1] - t[0]) / (n - 1)
-        scale = max(abs(float(t[0])), abs(float(t[-1])), step)
-        ideal = np.arange(n, dtype=float)
-        ideal *= step
-        ideal += float(t[0])
-        deviation = float(np.max(np.abs(np.subtract(t, ideal, out=ideal))))
-        info = GridInfo(deviation <= UNIFORM_ULPS * float(np.finfo(float).eps) * scale, step)
-    if not t.flags.writeable:
-        _LAST[:] = [(t, info)]
-    return info
+        return GridInfo(True, 0.0)
+    step = float(t[-1] - t[0]) / (n - 1)
+    scale = max(abs(float(t[0])), abs(float(t[-1])), step)
+    ideal = np.arange(n, dtype=float)
+    ideal *= step
+    ideal += float(t[0])
+    deviation = float(np.max(np.abs(np.subtract(t, ideal, out=ideal))))
+    return GridInfo(deviation <= UNIFORM_ULPS * float(np.finfo(float).eps) * scale, step)
