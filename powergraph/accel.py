@@ -1,16 +1,16 @@
-"""Optional compiled loops (numba) for the hottest kernels of a solve: the inverse actuator and
-piecewise-cubic signals (tables, splines).
+"""Optional compiled loops (numba) for the hottest kernels of a solve: the inverse actuator's
+power, piecewise-cubic signals (tables, splines), sines, filtered linear tables.
 
-numpy remains the reference implementation; the loops compute the same equations with the same
-floating-point operations in two passes over memory instead of twenty numpy passes (each numpy
-pass streams a whole history through the cache, which is what bounds a solve on an ordinary
-machine). They are used when
-numba is installed (the ``fast`` extra, in ``all``) and ``POWERGRAPH_NUMBA`` is not ``0``, for
-the cases they cover (one history per node on a uniform grid); anything else takes the numpy
-path. Results are bitwise numpy's (no fast-math, no fused multiply-add; tested).
+numpy remains the reference implementation; each loop computes the same equations with the same
+floating-point operations in one or two passes over memory instead of up to twenty numpy passes
+(each numpy pass streams a whole history through the cache, which is what bounds a solve on an
+ordinary machine). They are used when numba is installed (the ``fast`` extra, in ``all``) and
+``POWERGRAPH_NUMBA`` is not ``0``, for the cases they cover (one history per node on a uniform
+grid); anything else takes the numpy path. Results are bitwise numpy's (no fast-math, no fused
+multiply-add; tested), except sines, within a few ulps (numpy's complex product may fuse).
 
-Compiled code is cached on disk next to this module (numba's ``cache=True``): the first solve
-after installing compiles for about a second, later processes load it.
+Compiled code is cached on disk next to this module (numba's ``cache=True``): the first run
+after installing compiles for a few seconds, later processes load it.
 
 Like pvlib's optional numba solar position, this module imports numba only when first asked.
 """

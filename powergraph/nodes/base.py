@@ -56,21 +56,16 @@ class LazyVariables(Mapping[str, "Array"]):
 
     A solve needs only the powers; a node's other histories (an actuator's current, voltage,
     torques...) are formed by ``compute`` (one call returning all of them) when a caller first
-    asks for one, as PyBaMM's solutions process their variables on demand. ``eager`` values are
-    available at once. ``compute`` must be deterministic: it may be called again from another
-    thread that asked at the same moment.
+    asks for one, as PyBaMM's solutions process their variables on demand. ``compute`` must be
+    deterministic: it may be called again from another thread that asked at the same moment.
     """
 
-    def __init__(self, names: Iterable[str], compute: Callable[[], Mapping[str, Array]],
-                 eager: Mapping[str, Array] | None = None):
-        self._eager = dict(eager or {})
-        self._names = tuple(n for n in names if n not in self._eager)
+    def __init__(self, names: Iterable[str], compute: Callable[[], Mapping[str, Array]]):
+        self._names = tuple(names)
         self._compute: Callable[[], Mapping[str, Array]] | None = compute
         self._values: Mapping[str, Array] | None = None
 
     def __getitem__(self, name: str) -> Array:
-        if name in self._eager:
-            return self._eager[name]
         if name not in self._names:
             raise KeyError(name)
         values = self._values
@@ -81,19 +76,13 @@ class LazyVariables(Mapping[str, "Array"]):
         return values[name]
 
     def __iter__(self) -> Iterator[str]:
-        yield from self._eager
-        yield from self._names
+        return iter(self._names)
 
     def __len__(self) -> int:
-        return len(self._eager) + len(self._names)
+        return len(self._names)
 
     def __contains__(self, name: object) -> bool:
-        return name in self._eager or name in self._names
-
-    @property
-    def computed(self) -> bool:
-        """Whether the deferred values have been formed."""
-        return self._values is not None or not self._names
+        return name in self._names
 
 
 @dataclass
@@ -138,6 +127,7 @@ class SolveContext:
         self.time_s = time_s
         self.sample_shape = sample_shape
         self.shape = (*sample_shape, time_s.size)
+        self.zero: Array = np.broadcast_to(0.0, self.shape)  # read-only: most losses, surpluses
         self._flow_scales: dict[str, tuple[Array, Array]] = {}
         # Signals are deterministic: Monte Carlo chunks of one run share their evaluations.
         # A single solve may rather not keep them (keep_signals=False): a node's profiles are
@@ -299,14 +289,12 @@ def all_finite(values: Any) -> bool:
     """Whether every value is finite: its largest and smallest are (NaN propagates through both;
     two fast reductions, no temporary, no floating-point warnings)."""
     a = np.asarray(values)
-    if a.dtype.kind not in "fc":
+    if a.dtype.kind != "f":
         return bool(np.all(np.isfinite(a)))
     if a.size == 0:
         return True
     if 0 in a.strides:  # a broadcast view: check the values it repeats, once
         a = a[tuple(slice(0, 1) if stride == 0 else slice(None) for stride in a.strides)]
-    if a.dtype.kind == "c":
-        return all_finite(a.real) and all_finite(a.imag)
     return math.isfinite(float(a.max())) and math.isfinite(float(a.min()))
 
 
@@ -328,6 +316,8 @@ def as_array(ctx: SolveContext, value: Array | float) -> Array:
         view = value.view()
         view.flags.writeable = False
         return view
+    if isinstance(value, float) and value == 0.0:
+        return ctx.zero
     return np.broadcast_to(np.asarray(value, dtype=float), ctx.shape)
 
 

@@ -81,9 +81,8 @@ class Load(ElectricalConsumer):
             if voltage is None:
                 return Flow(as_array(ctx, power))
             if not uncertain:  # the current is formed only when asked for
-                supply = voltage
                 return Flow(as_array(ctx, power), variables=LazyVariables(
-                    ["current_A"], lambda: {"current_A": as_array(ctx, power / supply)}))
+                    ["current_A"], lambda: {"current_A": as_array(ctx, power / voltage)}))
             current = ctx.uncertain_flow(self.name, power / voltage)
             power = product(voltage, current)
         variables = {"current_A": as_array(ctx, current)} if current is not None else {}
@@ -103,9 +102,20 @@ class GearParams(Strict):
     efficiency: float = Field(gt=0, le=1)
 
 
-class EmaProfile(Strict):
+class ActuatorProfile(Strict):
+    """The motion an actuator must produce: surface angle and hinge moment over time."""
+
     position_rad: Signal = Field(description="surface angle φ(t), rad")
     hinge_moment_Nm: Signal = Field(description="hinge moment the actuator must supply, N·m")
+
+
+def surface_motion(ctx: SolveContext, node: Node,
+                   profile: ActuatorProfile) -> tuple[SignalValue, np.ndarray]:
+    """φ (with φ̇, φ̈) and the hinge moment τ_load of an actuator's ``profile`` on the grid,
+    located at ``nodes.<name>.profile``."""
+    loc = (*node.loc, "profile")
+    phi = ctx.signal((*loc, "position_rad"), profile.position_rad)
+    return phi, ctx.signal((*loc, "hinge_moment_Nm"), profile.hinge_moment_Nm).value
 
 
 class EmaParams(ElectricalConsumerParams):
@@ -115,7 +125,7 @@ class EmaParams(ElectricalConsumerParams):
     surface_inertia_kgm2: NonNegativeFloat = 0.0
     electronics_efficiency: float = Field(gt=0, le=1)
     regeneration: bool = False
-    profile: EmaProfile
+    profile: ActuatorProfile
 
 
 @register
@@ -132,9 +142,7 @@ class Ema(ElectricalConsumer):
 
     def _inputs(self, ctx: SolveContext) -> tuple[SignalValue, np.ndarray, dict[str, Any]]:
         p = self.params
-        loc = (*self.loc, "profile")
-        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
-        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        phi, moment = surface_motion(ctx, self, p.profile)
         motor = p.motor
         kwargs: dict[str, Any] = dict(
             resistance_ohm=motor.resistance_ohm, inductance_H=motor.inductance_H,

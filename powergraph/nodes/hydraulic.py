@@ -40,7 +40,12 @@ from powergraph.nodes.base import (
     as_array,
     register,
 )
-from powergraph.nodes.consumers import ElectricalConsumer, ElectricalConsumerParams
+from powergraph.nodes.consumers import (
+    ActuatorProfile,
+    ElectricalConsumer,
+    ElectricalConsumerParams,
+    surface_motion,
+)
 from powergraph.nodes.laws.hydraulic import (
     PumpFlow,
     brake_flow,
@@ -289,11 +294,6 @@ class HydraulicSystem(Node):
 # ------------------------------------------------------------------------------------ consumers
 
 
-class ActuatorProfile(Strict):
-    position_rad: Signal = Field(description="surface angle φ(t), rad")
-    hinge_moment_Nm: Signal = Field(description="hinge moment the actuator must supply, N·m")
-
-
 class ServoActuatorParams(ConsumerParams):
     type: Literal["servo_actuator"]
     piston_area_m2: PositiveFloat = Field(description="effective piston area (balanced), m²")
@@ -324,9 +324,7 @@ class ServoActuator(Node):
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params
-        loc = (*self.loc, "profile")
-        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
-        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        phi, moment = surface_motion(ctx, self, p.profile)
         state = servo_actuator_inverse(
             phi.d1, phi.d2, moment, pressure_of(self, upstream),
             piston_area_m2=p.piston_area_m2, lever_arm_m=p.lever_arm_m,
@@ -383,9 +381,7 @@ class Eha(ElectricalConsumer):
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params
-        loc = (*self.loc, "profile")
-        phi = ctx.signal((*loc, "position_rad"), p.profile.position_rad)
-        moment = ctx.signal((*loc, "hinge_moment_Nm"), p.profile.hinge_moment_Nm).value
+        phi, moment = surface_motion(ctx, self, p.profile)
         state = eha_inverse(
             phi.d1, phi.d2, moment, piston_area_m2=p.piston_area_m2, lever_arm_m=p.lever_arm_m,
             pump_efficiency=p.pump_efficiency, motor_efficiency=p.motor_efficiency,

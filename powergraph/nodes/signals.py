@@ -316,20 +316,15 @@ def _data(signal: TableSignal | CsvSignal) -> tuple[np.ndarray, np.ndarray]:
     return signal.time_s, signal.value
 
 
-_ZERO: list[np.ndarray] = []  # the last read-only zero view made
-
-
-def _zero(shape: tuple[int, ...]) -> np.ndarray:
-    """A read-only broadcast view of 0.0 of ``shape`` (one per shape in a row of calls)."""
-    if not _ZERO or _ZERO[0].shape != shape:
-        _ZERO[:] = [np.broadcast_to(np.float64(0.0), shape)]
-    return _ZERO[0]
+def _zero(t: np.ndarray) -> np.ndarray:
+    """A read-only broadcast view of 0.0 shaped like the grid (one per read-only grid)."""
+    return per_grid(t, "zero view", lambda: np.broadcast_to(np.float64(0.0), t.shape))
 
 
 def _raw(signal: Signal, t: np.ndarray) -> SignalValue:
     """The unfiltered signal (the filter field, if any, is ignored)."""
     if _is_constant(signal):
-        zero = _zero(t.shape)
+        zero = _zero(t)
         return SignalValue(np.broadcast_to(np.asarray(signal, dtype=float), t.shape), zero, zero)
     if isinstance(signal, SineSignal):
         return _sine(signal, t)
@@ -519,7 +514,7 @@ class _Pieces:
     def derivatives(self) -> tuple[np.ndarray, np.ndarray]:
         a, b, c, _ = self.coefficients
         if not a.any() and not b.any():
-            zero = _zero(self.t.shape)
+            zero = _zero(self.t)
             return np.repeat(c, self.counts), zero
         if accel.available():  # one compiled pass for both
             d1, d2 = accel.piecewise_cubic(self.t, self.counts, self.origin, self.coefficients,
@@ -610,7 +605,7 @@ def _interpolate(
         zeros = np.zeros((3, values.size - 1))
         pieces = _pieces(times, np.concatenate([zeros, values[None, :-1]]), t, False,
                          (float(values[0]), float(values[-1])), right_closed=False)
-        zero = _zero(t.shape)
+        zero = _zero(t)
         return SignalValue(make_value=pieces.value, d1=zero, d2=zero)
     else:
         raise ValueError(f"unknown interpolation {interpolation!r}")
@@ -620,10 +615,7 @@ def _interpolate(
 def _raw_value(signal: Signal, t: np.ndarray) -> np.ndarray:
     """The unfiltered signal's value only (what the filter needs on the fine grid)."""
     if isinstance(signal, SineSignal):
-        spec = signal.sine
-        return spec.offset + spec.amplitude * np.sin(
-            (2.0 * math.pi * spec.frequency_Hz) * t + spec.phase_rad
-        )
+        return _sine(signal, t).value
     if isinstance(signal, (TableSignal, CsvSignal)) and signal.interpolation != "linear":
         times, values = _data(signal)
         return _interpolate(times, values, signal.interpolation, signal.extrapolation, t).value

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -10,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from powergraph.errors import ModelError
+from powergraph.nodes.base import all_finite
 
 Array = np.ndarray
 
@@ -114,7 +114,7 @@ class Result:
             flow = np.broadcast_to(self.fuel_flow_kg_per_s(engine), (*self.sample_shape,
                                                                       self.time.size))
             burnt = np.trapezoid(flow, self.time, axis=-1)
-            if not np.all(np.isfinite(burnt)):
+            if not all_finite(burnt):
                 raise ModelError("the fuel burnt by this engine overflows: check its fuel "
                                  "sensitivities", ("nodes", engine))
             out[engine] = _scalar(burnt)
@@ -138,7 +138,7 @@ class Result:
                     power = np.broadcast_to(power, shape)
                 table = {key: _scalar(v) for key, v in
                          node_criteria(self.time, power, window_s).items()}
-                if not _finite(table.values()):
+                if not all(map(all_finite, table.values())):
                     raise ModelError("the criteria of this node overflow (its energy is beyond "
                                      "the range of floating point numbers): check its numbers",
                                      ("nodes", name))
@@ -163,20 +163,6 @@ class Result:
         for unserved in self.unserved_W.values():
             total += unserved
         return total
-
-
-def _finite(values: Any) -> bool:
-    """Whether every criterion (a float or an array over samples) is finite."""
-    values = list(values)
-    if all(isinstance(v, float) for v in values):  # nominal criteria: plain floats
-        return all(map(math.isfinite, values))
-    for v in values:
-        if isinstance(v, float) or np.ndim(v) == 0:
-            if not math.isfinite(float(v)):
-                return False
-        elif not np.all(np.isfinite(v)):
-            return False
-    return True
 
 
 def _scalar(value: Any) -> Any:

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from powergraph.errors import ModelError
-from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite
+from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite, as_array
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
@@ -110,12 +110,11 @@ class Network:
 
     def backward(self, ctx: SolveContext, received: dict[str, Effort],
                  limits: dict[str, Array], first_pass: bool) -> _Pass:
-        zero = np.broadcast_to(0.0, ctx.shape)
         out = _Pass()
         for name in self.backward_order:
             node = self.nodes[name]
             outputs = out.draws.pop(name, {})
-            output = _total(list(outputs.values()), zero)
+            output = _total(list(outputs.values()), ctx.zero)
             try:
                 if node.dynamic:
                     flow: Flow = node.integrate(  # type: ignore[attr-defined]
@@ -215,16 +214,15 @@ def solve_network(network: Network, ctx: SolveContext) -> Result:
 
 def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
             limits: dict[str, Array]) -> Result:
-    shape = ctx.shape
     nodes: dict[str, NodeResult] = {}
     for name in network.order:
         node, flow = network.nodes[name], final.flows[name]
         nodes[name] = NodeResult(
             type=node.type_name, role=node.role,
-            input_W=_full(flow.input_W, shape),
-            output_W=_full(final.outputs[name], shape),
-            loss_W=_full(flow.loss_W, shape),
-            dissipated_W=_full(flow.dissipated_W, shape),
+            input_W=as_array(ctx, flow.input_W),
+            output_W=as_array(ctx, final.outputs[name]),
+            loss_W=as_array(ctx, flow.loss_W),
+            dissipated_W=as_array(ctx, flow.dissipated_W),
             variables=flow.variables,
             power_variable=node.power_variable,
             input_domain=network.graph.nodes[name].get("input_domain"),
@@ -233,37 +231,12 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
     result = Result(
         architecture=network.arch.name, time=ctx.time_s, nodes=nodes,
         phases=network.arch.phases(),
-        edges={k: _full(v, shape) for k, v in final.edges.items()},
-        unserved_W={k: _full(v, shape) for k, v in final.unserved.items()},
+        edges={k: as_array(ctx, v) for k, v in final.edges.items()},
+        unserved_W={k: as_array(ctx, v) for k, v in final.unserved.items()},
         sample_shape=ctx.sample_shape,
     )
     result.violations = _violations(network, ctx, result, limits)
     return result
-
-
-def _full(value: Array | float, shape: tuple[int, ...]) -> Array:
-    """``value`` as a read-only array of ``shape`` (itself when it already is one)."""
-    if isinstance(value, np.ndarray) and value.shape == shape:
-        if value.flags.writeable:
-            value = value.view()
-            value.flags.writeable = False
-        return value
-    if isinstance(value, float) and value == 0.0:
-        if _ZERO.shape != shape:
-            _ZERO.shape = shape
-            _ZERO.view = np.broadcast_to(0.0, shape)
-        return _ZERO.view
-    return np.broadcast_to(value, shape)
-
-
-class _Zero:
-    """The last read-only zero view of a result (most nodes have no loss, no surplus)."""
-
-    shape: tuple[int, ...] = ()
-    view: Array = np.broadcast_to(0.0, ())
-
-
-_ZERO = _Zero()
 
 
 def _intervals(time: Array, mask: Array) -> list[tuple[float, float]]:

@@ -318,8 +318,9 @@ def ema_input_power(
     Parameters as for :func:`ema_inverse`, without the position (only its derivatives act), and
     ``engine``: ``"numpy"`` forms P_in in about twenty in-place passes with the floating-point
     operations of :func:`ema_inverse` (whose ``input_power_W`` is then bitwise this result);
-    ``"numba"`` in two compiled passes (:mod:`powergraph.accel`; one 1-D history on a uniform
-    grid, no current transform; equal to round-off); ``"auto"`` (default) the compiled loop
+    ``"numba"`` in two compiled passes with the same operations (:mod:`powergraph.accel`; one
+    1-D history on a uniform grid, no current transform; bitwise the numpy result); ``"auto"``
+    (default) the compiled loop
     where it applies and numba is installed, numpy otherwise.
 
     Returns
