@@ -208,7 +208,8 @@ def test_sampled_inputs_give_the_callable_result(tuned: DirectEmaParams):
         SPRING_NM_PER_RAD * AMP_RAD * np.sin(OMEGA * t),
         position_ref_rate_rad_per_s=AMP_RAD * OMEGA * np.cos(OMEGA * t),
     )
-    np.testing.assert_allclose(sampled.position_rad, direct.position_rad, atol=1e-7)
+    # two solve_ivp runs at rtol 1e-6 each: they agree to about twice that, relative
+    np.testing.assert_allclose(sampled.position_rad, direct.position_rad, rtol=3e-6, atol=1e-7)
     assert rms(sampled.input_power_W - direct.input_power_W) < 1e-3 * rms(direct.input_power_W)
 
 
