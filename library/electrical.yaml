@@ -99,8 +99,8 @@ presets:
     rating_W: 250000
     efficiency:
       map:
-        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
-        efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
+        load_fraction: [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.62, 0.75, 0.86, 0.91, 0.92, 0.92]
     references:
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: >
@@ -109,7 +109,11 @@ presets:
       rating_W: >
         787: two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md);
         taken as 250 kW at unity power factor.
-      efficiency: engineering estimate (directly driven wound-field synchronous generator)
+      efficiency: >
+        Engineering estimate (directly driven wound-field synchronous generator). The 5 % point
+        extends the map below 10 % load, where the generators of architectures/more_electric.yaml
+        run in part of the flight: loss = a + b*P_out fitted through the 10 % and 25 % points
+        (a = 2.84 % of rating no-load loss, b = 4.9 %), eta = x / (x + a + b x) = 0.62 at x = 0.05.
   # ------------------------------------------------------------------ converters (more types)
   atru_787:
     type: converter

@@ -44,15 +44,15 @@ presets:
     rating_W: 225000
     efficiency:
       map:
-        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
-        efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
+        load_fraction: [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.62, 0.75, 0.86, 0.91, 0.92, 0.92]
     references:
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: engineering estimate (the APU turns at constant speed)
       rating_W: >
         787: two 225 kVA starter-generators on the APU (Sinnett 2007; shared/REFERENCES.md);
         taken as 225 kW at unity power factor
-      efficiency: engineering estimate (as vfsg_250kva in library/electrical.yaml)
+      efficiency: engineering estimate (as vfsg_250kva in library/electrical.yaml, 5 % point included)
   b787_feeder_cable:
     type: cable
     description: >

@@ -18,12 +18,15 @@ presets:
     rating_W: 125000
     efficiency:
       map:
-        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
-        efficiency: [0.72, 0.84, 0.89, 0.90, 0.90]
+        load_fraction: [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.58, 0.72, 0.84, 0.89, 0.90, 0.90]
     references:
       voltage_V: +/-270 VDC distribution as in the 787 (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate (sized so that the climb load with ice protection stays below half the installed power)
-      efficiency: engineering estimate (vfsg_250kva's machine efficiency times a 98 % rectifier)
+      efficiency: >
+        engineering estimate (vfsg_250kva's machine efficiency times a 98 % rectifier); the 5 %
+        point from loss = a + b*P_out through the 10 % and 25 % points (a = 3.31 %, b = 5.8 % of
+        rating), eta = 0.58 at 5 % load, where the generators run in part of the flight
   hvdc_apu_generator:
     type: hvdc_starter_generator
     description: +/-270 VDC APU starter-generator, 125 kW (two on the APU)

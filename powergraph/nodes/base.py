@@ -27,6 +27,8 @@ from powergraph.nodes.laws.atmosphere import (
     total_pressure_Pa,
     total_temperature_K,
 )
+from powergraph.nodes.limits import LimitCheck, rating_check
+from powergraph.nodes.losses import efficiency_map_checks
 from powergraph.nodes.signals import SignalValue, evaluate
 from powergraph.schema.nodes import NodeParams, register_params
 
@@ -252,6 +254,18 @@ class Node:
     def rating_W(self) -> float | None:
         """Rated output power, if the node has one."""
         return getattr(self.params, "rating_W", None)
+
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """The physical limits this node knows, over its solved arrays (the solver reports each
+        one exceeded as a violation). By default: ``rating_W`` on the output power and an
+        efficiency map's load-fraction range; node types add theirs (call ``super()``).
+
+        Checks cost array reductions over histories already computed: a node returns no check
+        where a cheap reduction shows its limit holds, and must not force lazy variables.
+        """
+        rating = self.rating_W()
+        checks = rating_check(output_W, rating) if rating is not None else []
+        return checks + efficiency_map_checks(self.params, output_W)
 
 
 CURRENT_KINDS = {"ac": ELECTRICAL_AC, "dc": ELECTRICAL_DC}

@@ -47,14 +47,43 @@ class NodeResult:
 
 @dataclass(frozen=True)
 class Violation:
-    """A limit exceeded during the flight: a report, not an error."""
+    """One interval during which a limit is exceeded: a report, not an error.
+
+    ``start_s`` and ``stop_s`` are the first and last grid times of the interval (equal for a
+    single point). ``worst`` is the limited quantity where it exceeds its limit most in the
+    interval, at ``worst_s``; ``limit`` the limit there (None where a kind has no number, e.g.
+    its own message says it), both in ``unit`` (SI: "W", "Pa", "m3/s", "" for a fraction).
+    ``sense`` says whether the limit is an upper ("max") or lower ("min") bound. ``kind`` names
+    the limit ("rating", "soc_limit", "unserved", "load_pressure", "map_below_range"... see
+    docs/design.md); summaries group by node and kind (powergraph.analysis.violations).
+    """
 
     node: str
-    kind: str  # "rating", "soc_limit", "unserved"
+    kind: str
     message: str
     start_s: float
     stop_s: float
     worst: float
+    limit: float | None = None
+    unit: str = ""
+    worst_s: float | None = None
+    quantity: str = ""
+    sense: str = "max"
+
+    @property
+    def margin(self) -> float | None:
+        """limit − worst for an upper bound, worst − limit for a lower one: negative, by how
+        much the limit is exceeded (None without a limit)."""
+        if self.limit is None:
+            return None
+        return self.limit - self.worst if self.sense == "max" else self.worst - self.limit
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON form (``solve --json`` ``violations`` entries)."""
+        return {"node": self.node, "kind": self.kind, "message": self.message,
+                "start_s": self.start_s, "stop_s": self.stop_s, "worst": self.worst,
+                "worst_s": self.worst_s, "limit": self.limit, "margin": self.margin,
+                "unit": self.unit, "quantity": self.quantity, "sense": self.sense}
 
 
 @dataclass
@@ -146,6 +175,14 @@ class Result:
         return out
 
     # ------------------------------------------------------------------ checks
+    def violation_summary(self) -> list[Any]:
+        """The violations grouped per node and kind: count of intervals, total duration, worst
+        value and when (:class:`powergraph.analysis.violations.ViolationSummary`, in the order
+        the kinds first occur)."""
+        from powergraph.analysis.violations import summarise  # the analysis stage, lazily
+
+        return summarise(self.violations, self.time)
+
     def energy_balance_W(self) -> Array:
         """Σ source outputs + unserved − Σ consumer inputs − Σ converter losses and surplus, W.
 

@@ -15,10 +15,12 @@ import numpy as np
 
 from powergraph.errors import ModelError
 from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite, as_array
+from powergraph.nodes.limits import LimitCheck
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.result import NodeResult, Result, Violation
+from powergraph.solver.violations import check_violations
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -26,6 +28,7 @@ if TYPE_CHECKING:
 Array = np.ndarray
 RATIO_TOLERANCE = 1e-12
 SHARE_TOLERANCE = 1e-6
+UNSERVED_TOLERANCE_W = 1e-9  # unserved power below it is round-off
 
 
 class Network:
@@ -235,51 +238,33 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         unserved_W={k: as_array(ctx, v) for k, v in final.unserved.items()},
         sample_shape=ctx.sample_shape,
     )
-    result.violations = _violations(network, ctx, result, limits)
+    result.violations = _violations(network, ctx, final, result, limits)
     return result
 
 
-def _intervals(time: Array, mask: Array) -> list[tuple[float, float]]:
-    """[start, stop] times of the runs where ``mask`` (1-D) is true."""
-    if not mask.any():
-        return []
-    padded = np.concatenate([[False], mask, [False]])
-    edges = np.flatnonzero(np.diff(padded.astype(np.int8)))
-    return [(float(time[a]), float(time[b - 1])) for a, b in zip(edges[::2], edges[1::2],
-                                                                  strict=True)]
-
-
-def _violations(network: Network, ctx: SolveContext, result: Result,
+def _violations(network: Network, ctx: SolveContext, final: _Pass, result: Result,
                 limits: dict[str, Array]) -> list[Violation]:
-    """Ratings exceeded, SOC limits reached, demand left unserved (any sample)."""
+    """Every limit a node knows that is exceeded (ratings, pressures, flows, maps... see
+    Node.limit_checks), SOC limits reached and demand left unserved, in any sample; node by
+    node in the evaluation order."""
     out: list[Violation] = []
     t = ctx.time_s
-
-    def any_sample(a: Any) -> Array:
-        a = np.asarray(a)
-        return a.reshape(-1, t.size).any(axis=0) if a.ndim > 1 else a
-
-    def add(node: str, kind: str, mask: Array, worst: float, text: str) -> None:
-        for start, stop in _intervals(t, mask):
-            out.append(Violation(node, kind, text, start, stop, worst))
-
-    for name, node in network.nodes.items():
-        rating = node.rating_W()
-        if rating is not None:
-            power = result.nodes[name].output_W
-            over = any_sample(power > rating)
-            if over.any():
-                worst = float(np.max(power))
-                add(name, "rating", over, worst,
-                    f"output {worst / 1e3:.1f} kW exceeds the rating {rating / 1e3:.1f} kW")
+    unserved = result.unserved_W
+    for name in network.order:
+        node = network.nodes[name]
+        checks = node.limit_checks(final.flows[name], final.outputs[name])
         if name in limits:
-            short = any_sample(limits[name] < 1.0 - RATIO_TOLERANCE)
-            add(name, "soc_limit", short, float(np.min(limits[name])),
-                "state of charge at its limit: the other feeders took over")
-    for name, unserved in result.unserved_W.items():
-        missing = any_sample(np.abs(unserved) > 1e-9)
-        add(name, "unserved", missing, float(np.max(np.abs(unserved))),
-            "demand not met: every feeder is at its limit")
+            checks.append(LimitCheck(
+                "soc_limit", "share of the demand met", "", limits[name], 1.0 - RATIO_TOLERANCE,
+                "state of charge at its limit: {value} of the demand met, the other feeders "
+                "took over", sense="min"))
+        if name in unserved:
+            missing = np.abs(unserved[name])
+            checks.append(LimitCheck("unserved", "unserved power", "W", missing, 0.0,
+                                     "demand not met: {value} unserved, every feeder is at its "
+                                     "limit", where=missing > UNSERVED_TOLERANCE_W))
+        for check in checks:
+            out.extend(check_violations(name, check, t, ctx.shape))
     return out
 
 

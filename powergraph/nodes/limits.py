@@ -1,0 +1,134 @@
+"""Physical limits a node knows, as checks the solver turns into violations.
+
+A node lists what it knows about its limits with :meth:`powergraph.nodes.base.Node.limit_checks`:
+one :class:`LimitCheck` per limited quantity, giving the quantity's history (already computed in
+the backward pass), its limit (a number or a history of the same shape), whether the limit is an
+upper (``max``) or lower (``min``) bound, the SI unit of both and a sentence template. The solver
+(:mod:`powergraph.solver.violations`) finds the intervals where the limit is exceeded with array
+reductions and reports each as a :class:`powergraph.solver.result.Violation`; nothing is clipped:
+the inverse model still delivers the demand, the violation says it could not be met physically.
+
+Templates are ``str.format`` strings over ``{quantity}``, ``{value}`` (the quantity where it
+exceeds its limit worst), ``{limit}`` (the limit there), ``{margin}`` (limit − value for a
+``max`` bound, value − limit for a ``min`` bound: negative when exceeded) and ``{excess}`` (−margin),
+each formatted with its unit by :func:`format_quantity`, e.g.
+``"{quantity} {value} needed, {limit} supplied (margin {margin})"`` →
+"load pressure 400 MPa needed, 20.7 MPa supplied (margin −379 MPa)".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+Array = np.ndarray
+Sense = Literal["max", "min"]
+
+MINUS = "\u2212"  # the minus sign of printed margins
+# SI units printed with an engineering prefix (k, M, G, m, µ): 20.7e6 Pa → "20.7 MPa"
+PREFIXED_UNITS = frozenset({"W", "V", "A", "VA", "var", "Pa", "J", "N", "Hz", "Nm"})
+_PREFIXES = ((1e9, "G"), (1e6, "M"), (1e3, "k"), (1.0, ""), (1e-3, "m"), (1e-6, "µ"))
+
+
+@dataclass(frozen=True)
+class LimitCheck:
+    """One limited quantity of a node over the time grid.
+
+    ``value`` and ``limit`` have the node's (samples × time) shape or broadcast to it; ``where``
+    (boolean, optional) restricts the check to the points where the limit applies (an efficiency
+    map's lower end is irrelevant where the node carries no power).
+    """
+
+    kind: str  # "rating", "load_pressure", "map_below_range"... (grouped by in summaries)
+    quantity: str  # what is limited, in words: "load pressure"
+    unit: str  # SI unit of value and limit ("Pa", "W", "m3/s", "" for a fraction)
+    value: Array | float
+    limit: Array | float
+    text: str  # str.format template, see the module docstring
+    sense: Sense = "max"
+    where: Array | None = None
+
+
+def format_quantity(value: float, unit: str, digits: int = 3) -> str:
+    """``value`` with its unit for a message: an engineering prefix for the units of
+    :data:`PREFIXED_UNITS` (``20.7 MPa``, ``−379 MPa``), litres per second for ``m3/s``,
+    plain otherwise (``420 rad/s``, ``453 K``, ``0.01``); a true minus sign."""
+    if not math.isfinite(value):
+        text = f"{value}"
+    elif unit == "m3/s":
+        text, unit = _digits(value * 1e3, digits), "L/s"
+    elif unit in PREFIXED_UNITS and value != 0:
+        magnitude = abs(value)
+        for scale, prefix in _PREFIXES:
+            # 999.96 kPa would print as "1e+03 kPa": use the prefix above once it rounds to 1000
+            if float(f"{magnitude / scale:.{digits}g}") >= 1.0:
+                text, unit = _digits(value / scale, digits), prefix + unit
+                break
+        else:
+            text = f"{value:.{digits}g}"
+    else:
+        text = _digits(value, digits)
+    text = text.replace("-", MINUS, 1) if text.startswith("-") else text
+    return f"{text} {unit}" if unit else text
+
+
+def _digits(value: float, digits: int) -> str:
+    """``digits`` significant digits; whole numbers beyond them without an exponent (1203)."""
+    if abs(value) >= 10**digits and abs(value) < 1e15:
+        return f"{value:.0f}"
+    return f"{value:.{digits}g}"
+
+
+def describe(check: LimitCheck, value: float, limit: float) -> str:
+    """The check's sentence at one point (the worst of an interval)."""
+    margin = limit - value if check.sense == "max" else value - limit
+    return check.text.format(
+        quantity=check.quantity, value=format_quantity(value, check.unit),
+        limit=format_quantity(limit, check.unit), margin=format_quantity(margin, check.unit),
+        excess=format_quantity(-margin, check.unit))
+
+
+def rating_check(output_W: Array, rating_W: float) -> list[LimitCheck]:
+    """The output power against the rated power (no check where it is never exceeded)."""
+    if extrema(output_W)[1] <= rating_W:
+        return []
+    return [LimitCheck("rating", "output", "W", output_W, rating_W,
+                       "{quantity} {value} exceeds the rating {limit} (margin {margin})")]
+
+
+def map_range_checks(quantity: str, value: Array, first: float, last: float,
+                     what: str = "map", where: Array | None = None,
+                     kind_prefix: str = "map") -> list[LimitCheck]:
+    """A tabulated law used outside its abscissae [first, last]: the law holds its end values
+    there (``np.interp`` clamping), which the table does not support.
+
+    ``kind`` is ``map_below_range`` or ``map_above_range``; ``what`` names the table in the
+    message ("efficiency map", "open-circuit voltage table").
+    """
+    low, high = extrema(value)
+    checks = []
+    if low < first:
+        checks.append(LimitCheck(
+            f"{kind_prefix}_below_range", quantity, "", value, first,
+            "{quantity} {value}, below the " + what + "'s first point {limit} by {excess}: "
+            "held at its first value", sense="min", where=where))
+    if high > last:
+        checks.append(LimitCheck(
+            f"{kind_prefix}_above_range", quantity, "", value, last,
+            "{quantity} {value}, above the " + what + "'s last point {limit} by {excess}: "
+            "held at its last value", where=where))
+    return checks
+
+
+def extrema(values: Array | float) -> tuple[float, float]:
+    """(min, max) of an array in two fast reductions; a broadcast view (a constant history) is
+    reduced over the values it repeats, once."""
+    a = np.asarray(values)
+    if a.size == 0:
+        return math.inf, -math.inf
+    if 0 in a.strides:
+        a = a[tuple(slice(0, 1) if stride == 0 else slice(None) for stride in a.strides)]
+    return float(a.min()), float(a.max())
