@@ -19,6 +19,7 @@ from powergraph.nodes.laws.battery import (
     soc_rate_per_s,
     terminal_voltage,
 )
+from powergraph.nodes.limits import LimitCheck, extrema, map_range_checks
 from powergraph.schema.base import Strict
 from powergraph.schema.nodes import NodeParams
 
@@ -144,3 +145,22 @@ class Battery(Node):
             },
             supply_ratio=ratio.reshape(shape),
         )
+
+    def limit_checks(self, flow: Flow, output_W: np.ndarray) -> list[LimitCheck]:
+        """Power demand above the maximum deliverable OCV²/(4R) (clipped there) and the SOC
+        outside an open-circuit voltage table (held at its end values); the SOC limits are
+        reported by the solver (``soc_limit``)."""
+        checks = super().limit_checks(flow, output_W)
+        v = flow.variables
+        if extrema(v["power_limited"])[1] > 0:
+            r = self.params.resistance_ohm
+            checks.append(LimitCheck(
+                "battery_power", "power demand", "W", output_W,
+                np.asarray(v["open_circuit_voltage_V"]) ** 2 / (4.0 * r),
+                "{quantity} {value}, above the most it can deliver OCV²/(4R) = {limit} "
+                "(margin {margin}): delivered at that maximum"))
+        ocv = self.params.open_circuit_voltage_V
+        if isinstance(ocv, OcvMap):
+            checks += map_range_checks("state of charge", v["soc"], ocv.soc[0], ocv.soc[-1],
+                                       "open-circuit voltage table")
+        return checks

@@ -59,6 +59,7 @@ from powergraph.nodes.laws.hydraulic import (
     servo_actuator_inverse,
     swept_volume_flow,
 )
+from powergraph.nodes.limits import LimitCheck, extrema
 from powergraph.nodes.losses import input_power
 from powergraph.schema.base import Strict
 from powergraph.schema.efficiency import EfficiencyParams
@@ -178,6 +179,25 @@ class EnginePump(_Pump):
                     ctx, _flag(np.abs(speed) > p.max_speed_rad_per_s))
         return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
 
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """Rating, displaced flow against the full-displacement flow D·ω, shaft speed."""
+        checks = super().limit_checks(flow, output_W)
+        v = flow.variables
+        if "flow_excess_m3_per_s" in v and extrema(v["flow_excess_m3_per_s"])[1] > 0:
+            checks.append(LimitCheck(
+                "displacement", "displaced flow", "m3/s", v["displaced_flow_m3_per_s"],
+                v["flow_capacity_m3_per_s"], "{quantity} {value} needed, {limit} at full "
+                "displacement at this shaft speed (margin {margin})"))
+        limit = self.params.max_speed_rad_per_s
+        if limit is not None and "speed_rad_per_s" in v:
+            low, high = extrema(v["speed_rad_per_s"])
+            if max(high, -low) > limit:
+                checks.append(LimitCheck("shaft_speed", "shaft speed", "rad/s",
+                                         np.abs(v["speed_rad_per_s"]), limit,
+                                         "{quantity} {value}, above the pump's maximum {limit} "
+                                         "(margin {margin})"))
+        return checks
+
 
 class MotorPumpParams(_PumpParams, ElectricalInputParams):
     type: Literal["motor_pump"]
@@ -210,6 +230,17 @@ class MotorPump(ElectricalInput, _Pump):
         if "voltage_V" in upstream:
             variables["current_A"] = as_array(ctx, flow.input_W / upstream["voltage_V"])
         return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
+
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """Rating and delivered flow against ``max_flow_m3_per_s``."""
+        checks = super().limit_checks(flow, output_W)
+        limit = self.params.max_flow_m3_per_s
+        if limit is not None and extrema(flow.variables["flow_m3_per_s"])[1] > limit:
+            checks.append(LimitCheck("flow", "delivered flow", "m3/s",
+                                     flow.variables["flow_m3_per_s"], limit,
+                                     "{quantity} {value} needed, rated flow {limit} "
+                                     "(margin {margin})"))
+        return checks
 
 
 # ------------------------------------------------------------------------------- PTU and systems
@@ -325,8 +356,9 @@ class ServoActuator(Node):
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params
         phi, moment = surface_motion(ctx, self, p.profile)
+        supply = pressure_of(self, upstream)
         state = servo_actuator_inverse(
-            phi.d1, phi.d2, moment, pressure_of(self, upstream),
+            phi.d1, phi.d2, moment, supply,
             piston_area_m2=p.piston_area_m2, lever_arm_m=p.lever_arm_m,
             leakage_m3_per_s=p.leakage_m3_per_s, surface_inertia_kgm2=p.surface_inertia_kgm2,
             flow_transform=lambda flow: ctx.uncertain_flow(self.name, flow),
@@ -336,12 +368,25 @@ class ServoActuator(Node):
             "rod_speed_m_per_s": as_array(ctx, state.rod_speed_m_per_s),
             "rod_force_N": as_array(ctx, state.rod_force_N),
             "load_pressure_Pa": as_array(ctx, state.load_pressure_Pa),
+            "supply_pressure_Pa": as_array(ctx, supply),
             "pressure_margin_Pa": as_array(ctx, state.pressure_margin_Pa),
             "pressure_limit_exceeded": as_array(ctx, _flag(state.pressure_margin_Pa < 0)),
             "surface_power_W": as_array(ctx, state.surface_power_W),
             "heat_W": as_array(ctx, state.heat_W),
         }
         return Flow(as_array(ctx, state.input_power_W), variables=variables)
+
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """The load pressure against the supply pressure: where it is above, the actuator
+        cannot hold the hinge moment (it stalls, or is back-driven by an aiding load)."""
+        checks = super().limit_checks(flow, output_W)
+        v = flow.variables
+        if extrema(v["pressure_margin_Pa"])[0] < 0:
+            checks.append(LimitCheck("load_pressure", "load pressure", "Pa",
+                                     v["load_pressure_Pa"], v["supply_pressure_Pa"],
+                                     "{quantity} {value} needed, {limit} supplied "
+                                     "(margin {margin})"))
+        return checks
 
 
 class EhaParams(ElectricalConsumerParams):
@@ -413,6 +458,19 @@ class Eha(ElectricalConsumer):
             variables["pump_speed_rad_per_s"] = as_array(
                 ctx, state.pump_flow_m3_per_s / p.pump_displacement_m3_per_rad)
         return Flow(power, variables=variables)
+
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """The pump pressure |ΔP| the load needs against ``max_pressure_Pa`` (relief / rated
+        pressure): above it the actuator cannot hold the hinge moment."""
+        checks = super().limit_checks(flow, output_W)
+        limit = self.params.max_pressure_Pa
+        v = flow.variables
+        if limit is not None and extrema(v["pressure_margin_Pa"])[0] < 0:
+            checks.append(LimitCheck("load_pressure", "load pressure", "Pa",
+                                     np.abs(v["pump_pressure_Pa"]), limit,
+                                     "{quantity} {value} needed, pump maximum {limit} "
+                                     "(margin {margin})"))
+        return checks
 
 
 class GearProfile(Strict):

@@ -58,6 +58,7 @@ from powergraph.nodes.laws.pneumatic import (
     throttled_pressure_Pa,
     throttling_exergy_loss_W,
 )
+from powergraph.nodes.limits import LimitCheck, extrema
 from powergraph.schema.nodes import ConsumerParams, FedParams
 from powergraph.schema.signals import Signal
 
@@ -278,6 +279,18 @@ class PneumaticConsumer(Node):
             variables["pressure_margin_Pa"] = as_array(
                 ctx, pressure - self.params.min_supply_pressure_Pa)
         return Flow(as_array(ctx, enthalpy_flow_W(mass_flow, work)), variables=variables)
+
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """The supply pressure against ``min_supply_pressure_Pa``, where air is drawn."""
+        checks = super().limit_checks(flow, output_W)
+        v = flow.variables
+        if "pressure_margin_Pa" in v and extrema(v["pressure_margin_Pa"])[0] < 0:
+            checks.append(LimitCheck(
+                "supply_pressure", "supply pressure", "Pa", v["supply_pressure_Pa"],
+                self.params.min_supply_pressure_Pa or 0.0,
+                "{quantity} {value}, below the minimum {limit} it works with (margin {margin})",
+                sense="min", where=np.asarray(v["mass_flow_kg_per_s"]) > 0))
+        return checks
 
 
 class EcsPackParams(PneumaticConsumerParams):

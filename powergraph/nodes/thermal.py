@@ -26,6 +26,7 @@ from powergraph.nodes.laws.thermal import (
     winding_resistance,
     winding_temperature,
 )
+from powergraph.nodes.limits import LimitCheck, extrema
 from powergraph.schema.base import Strict
 from powergraph.schema.signals import Signal
 
@@ -125,3 +126,14 @@ class ThermalEma(Ema):
         if "voltage_V" in upstream:
             variables["supply_current_A"] = as_array(ctx, flow.input_W / upstream["voltage_V"])
         return Flow(as_array(ctx, flow.input_W), variables=variables)
+
+    def limit_checks(self, flow: Flow, output_W: np.ndarray) -> list[LimitCheck]:
+        """The winding temperature against ``thermal.max_temperature_K``."""
+        checks = super().limit_checks(flow, output_W)
+        limit = self.params.thermal.max_temperature_K
+        temperature = flow.variables["winding_temperature_K"]
+        if limit is not None and extrema(temperature)[1] > limit:
+            checks.append(LimitCheck("temperature", "winding temperature", "K", temperature,
+                                     limit, "{quantity} {value}, above its limit {limit} "
+                                     "(margin {margin})"))
+        return checks

@@ -123,7 +123,11 @@ def test_28vdc_tru_chain_by_hand(write):
     np.testing.assert_allclose(result.power("idg"), tru_in / 0.55, rtol=RTOL)
     assert result.power("eng")[0] == pytest.approx(7676.97, abs=0.01)
     assert result.fuel_kg()["eng"] == pytest.approx(0.14 * tru_in / 0.55 / 3.6e6 * 10, rel=1e-12)
-    assert result.violations == []
+    # ... which is reported: the map is used below its range all flight (4222.33 / 90 kW = 0.0469)
+    (v,) = result.violations
+    assert (v.node, v.kind, v.start_s, v.stop_s) == ("idg", "map_below_range", 0.0, 10.0)
+    assert v.worst == pytest.approx(tru_in / 90e3, rel=1e-9) and v.limit == 0.1
+    assert v.margin == pytest.approx(tru_in / 90e3 - 0.1, rel=1e-9)
     assert np.abs(result.energy_balance_W()).max() <= 1e-9 * 8000
 
 

@@ -67,10 +67,17 @@ def test_767_edp_limits_are_reported(write):
     excess = result.variable("edp", "flow_excess_m3_per_s")
     np.testing.assert_allclose(excess, 37 * GPM / 0.95 - 6.5e-6 * 300, rtol=1e-12)
     assert result.variable("edp", "flow_limit_exceeded").all()
-    assert result.violations == []  # the hydraulic power is within the rating
+    # the displacement limit is a violation over the whole flight (the power is within the rating)
+    (v,) = result.violations
+    assert (v.kind, v.unit, v.start_s, v.stop_s) == ("displacement", "m3/s", 0.0, 10.0)
+    assert v.worst == pytest.approx(37 * GPM / 0.95, rel=1e-12)
+    assert v.limit == pytest.approx(6.5e-6 * 300, rel=1e-12)
+    assert v.message.startswith("displaced flow 2.46 L/s needed, 1.95 L/s at full displacement")
     text = EDP.replace(f"{37 * GPM!r}", f"{45 * GPM!r}").replace("387", "500")
     result = pg.solve(pg.load(write(text)))
-    assert [v.kind for v in result.violations] == ["rating"]
+    # 45 gpm · 20.7 MPa = 58.8 kW > 48.5 kW; 500 rad/s > 420 rad/s; 2.99e-3 < D·ω = 3.25e-3 m³/s
+    assert [v.kind for v in result.violations] == ["rating", "shaft_speed"]
+    assert result.violations[1].worst == 500 and result.violations[1].limit == 420
     assert result.variable("edp", "speed_limit_exceeded").all()
 
 

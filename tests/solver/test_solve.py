@@ -69,11 +69,15 @@ def test_rating_violation_reported(write):
     text = TWO_FEEDERS.replace("rating_W: 6000", "rating_W: 3000")
     result = pg.solve(pg.load(write(text)))
     kinds = {(v.node, v.kind) for v in result.violations}
-    assert kinds == {("gen_2", "rating")}
-    v = next(v for v in result.violations if v.node == "gen_2")
+    # with a 3 kW rating its map (load fractions up to 1) is also used above its last point
+    assert kinds == {("gen_2", "rating"), ("gen_2", "map_above_range")}
+    v = next(v for v in result.violations if v.kind == "rating")
     out = result.nodes["gen_2"].output_W
     first = result.time[np.argmax(out > 3000)]
     assert v.start_s == pytest.approx(first) and v.worst == pytest.approx(out.max())
+    assert (v.limit, v.unit) == (3000, "W")
+    above = next(v for v in result.violations if v.kind == "map_above_range")
+    assert above.start_s == v.start_s and above.worst == pytest.approx(out.max() / 3000)
 
 
 def test_back_flow_dissipated_or_passed(write):
