@@ -118,8 +118,12 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
               help="write the time series and criteria: .csv, .parquet or .nc, by extension")
 @click.option("--everything", is_flag=True,
               help="with a .csv --out: every quantity (losses, currents...), not only each power")
+@click.option("--violations", "violations", type=click.Choice(["summary", "all"]),
+              default="summary", show_default=True,
+              help="limits exceeded: one line per node and kind, or every interval")
 @guarded
-def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool) -> None:
+def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool,
+          violations: str) -> None:
     """Nominal inverse run: per-node criteria and fuel."""
     import powergraph as pg
     from powergraph.analysis.export import export
@@ -133,7 +137,7 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
     if as_json:
         click.echo(json.dumps(summary, indent=2))
     else:
-        click.echo(criteria_table(summary, result))
+        click.echo(criteria_table(summary, result, violations))
 
 
 @main.command()

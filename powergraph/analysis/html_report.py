@@ -159,13 +159,11 @@ def _criteria_table(summary: dict[str, Any], result: Result) -> str:
 
 
 def _violations(summary: dict[str, Any]) -> str:
-    items = summary["violations"]
+    items = summary.get("violation_summary", summary["violations"])
     if not items:
-        return '<p class="ok">No limit exceeded: every rating and state-of-charge limit held.</p>'
+        return '<p class="ok">No limit exceeded: every limit the nodes know held.</p>'
     lines = "".join(
-        f"<li><b>{_e(v['node'])}</b> ({_e(v['kind'])}): {_e(v['message'])} "
-        f"<span class=\"muted\">{v['start_s']:g}–{v['stop_s']:g} s, worst {v['worst']:.4g}"
-        "</span></li>" for v in items)
+        f"<li><b>{_e(v['node'])}</b> ({_e(v['kind'])}): {_e(v['message'])}</li>" for v in items)
     return f'<ul class="violations">{lines}</ul>'
 
 
@@ -198,7 +196,8 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
         c = summary["nodes"][n]
         cards.append((f"{_watts(c['peak_W'])} W", f"{n}: peak power (T = {window_s:g} s)"))
         cards.append((f"{_watts(c['average_W'])} W", f"{n}: average power"))
-    cards.append((str(len(summary["violations"])), "limits exceeded"))
+    cards.append((str(len(summary.get("violation_summary", summary["violations"]))),
+                  "limits exceeded"))
     parts = [
         f'<section id="{_anchor("arch", index)}">',
         f"<h2>{_e(arch.name)}</h2>",
@@ -269,7 +268,8 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
         row(f"peak of the sources' total power W (T = {window_s:g} s)",
             [t["peak_W"] for t in totals], _watts),
         row("maximum of the sources' total power W", [t["max_W"] for t in totals], _watts),
-        ["limits exceeded"] + [str(len(s["violations"])) for s in summaries],
+        ["limits exceeded"] + [str(len(s.get("violation_summary", s["violations"])))
+                               for s in summaries],
     ]
     key = _table([("quantity", False)] + [(n, True) for n in names], key_rows, "comparison")
 

@@ -11,7 +11,9 @@ from powergraph.solver.result import Result
 
 
 def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> dict[str, Any]:
-    """``{"architecture", "time", "window_s", "nodes", "fuel_kg", "violations"}`` of a nominal run."""
+    """``{"architecture", "time", "window_s", "nodes", "fuel_kg", "violations",
+    "violation_summary"}`` (and more) of a nominal run: ``violations`` lists every interval a limit
+    is exceeded, ``violation_summary`` the same grouped per node and kind."""
     criteria = result.criteria(window_s=window_s)
     return {
         "architecture": arch.name,
@@ -29,11 +31,8 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
                                for node, c in table.items()}
                        for phase, table in phase_criteria(result, window_s).items()}}
            if result.phases else {}),
-        "violations": [
-            {"node": v.node, "kind": v.kind, "message": v.message, "start_s": v.start_s,
-             "stop_s": v.stop_s, "worst": v.worst}
-            for v in result.violations
-        ],
+        "violations": [v.as_dict() for v in result.violations],
+        "violation_summary": [s.as_dict() for s in result.violation_summary()],
     }
 
 
@@ -49,8 +48,9 @@ def _table(header: list[str], rows: list[list[str]], align: str) -> str:
     return "\n".join([line(header), rule, *(line(r) for r in rows)])
 
 
-def criteria_table(summary: dict[str, Any], result: Result) -> str:
-    """The criteria of one run as a readable text table (kW, MJ, kg)."""
+def criteria_table(summary: dict[str, Any], result: Result, violations: str = "summary") -> str:
+    """The criteria of one run as a readable text table (kW, MJ, kg); the limits exceeded per
+    node and kind (``violations="summary"``) or every interval (``"all"``)."""
     t = summary["time"]
     lines = [f"{summary['architecture']}: {t['stop_s'] - t['start_s']:g} s, {t['points']} points "
              f"(step {t['step_s']:g} s), peak window T = {summary['window_s']:g} s", ""]
@@ -71,12 +71,33 @@ def criteria_table(summary: dict[str, Any], result: Result) -> str:
     fuel = summary["fuel_kg"]
     lines.append("fuel for the offtakes: " + ", ".join(
         f"{k} {v:.4g} kg" for k, v in fuel.items()))
-    if summary["violations"]:
-        lines.append("")
-        lines.append("limits exceeded:")
-        for v in summary["violations"]:
-            lines.append(f"  {v['node']}: {v['message']} ({v['start_s']:g}–{v['stop_s']:g} s)")
+    lines.extend(violation_lines(summary, result, violations))
     return "\n".join(lines)
+
+
+def violation_lines(summary: dict[str, Any], result: Result, violations: str = "summary",
+                    ) -> list[str]:
+    """The "limits exceeded" block of the text output: one line per node and kind
+    ("summary"), or one per interval ("all"); nothing when every limit holds."""
+    if not summary["violations"]:
+        return []
+
+    def who(node: str) -> str:
+        kind = result.nodes[node].type if node in result.nodes else ""
+        return f"{kind} {node}" if kind else node
+
+    grouped = summary.get("violation_summary", [])
+    lines = ["", f"limits exceeded ({len(grouped)} by node and kind, "
+             f"{len(summary['violations'])} intervals):"]
+    if violations == "all":
+        for v in summary["violations"]:
+            span = (f"t = {v['start_s']:g} s" if v["start_s"] == v["stop_s"]
+                    else f"{v['start_s']:g}–{v['stop_s']:g} s")
+            lines.append(f"  {who(v['node'])}: {v['message']} ({span})")
+    else:
+        lines.extend(f"  {who(s['node'])}: {s['message']}" for s in grouped)
+        lines.append("  (every interval: powergraph solve --violations all)")
+    return lines
 
 
 def comparison_table(runs: list[dict[str, Any]], nodes: bool = False) -> str:
@@ -110,7 +131,8 @@ def comparison_table(runs: list[dict[str, Any]], nodes: bool = False) -> str:
             rows.append([f"{node} {label}",
                          *(cell(r["nodes"][node][key], scale) if node in r["nodes"] else ""
                            for r in runs)])
-    rows.append(["limits exceeded", *(str(len(r.get("violations", []))) for r in runs)])
+    rows.append(["limits exceeded", *(str(len(r.get("violation_summary", r.get("violations", []))))
+                                      for r in runs)])
     return _table(header, rows, "<" + ">" * len(names))
 
 

@@ -146,7 +146,7 @@ def run_case(arch: ArchitectureBase, case: Case, window_s: float) -> dict[str, A
             record[f"{node}.{key}"] = float(table[key])
     for engine, kg in result.fuel_kg().items():
         record[f"fuel_kg.{engine}"] = float(kg)
-    record["violations"] = len(result.violations)
+    record["violations"] = len(result.violation_summary())  # per node and kind
     return record
 
 
