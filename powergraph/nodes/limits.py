@@ -30,7 +30,7 @@ Sense = Literal["max", "min"]
 MINUS = "\u2212"  # the minus sign of printed margins
 # SI units printed with an engineering prefix (k, M, G, m, µ): 20.7e6 Pa → "20.7 MPa"
 PREFIXED_UNITS = frozenset({"W", "V", "A", "VA", "var", "Pa", "J", "N", "Hz", "Nm"})
-_PREFIXES = ((1e9, "G"), (1e6, "M"), (1e3, "k"), (1.0, ""), (1e-3, "m"), (1e-6, "µ"))
+_PREFIXES = {3: "G", 2: "M", 1: "k", 0: "", -1: "m", -2: "µ"}  # by power of 1000
 
 
 @dataclass(frozen=True)
@@ -57,21 +57,18 @@ def format_quantity(value: float, unit: str, digits: int = 3) -> str:
     :data:`PREFIXED_UNITS` (``20.7 MPa``, ``−379 MPa``), litres per second for ``m3/s``,
     plain otherwise (``420 rad/s``, ``453 K``, ``0.01``); a true minus sign."""
     if not math.isfinite(value):
-        text = f"{value}"
-    elif unit == "m3/s":
-        text, unit = _digits(value * 1e3, digits), "L/s"
+        return f"{value} {unit}".rstrip()
+    if unit == "m3/s":
+        value, unit = value * 1e3, "L/s"
     elif unit in PREFIXED_UNITS and value != 0:
-        magnitude = abs(value)
-        for scale, prefix in _PREFIXES:
-            # 999.96 kPa would print as "1e+03 kPa": use the prefix above once it rounds to 1000
-            if float(f"{magnitude / scale:.{digits}g}") >= 1.0:
-                text, unit = _digits(value / scale, digits), prefix + unit
-                break
-        else:
-            text = f"{value:.{digits}g}"
-    else:
-        text = _digits(value, digits)
-    text = text.replace("-", MINUS, 1) if text.startswith("-") else text
+        exponent = math.floor(math.log10(abs(value)))
+        if round(abs(value) / 10.0**exponent, digits - 1) >= 10:  # 999.96 rounds to 1000
+            exponent += 1
+        group = min(max(exponent // 3, -2), 3)
+        value, unit = value / 10.0 ** (3 * group), _PREFIXES[group] + unit
+    text = _digits(value, digits)
+    if text.startswith("-"):
+        text = MINUS + text[1:]
     return f"{text} {unit}" if unit else text
 
 
@@ -85,10 +82,12 @@ def _digits(value: float, digits: int) -> str:
 def describe(check: LimitCheck, value: float, limit: float) -> str:
     """The check's sentence at one point (the worst of an interval)."""
     margin = limit - value if check.sense == "max" else value - limit
-    return check.text.format(
-        quantity=check.quantity, value=format_quantity(value, check.unit),
-        limit=format_quantity(limit, check.unit), margin=format_quantity(margin, check.unit),
-        excess=format_quantity(-margin, check.unit))
+    text, unit = check.text, check.unit
+    return text.format(
+        quantity=check.quantity, value=format_quantity(value, unit),
+        limit=format_quantity(limit, unit) if "{limit}" in text else "",
+        margin=format_quantity(margin, unit) if "{margin}" in text else "",
+        excess=format_quantity(-margin, unit) if "{excess}" in text else "")
 
 
 def rating_check(output_W: Array, rating_W: float) -> list[LimitCheck]:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -95,9 +95,34 @@ class Result:
     nodes: dict[str, NodeResult]
     edges: dict[tuple[str, str], Array]
     unserved_W: dict[str, Array] = field(default_factory=dict)
-    violations: list[Violation] = field(default_factory=list)
     sample_shape: tuple[int, ...] = ()
     phases: list[tuple[str, float, float]] = field(default_factory=list)  # mission phases
+    # the violations, found on first access of `violations` by `_find_violations` (the solver's
+    # limit checks over the arrays above): a solve pays nothing for reports nobody reads
+    _violations: list[Violation] | None = field(default=None, repr=False)
+    _find_violations: Callable[[], list[Violation]] | None = field(
+        default=None, repr=False, compare=False)
+
+    @property
+    def violations(self) -> list[Violation]:
+        """Every interval during which a limit is exceeded, node by node (see Violation)."""
+        if self._violations is None:
+            find, self._find_violations = self._find_violations, None
+            self._violations = find() if find is not None else []
+        return self._violations
+
+    @violations.setter
+    def violations(self, value: list[Violation]) -> None:
+        self._violations, self._find_violations = list(value), None
+
+    def defer_violations(self, find: Callable[[], list[Violation]]) -> None:
+        """Have ``find()`` give the violations when they are first asked for."""
+        self._violations, self._find_violations = None, find
+
+    def __getstate__(self) -> dict[str, Any]:
+        state = dict(self.__dict__)
+        state["_violations"], state["_find_violations"] = self.violations, None
+        return state
 
     # ------------------------------------------------------------------ access
     def _node(self, name: str) -> NodeResult:

@@ -238,18 +238,23 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         unserved_W={k: as_array(ctx, v) for k, v in final.unserved.items()},
         sample_shape=ctx.sample_shape,
     )
-    result.violations = _violations(network, ctx, final, result, limits)
+
+    def find() -> list[Violation]:
+        with np.errstate(all="ignore"):
+            return _violations(network, ctx, final, limits)
+
+    result.defer_violations(find)  # the limit checks run when the violations are first read
     return result
 
 
-def _violations(network: Network, ctx: SolveContext, final: _Pass, result: Result,
+def _violations(network: Network, ctx: SolveContext, final: _Pass,
                 limits: dict[str, Array]) -> list[Violation]:
     """Every limit a node knows that is exceeded (ratings, pressures, flows, maps... see
     Node.limit_checks), SOC limits reached and demand left unserved, in any sample; node by
     node in the evaluation order."""
     out: list[Violation] = []
     t = ctx.time_s
-    unserved = result.unserved_W
+    unserved = final.unserved
     for name in network.order:
         node = network.nodes[name]
         checks = node.limit_checks(final.flows[name], final.outputs[name])
