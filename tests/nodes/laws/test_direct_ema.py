@@ -251,7 +251,8 @@ def test_held_load_steady_state(tuned: DirectEmaParams):
     assert direct.position_rad[-1] == pytest.approx(phi0, abs=1e-6)
     assert direct.input_power_W[-1] == pytest.approx(inverse.input_power_W[-1], rel=2e-4)
     # the start: the load first back-drives the surface, the controller brings it back
-    assert direct.gear_driving.min() == 0.0 and direct.gear_driving[-1] == 1.0
+    # (held: the rate is round-off, so the smooth driving blend sits at 1 to within 1e-9)
+    assert direct.gear_driving.min() == 0.0 and direct.gear_driving[-1] == pytest.approx(1.0, abs=1e-9)
 
 
 def test_back_driven_ramp_steady_state(tuned: DirectEmaParams):
