@@ -21,6 +21,7 @@ from powergraph.nodes.base import (
     voltage_of,
 )
 from powergraph.nodes.laws.electromechanical import EmaState, ema_input_power, ema_inverse
+from powergraph.nodes.limits import LimitCheck, extrema
 from powergraph.nodes.signals import SignalValue
 from powergraph.schema.base import Strict
 from powergraph.schema.nodes import ConsumerParams, ElectricalInputParams, NodeParams
@@ -95,6 +96,13 @@ class MotorParams(Strict):
     torque_constant_Nm_per_A: PositiveFloat
     inertia_kgm2: NonNegativeFloat
     viscous_Nms_per_rad: NonNegativeFloat = 0.0
+    max_current_A: PositiveFloat | None = Field(
+        None, description="current limit of the motor and its drive, A (|I| above it is reported "
+                          "as a violation: the actuator cannot produce the torque)")
+    max_voltage_V: PositiveFloat | None = Field(
+        None, description="highest motor voltage the drive can apply (about its DC-link "
+                          "voltage), V (|U| above it is reported: the actuator cannot reach the "
+                          "speed)")
 
 
 class GearParams(Strict):
@@ -183,6 +191,26 @@ class Ema(ElectricalConsumer):
 
         names = [*EMA_VARIABLES, *(["supply_current_A"] if voltage is not None else [])]
         return Flow(power, variables=LazyVariables(names, histories))
+
+    def limit_checks(self, flow: Flow, output_W: np.ndarray) -> list[LimitCheck]:
+        """``motor.max_current_A`` and ``motor.max_voltage_V`` against |I| and |U| (these
+        checks form the actuator's histories, so they run only when the limits are given)."""
+        checks = super().limit_checks(flow, output_W)
+        motor = self.params.motor
+        for key, limit, quantity, kind, what in (
+                ("current_A", motor.max_current_A, "motor current", "current",
+                 "the drive's current limit"),
+                ("motor_voltage_V", motor.max_voltage_V, "motor voltage", "voltage",
+                 "the most the drive can apply")):
+            if limit is None:
+                continue
+            low, high = extrema(flow.variables[key])
+            if max(high, -low) > limit:
+                checks.append(LimitCheck(
+                    kind, quantity, "A" if kind == "current" else "V",
+                    np.abs(flow.variables[key]), limit,
+                    "{quantity} {value} needed, " + what + " {limit} (margin {margin})"))
+        return checks
 
 
 EMA_VARIABLES = ("current_A", "motor_voltage_V", "motor_torque_Nm", "motor_speed_rad_per_s",

@@ -301,3 +301,38 @@ def test_time_varying_limit_and_tolerance():
     (125e3, "W", "125 kW"), (453.15, "K", "453 K"), (0.0, "W", "0 W")])
 def test_format_quantity(value, unit, text):
     assert format_quantity(value, unit) == text
+
+
+# ---------------------------------------------------------------- EMA motor current and voltage
+
+EMA = head("ema") + """\
+  eng: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  gen: {type: generator, from: eng, kind: dc, voltage_V: 270, efficiency: 0.9}
+  aileron:
+    type: aileron_ema
+    from: gen
+    motor: {max_current_A: CURRENT, max_voltage_V: VOLTAGE}
+    profile: {position_rad: 0.1, hinge_moment_Nm: 1000}
+"""
+# held load (φ̇ = φ̈ = 0): τ_m = 1000 / (160 · 0.9) = 6.944 N·m, I = 6.944 / 0.35 = 19.84 A,
+# U = R·I = 0.4 · 19.84 = 7.937 V
+HELD_A = 1000 / (160 * 0.9) / 0.35
+
+
+def test_ema_current_and_voltage_limits(write):
+    result = solve(write, EMA.replace("CURRENT", "15").replace("VOLTAGE", "5"))
+    current, voltage = result.violations
+    assert (current.kind, current.unit, current.limit) == ("current", "A", 15)
+    assert current.worst == pytest.approx(HELD_A, rel=1e-9)
+    assert current.message == ("motor current 19.8 A needed, the drive's current limit 15 A "
+                               "(margin −4.84 A)")
+    assert (voltage.kind, voltage.unit, voltage.limit) == ("voltage", "V", 5)
+    assert voltage.worst == pytest.approx(0.4 * HELD_A, rel=1e-9)
+
+
+def test_ema_within_its_drive_limits_is_silent(write):
+    assert solve(write, EMA.replace("CURRENT", "25").replace("VOLTAGE", "270")).violations == []
+    # without the limits the histories are not even formed
+    result = solve(write, EMA.replace("    motor: {max_current_A: CURRENT, max_voltage_V: VOLTAGE}\n",
+                                      ""))
+    assert result.violations == [] and result.nodes["aileron"].variables._values is None
