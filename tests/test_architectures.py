@@ -105,7 +105,10 @@ def test_energy_balance_closes(solved, key):
 @pytest.mark.parametrize("key", list(FILES))
 def test_nominal_flight_exceeds_no_rating(solved, key):
     _, result = solved[key]
-    assert result.violations == []
+    # no limit a node knows (docs/design.md "Limits and violations") is exceeded: ratings,
+    # pressures, pump flows, efficiency-map ranges (the 787-like and all-electric generators'
+    # maps start at 5 % load for this, docs/architectures.md), SOC...
+    assert result.violations == [] and result.violation_summary() == []
     for name, node in result.nodes.items():
         for flag in ("flow_limit_exceeded", "pressure_limit_exceeded", "drop_exceeded"):
             assert not np.any(node.variables.get(flag, 0.0)), (name, flag)
