@@ -391,3 +391,16 @@ def test_ptu_takes_over_after_an_edp_failure(write, solved):
     scale = max(float(np.abs(result.power(n)).max()) for n in result.nodes)
     assert np.abs(result.energy_balance_W()).max() <= 1e-9 * scale
     assert result.violations == []
+
+
+@pytest.mark.parametrize(("key", "generator", "seconds"), [
+    ("more_electric", "gen_left.generator_2", 420), ("all_electric", "gen_right.generator_2", 829)])
+def test_generators_below_ten_percent_load_are_on_their_maps(solved, key, generator, seconds):
+    # docs/architectures.md: these generators run at 8-10 % load for a while (the reason their
+    # maps start at 5 %); on the 0.1 s grid every such point counts one step
+    arch, result = solved[key]
+    node = arch.nodes[generator]
+    fraction = result.nodes[generator].output_W / node.rating_W
+    low = (fraction > 0) & (fraction < 0.1)
+    assert low.sum() * 0.1 == pytest.approx(seconds, abs=1)
+    assert fraction[low].min() > node.efficiency.map.load_fraction[0] == 0.05
