@@ -95,3 +95,31 @@ def test_a_clean_run_prints_no_limit_block(write):
     assert "limits exceeded" not in text
     data = json.loads(CliRunner().invoke(main, ["solve", path, "--json"]).output)
     assert data["violations"] == [] and data["violation_summary"] == []
+
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@given(st.lists(st.floats(-5, 5, allow_nan=False), min_size=2, max_size=60),  # a grid: 2+ points
+       st.floats(-4, 4, allow_nan=False))
+def test_summary_duration_is_the_exceeded_points_times_the_step(values, limit):
+    import numpy as np
+
+    from powergraph.nodes.limits import LimitCheck
+    from powergraph.solver.violations import LIMIT_RTOL, check_violations
+
+    time = np.arange(len(values)) * 0.5
+    value = np.asarray(values)
+    check = LimitCheck("k", "q", "W", value, limit, "{quantity} {value}")
+    found = check_violations("n", check, time, value.shape)
+    exceeded = value - limit > LIMIT_RTOL * abs(limit)
+    runs = int(np.sum(np.diff(np.concatenate([[0], exceeded.astype(int)])) == 1))
+    assert len(found) == runs
+    if found:
+        (s,) = summarise(found, time=time)
+        assert s.intervals == runs
+        assert s.duration_s == pytest.approx(exceeded.sum() * 0.5)
+        assert s.worst == value[exceeded].max() and s.margin == limit - value[exceeded].max()
+        assert all(v.start_s <= v.worst_s <= v.stop_s for v in found)
