@@ -260,9 +260,9 @@ def _violations(network: Network, ctx: SolveContext, final: _Pass,
         checks = node.limit_checks(final.flows[name], final.outputs[name])
         if name in limits:
             checks.append(LimitCheck(
-                "soc_limit", "share of the demand met", "", limits[name], 1.0 - RATIO_TOLERANCE,
-                "state of charge at its limit: {value} of the demand met, the other feeders "
-                "took over", sense="min"))
+                "soc_limit", "share of the demand delivered", "", limits[name], 1.0 - RATIO_TOLERANCE,
+                "state of charge at its limit: it delivers {value} of its share of the demand, "
+                "the rest falls to its co-feeders (or is unserved)", sense="min"))
         if name in unserved:
             missing = np.abs(unserved[name])
             checks.append(LimitCheck("unserved", "unserved power", "W", missing, 0.0,
