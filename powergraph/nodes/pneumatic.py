@@ -208,8 +208,22 @@ class Precooler(PneumaticConverter):
                                   self.params.outlet_temperature_K).value
             variables["temperature_excess_K"] = as_array(
                 ctx, np.maximum(variables["outlet_temperature_K"] - setpoint, 0.0))
+            variables["setpoint_temperature_K"] = as_array(ctx, setpoint)
         flow.variables = variables
         return flow
+
+    def limit_checks(self, flow: Flow, output_W: Array) -> list[LimitCheck]:
+        """With an effectiveness: the outlet above its set point where air flows (the heat
+        exchanger cannot cool the bleed air enough)."""
+        checks = super().limit_checks(flow, output_W)
+        v = flow.variables
+        if "temperature_excess_K" in v and extrema(v["temperature_excess_K"])[1] > 0:
+            checks.append(LimitCheck(
+                "outlet_temperature", "outlet temperature", "K", v["outlet_temperature_K"],
+                v["setpoint_temperature_K"], "{quantity} {value}, above its set point {limit} "
+                "(margin {margin}): the effectiveness limits the cooling",
+                where=np.asarray(v["mass_flow_kg_per_s"]) > 0))
+        return checks
 
 
 class BleedValveParams(PressureLossParams):

@@ -336,3 +336,27 @@ def test_ema_within_its_drive_limits_is_silent(write):
     result = solve(write, EMA.replace("    motor: {max_current_A: CURRENT, max_voltage_V: VOLTAGE}\n",
                                       ""))
     assert result.violations == [] and result.nodes["aileron"].variables._values is None
+
+
+# ---------------------------------------------------------------- precooler outlet temperature
+
+PRECOOLER = head("precooler") + """\
+  eng: {type: engine, shaft_sfc_kg_per_kWh: 0.15, bleed_pressure_Pa: 3.0e5, bleed_temperature_K: 680}
+  pc: {type: precooler, from: eng, outlet_temperature_K: 473, effectiveness: EPS,
+       coolant_temperature_K: 300}
+  pack: {type: ecs_pack, from: pc, mass_flow_kg_per_s: FLOW}
+"""
+
+
+def test_precooler_that_cannot_reach_its_set_point(write):
+    # T_out = max(473, 680 − 0.5·(680 − 300)) = 490 K: 17 K above the set point
+    result = solve(write, PRECOOLER.replace("EPS", "0.5").replace("FLOW", "0.5"))
+    (v,) = result.violations
+    assert (v.node, v.kind, v.unit) == ("pc", "outlet_temperature", "K")
+    assert (v.worst, v.limit, v.margin) == (pytest.approx(490), 473, pytest.approx(-17))
+
+
+def test_precooler_reaching_its_set_point_or_without_flow_is_silent(write):
+    # 680 − 0.6·380 = 452 K < 473 K: the set point is reached
+    assert solve(write, PRECOOLER.replace("EPS", "0.6").replace("FLOW", "0.5")).violations == []
+    assert solve(write, PRECOOLER.replace("EPS", "0.5").replace("FLOW", "0")).violations == []
