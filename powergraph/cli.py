@@ -312,6 +312,10 @@ def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
     for engine, s in summary["fuel_kg"].items():
         rows.append([f"fuel {engine}", "kg", *(f"{s[k]:.5g}" for k in
                                                ("mean", "std", "p2_5", "p50", "p97_5"))])
+    for cause, s in summary.get("fuel_penalty_kg", {}).items():
+        if cause != "total":
+            rows.append([f"fuel by cause: {cause}", "kg",
+                         *(f"{s[k]:.5g}" for k in ("mean", "std", "p2_5", "p50", "p97_5"))])
     lines.append(_table(header, rows, "<<>>>>>"))
     sensitivity = summary.get("sensitivity")
     if sensitivity:

@@ -185,6 +185,21 @@ def _node_plot_list(result: Result, node_plots: str | Sequence[str]) -> list[str
     return names
 
 
+def _fuel_by_cause(summary: dict[str, Any]) -> str:
+    """The extra fuel by cause (Scholz et al.): flight total and per phase, with the notes."""
+    penalty = summary.get("fuel_penalty_kg", {})
+    causes = [c for c in penalty if c != "total"]
+    header = [("", False), *((f"{c} kg", True) for c in causes), ("total kg", True)]
+    rows = [["<b>flight</b>", *(_kg(penalty[c]) for c in [*causes, "total"])]]
+    rows += [[_e(phase), *(_kg(t[c]) for c in [*causes, "total"])]
+             for phase, t in summary.get("fuel_penalty_by_phase", {}).items()]
+    notes = "".join(f'<p class="note">{_e(n)}</p>' for n in summary.get("notes", []))
+    return ("<h4>By cause</h4>" + _table(header, rows)
+            + f'<p class="note">System mass {summary.get("system_mass_kg", 0.0):,.0f} kg. Drag: '
+            "momentum drag of outside air taken on board; mass: carrying the systems' mass "
+            "(Breguet); both priced by the engines' TSFC (Scholz et al.).</p>" + notes)
+
+
 def _architecture_section(index: int, arch: ArchitectureBase, result: Result, window_s: float,
                           node_plots: str | Sequence[str], figures: bool) -> tuple[str, dict[str, Any]]:
     from powergraph.analysis import plots
@@ -220,6 +235,7 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
     parts.append(_table([("engine", False), ("extra fuel kg", True)],
                         [[_e(k) if k != "total" else "<b>total</b>", _kg(v)]
                          for k, v in fuel.items()]))
+    parts.append(_fuel_by_cause(summary))
     parts.append("<h3>Limits exceeded</h3>")
     parts.append(_violations(summary))
     if figures:

@@ -59,6 +59,11 @@ class Plan:
         return start, min(self.samples, start + self.chunk_size)
 
 
+CAUSE_PREFIX = "cause:"
+"""Key prefix of the fuel by cause (``cause:shaft``...) beside the engines' fuel in a chunk
+(no node name holds a colon)."""
+
+
 def default_chunk_size(points: int) -> int:
     """Samples per chunk for a grid of ``points``: about 10⁵ elements per array, 1 to 256."""
     return int(np.clip(TARGET_CHUNK_ELEMENTS // max(points, 1), 1, 256))
@@ -73,7 +78,7 @@ class Chunk:
     stop: int
     values: np.ndarray  # (S, parameters)
     criteria: dict[str, dict[str, np.ndarray]]  # node → criterion → (S,)
-    fuel_kg: dict[str, np.ndarray]  # engine (and "total") → (S,)
+    fuel_kg: dict[str, np.ndarray]  # engine (and "total"), CAUSE_PREFIX + cause → (S,)
     exceeded: dict[str, np.ndarray]  # rated node → (S,) bool
     bands: dict[str, np.ndarray]  # node → (S, points) float32
 
@@ -149,6 +154,8 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
         table = node_criteria(time_s, np.broadcast_to(result.power(name), shape), plan.window_s)
         criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
     fuel = {k: np.broadcast_to(v, (size,)).copy() for k, v in result.fuel_kg().items()}
+    fuel |= {f"{CAUSE_PREFIX}{k}": np.broadcast_to(v, (size,)).copy()
+             for k, v in result.fuel_penalty_kg().items()}
     exceeded = {}
     for name, node in network.nodes.items():
         rating = node.rating_W()

@@ -7,6 +7,7 @@ from typing import Any
 from powergraph.analysis.breakdown import domain_criteria, phase_criteria
 from powergraph.analysis.criteria import CRITERIA as CRITERIA_KEYS
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.penalties import CAUSES as PENALTY_CAUSES
 from powergraph.solver.result import Result
 
 
@@ -23,6 +24,7 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
         "types": {name: r.type for name, r in result.nodes.items()},
         "roles": {name: r.role for name, r in result.nodes.items()},
         "fuel_kg": {k: float(v) for k, v in result.fuel_kg().items()},
+        **fuel_penalty_summary(result),
         "domains": {domain: {k: float(v[k]) for k in CRITERIA_KEYS}
                     for domain, v in domain_criteria(result, window_s).items()},
         **({"phases": {phase: {node: {k: float(c[k]) for k in CRITERIA_KEYS}
@@ -35,6 +37,44 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
             for v in result.violations
         ],
     }
+
+
+def fuel_penalty_summary(result: Result) -> dict[str, Any]:
+    """``fuel_penalty_kg`` (by cause, summing to ``fuel_kg.total``), per engine, per phase, the
+    system mass and the notes (what drag and mass pricing lacks)."""
+    def floats(table: dict[str, Any]) -> dict[str, float]:
+        return {k: float(v) for k, v in table.items()}
+
+    out: dict[str, Any] = {
+        "fuel_penalty_kg": floats(result.fuel_penalty_kg()),
+        "fuel_penalty_by_engine": {e: floats(t) for e, t in result.fuel_penalty_by_engine().items()},
+        "system_mass_kg": float(result.system_mass_kg),
+        "notes": list(result.notes),
+    }
+    if result.phases:
+        out["fuel_penalty_by_phase"] = {p: floats(t)
+                                        for p, t in result.fuel_penalty_by_phase().items()}
+    return out
+
+
+def fuel_penalty_lines(summary: dict[str, Any]) -> list[str]:
+    """The fuel by cause as text: one line of causes, one per phase, the notes."""
+    penalty = summary.get("fuel_penalty_kg")
+    if not penalty:
+        return []
+    total = penalty["total"]
+
+    def causes(table: dict[str, float]) -> str:
+        return ", ".join(f"{c} {table[c]:.4g} kg" + (f" ({100 * table[c] / total:.0f} %)"
+                                                     if total and table is penalty else "")
+                         for c in PENALTY_CAUSES)
+
+    lines = [f"fuel by cause: {causes(penalty)}; total {total:.4g} kg "
+             f"(system mass {summary.get('system_mass_kg', 0.0):,.0f} kg)"]
+    for phase, table in summary.get("fuel_penalty_by_phase", {}).items():
+        lines.append(f"  {phase}: {causes(table)}")
+    lines.extend(f"note: {n}" for n in summary.get("notes", []))
+    return lines
 
 
 def _table(header: list[str], rows: list[list[str]], align: str) -> str:
@@ -69,8 +109,8 @@ def criteria_table(summary: dict[str, Any], result: Result) -> str:
             f"{k} {v['average_W']:,.0f} W average / {v['peak_W']:,.0f} W peak"
             for k, v in domains.items()))
     fuel = summary["fuel_kg"]
-    lines.append("fuel for the offtakes: " + ", ".join(
-        f"{k} {v:.4g} kg" for k, v in fuel.items()))
+    lines.append("extra fuel: " + ", ".join(f"{k} {v:.4g} kg" for k, v in fuel.items()))
+    lines.extend(fuel_penalty_lines(summary))
     if summary["violations"]:
         lines.append("")
         lines.append("limits exceeded:")
@@ -89,7 +129,11 @@ def comparison_table(runs: list[dict[str, Any]], nodes: bool = False) -> str:
     def cell(value: float | None, scale: float = 1.0, fmt: str = ",.1f") -> str:
         return "" if value is None else format(value / scale, fmt)
 
-    rows.append(["fuel for the offtakes kg", *(cell(r["fuel_kg"]["total"], 1, ".2f") for r in runs)])
+    rows.append(["extra fuel kg", *(cell(r["fuel_kg"]["total"], 1, ".2f") for r in runs)])
+    for cause in PENALTY_CAUSES:
+        rows.append([f"  of which {cause} kg",
+                     *(cell(r.get("fuel_penalty_kg", {}).get(cause), 1, ".2f") for r in runs)])
+    rows.append(["system mass kg", *(cell(r.get("system_mass_kg"), 1, ",.0f") for r in runs)])
     domains: list[str] = []
     for r in runs:
         domains.extend(d for d in r.get("domains", {}) if d not in domains)
@@ -120,10 +164,14 @@ def sweep_table(records: list[dict[str, Any]], parameters: list[str]) -> str:
         return "no cases"
     engines = [k[len("fuel_kg."):] for k in records[0] if k.startswith("fuel_kg.")
                and k != "fuel_kg.total"]
-    header = [*parameters, *(f"{e} peak W" for e in engines), "extra fuel kg", "violations"]
+    causes = [c for c in PENALTY_CAUSES if f"fuel_penalty_kg.{c}" in records[0]]
+    header = [*parameters, *(f"{e} peak W" for e in engines), "extra fuel kg",
+              *(f"{c} kg" for c in causes), "violations"]
     rows = []
     for r in records:
         rows.append([str(r[p]) for p in parameters]
                     + [f"{r.get(f'{e}.peak_W', float('nan')):,.1f}" for e in engines]
-                    + [f"{r['fuel_kg.total']:.5g}", str(r["violations"])])
-    return _table(header, rows, "<" * len(parameters) + ">" * (len(engines) + 2))
+                    + [f"{r['fuel_kg.total']:.5g}"]
+                    + [f"{r[f'fuel_penalty_kg.{c}']:.4g}" for c in causes]
+                    + [str(r["violations"])])
+    return _table(header, rows, "<" * len(parameters) + ">" * (len(engines) + len(causes) + 2))

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 from scipy import stats as sps
 
-from powergraph.analysis.montecarlo import Run
+from powergraph.analysis.montecarlo import CAUSE_PREFIX, Run
 from powergraph.errors import ModelError
 from powergraph.schema.hints import did_you_mean
 from powergraph.solver.result import Result
@@ -104,7 +104,10 @@ class MonteCarloResult:
             "nodes": {node: {k: describe(self.run.criteria[node][k]) for k in SUMMARY_CRITERIA}
                       for node in self.run.criteria},
             "fuel_kg": {"total": describe(self.run.fuel_kg["total"]),
-                        **{k: describe(v) for k, v in self.run.fuel_kg.items() if k != "total"}},
+                        **{k: describe(v) for k, v in self.run.fuel_kg.items()
+                           if k != "total" and not k.startswith(CAUSE_PREFIX)}},
+            "fuel_penalty_kg": {k[len(CAUSE_PREFIX):]: describe(v)
+                                for k, v in self.run.fuel_kg.items() if k.startswith(CAUSE_PREFIX)},
             "rating_exceedance_probability": self.exceedance_probability(),
             **({"sensitivity": {node: {key: self.sobol_indices(node, key)
                                        for key in ("peak_W", "energy_J")}
@@ -190,7 +193,8 @@ class MonteCarloResult:
         columns += [(name, self.run.values[:, j]) for j, name in enumerate(self.parameter_names)]
         for node, table in self.run.criteria.items():
             columns += [(f"{node}.{k}", v) for k, v in table.items()]
-        columns += [(f"fuel_kg.{k}", v) for k, v in self.run.fuel_kg.items()]
+        columns += [(f"fuel_penalty_kg.{k[len(CAUSE_PREFIX):]}" if k.startswith(CAUSE_PREFIX)
+                     else f"fuel_kg.{k}", v) for k, v in self.run.fuel_kg.items()]
         with path.open("w", newline="") as handle:
             writer = csv.writer(handle)
             writer.writerow([name for name, _ in columns])

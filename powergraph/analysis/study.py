@@ -146,6 +146,8 @@ def run_case(arch: ArchitectureBase, case: Case, window_s: float) -> dict[str, A
             record[f"{node}.{key}"] = float(table[key])
     for engine, kg in result.fuel_kg().items():
         record[f"fuel_kg.{engine}"] = float(kg)
+    for cause, kg in result.fuel_penalty_kg().items():
+        record[f"fuel_penalty_kg.{cause}"] = float(kg)
     record["violations"] = len(result.violations)
     return record
 

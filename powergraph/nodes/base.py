@@ -26,6 +26,7 @@ from powergraph.nodes.laws.atmosphere import (
     isa_temperature_K,
     total_pressure_Pa,
     total_temperature_K,
+    true_airspeed_m_per_s,
 )
 from powergraph.nodes.signals import SignalValue, evaluate
 from powergraph.schema.nodes import NodeParams, register_params
@@ -110,10 +111,11 @@ class Ambient(NamedTuple):
 
     altitude_m: Array
     mach: Array
-    temperature_K: Array  # ISA static
+    temperature_K: Array  # ISA static (+ the mission's isa_offset_K)
     pressure_Pa: Array  # ISA static
     total_temperature_K: Array
     total_pressure_Pa: Array
+    true_airspeed_m_per_s: Array  # M·√(γ·R·T)
 
 
 class SolveContext:
@@ -170,11 +172,20 @@ class SolveContext:
                 mach = self.mission.profile("mach", t, float(t[0]))
             else:
                 altitude, mach = np.zeros(t.shape), np.zeros(t.shape)
-            temperature, pressure = isa_temperature_K(altitude), isa_pressure_Pa(altitude)
+            offset = self.mission.isa_offset_K if self.mission is not None else 0.0
+            temperature = isa_temperature_K(altitude) + offset
+            pressure = isa_pressure_Pa(altitude)
             self._ambient = Ambient(altitude, mach, temperature, pressure,
                                     total_temperature_K(temperature, mach),
-                                    total_pressure_Pa(pressure, mach))
+                                    total_pressure_Pa(pressure, mach),
+                                    true_airspeed_m_per_s(temperature, mach))
         return self._ambient
+
+    def icing(self) -> Array:
+        """The mission's exposure to icing conditions over time, 0/1 (0 without a mission)."""
+        if self.mission is None:
+            return np.zeros(self.time_s.shape)
+        return self.mission.icing_exposure(self.time_s, float(self.time_s[0]))
 
     def set_flow_uncertainty(self, node: str, alpha: Array, delta: Array) -> None:
         """Per-sample α and ΔI for a consumer's flow variable, shaped ``(*sample_shape, 1)``."""

@@ -14,6 +14,7 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_
 
 from powergraph.nodes.base import Effort, Flow, SolveContext, as_array, register, voltage_of
 from powergraph.nodes.consumers import ElectricalConsumer, ElectricalConsumerParams
+from powergraph.nodes.laws.atmosphere import ram_drag_N
 from powergraph.nodes.laws.ecs import (
     CABIN_8000FT_PA,
     cabin_pressure_Pa,
@@ -47,6 +48,9 @@ class EcsCompressorParams(ElectricalConsumerParams):
     intake_recovery: float = Field(
         1.0, ge=0, le=1, description="recovered fraction of the dynamic pressure at the intake "
                                      "(1: total pressure, 0: static)")
+    ram_air_kg_per_s: Signal | None = Field(
+        None, description="outside air through the pack's ram-air (heat exchanger) inlet, kg/s, "
+                          "besides the compressed air; both are priced as momentum drag")
     profile: CompressorProfile
 
 
@@ -59,7 +63,9 @@ class EcsCompressor(ElectricalConsumer):
     clipped at 1, unless ``profile.pressure_ratio`` gives it. Uncertainty acts on the supply
     current (I' = α·I + ΔI; at a fixed voltage α is the same as scaling the mass flow).
     Variables: ``current_A``, ``mass_flow_kg_per_s``, ``pressure_ratio``, ``inlet_temperature_K``,
-    ``outlet_temperature_K``, ``shaft_power_W``, ``drive_loss_W``.
+    ``outlet_temperature_K``, ``shaft_power_W``, ``drive_loss_W`` and ``ram_drag_N``, the momentum
+    drag (ṁ + ṁ_ram)·V_TAS of the outside air it takes on board (Scholz et al.), which a bleed
+    penalty from a cycle model already contains for bled air.
     """
 
     type_name = "ecs_compressor"
@@ -94,6 +100,12 @@ class EcsCompressor(ElectricalConsumer):
             "shaft_power_W": as_array(ctx, state.shaft_power_W),
             "drive_loss_W": as_array(ctx, state.electrical_power_W - state.shaft_power_W),
         }
+        intake = mdot
+        if p.ram_air_kg_per_s is not None:
+            ram = ctx.signal((*self.loc, "ram_air_kg_per_s"), p.ram_air_kg_per_s).value
+            variables["ram_air_kg_per_s"] = as_array(ctx, ram)
+            intake = mdot + ram
+        variables["ram_drag_N"] = as_array(ctx, ram_drag_N(intake, amb.true_airspeed_m_per_s))
         return Flow(power, variables=variables)
 
 
@@ -123,7 +135,9 @@ class PartingStrip(Strict):
 
 class IceProfile(Strict):
     # not `on`: YAML 1.1 reads an unquoted `on:` key as the boolean true
-    enabled: Signal = Field(description="1 where the system is switched on, 0 off (on where >= 0.5)")
+    enabled: Signal | None = Field(
+        None, description="1 where the system is switched on, 0 off (on where >= 0.5); default: "
+                          "on while the mission's icing exposure lasts (mission.icing)")
 
 
 class IceProtectionParams(ElectricalConsumerParams):
@@ -134,7 +148,7 @@ class IceProtectionParams(ElectricalConsumerParams):
     cyclic: CyclicDeicing | None = Field(
         None, description="cyclic de-icing of shed zones; continuous anti-icing without it")
     parting_strip: PartingStrip | None = None
-    profile: IceProfile
+    profile: IceProfile = Field(default_factory=IceProfile)
 
 
 @register
@@ -152,7 +166,8 @@ class IceProtection(ElectricalConsumer):
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params
-        on = ctx.signal((*self.loc, "profile", "enabled"), p.profile.enabled).value
+        on = (ctx.icing() if p.profile.enabled is None
+              else ctx.signal((*self.loc, "profile", "enabled"), p.profile.enabled).value)
         cyc = p.cyclic
         strip = p.parting_strip
         state = ice_protection_power(

@@ -35,6 +35,9 @@ class EngineParams(NodeParams):
         description="extra fuel per shaft energy taken off, kg/kWh (a signal: e.g. by phase)")
     bleed_fuel_ratio: Signal = Field(
         0.0, description="extra fuel mass flow per bleed mass flow, (kg/s)/(kg/s)")
+    tsfc_kg_per_N_s: Signal | None = Field(
+        None, description="thrust-specific fuel consumption, kg/(N·s) (a signal: e.g. by "
+                          "phase): prices the systems' drag and mass (fuel_penalty_kg)")
     speed_rad_per_s: Signal | None = Field(
         None, description="offtake shaft speed, rad/s (needed by nodes that use shaft speed)")
     bleed_pressure_Pa: Signal | None = Field(
@@ -42,7 +45,7 @@ class EngineParams(NodeParams):
     bleed_temperature_K: Signal | None = Field(
         None, description="bleed port temperature, K; needed when bleed air is drawn")
 
-    @field_validator("shaft_sfc_kg_per_kWh", "bleed_fuel_ratio")
+    @field_validator("shaft_sfc_kg_per_kWh", "bleed_fuel_ratio", "tsfc_kg_per_N_s")
     @classmethod
     def _non_negative(cls, value: Any) -> Any:
         if isinstance(value, (int, float)) and value < 0:
@@ -53,6 +56,11 @@ class EngineParams(NodeParams):
 @register
 class Engine(Node):
     """Shaft offtake P and bleed ṁ → extra fuel ṁ_f = sfc·P/3.6e6 + r_b·ṁ_bleed.
+
+    With ``tsfc_kg_per_N_s`` and the architecture's ``aircraft:``, the solver adds the fuel for
+    the systems' drag and mass (:mod:`powergraph.solver.penalties`) to ``fuel_kg_per_s``; the
+    causes are the variables ``shaft_fuel_kg_per_s``, ``bleed_fuel_kg_per_s`` (and
+    ``drag_fuel_kg_per_s``, ``mass_fuel_kg_per_s``, ``thrust_N`` when priced).
 
     Two output ports: the shaft (mechanical) and the bleed port (pneumatic, whose power is the
     enthalpy flow above ambient ṁ·c_p·(T_bleed − T_ambient)). The node's power is its shaft
@@ -113,6 +121,10 @@ class Engine(Node):
         if not all_finite(fuel):
             raise ModelError(FUEL_OVERFLOW, self.loc)
         variables["fuel_kg_per_s"] = as_array(ctx, fuel)
+        # the causes (powergraph.solver.penalties adds drag and mass to fuel_kg_per_s)
+        variables["shaft_fuel_kg_per_s"] = as_array(ctx, fuel_flow_kg_per_s(shaft, sfc))
+        variables["bleed_fuel_kg_per_s"] = as_array(ctx, fuel_flow_kg_per_s(0.0, 0.0, bleed_flow,
+                                                                            ratio))
         if p.speed_rad_per_s is not None:
             speed = ctx.signal((*self.loc, "speed_rad_per_s"), p.speed_rad_per_s).value
             with np.errstate(divide="ignore", invalid="ignore"):

@@ -49,6 +49,7 @@ from powergraph.nodes.base import (
     as_array,
     register,
 )
+from powergraph.nodes.laws.atmosphere import ram_drag_N
 from powergraph.nodes.laws.pneumatic import (
     consumer_mass_flow_kg_per_s,
     enthalpy_flow_W,
@@ -285,6 +286,9 @@ class EcsPackParams(PneumaticConsumerParams):
     mass_flow_kg_per_s: Signal = Field(
         description="bleed (fresh-air) mass flow through the pack, kg/s: a signal, e.g. by phase "
                     "{phase: {taxi_out: 0.45, cruise: 0.5}, default: 0.55}")
+    ram_air_kg_per_s: Signal | None = Field(
+        None, description="outside air through the pack's ram-air (heat exchanger) inlet, kg/s: "
+                          "priced as the momentum drag ram_drag_N = ṁ·V_TAS")
 
 
 @register
@@ -304,7 +308,13 @@ class EcsPack(PneumaticConsumer):
     def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
         flow = self.scheduled_flow(ctx, "mass_flow_kg_per_s", self.params.mass_flow_kg_per_s)
         mass_flow = consumer_mass_flow_kg_per_s(ctx.uncertain_flow(self.name, flow))
-        return self.draw(ctx, upstream, mass_flow)
+        result = self.draw(ctx, upstream, mass_flow)
+        if self.params.ram_air_kg_per_s is not None:
+            ram = self.scheduled_flow(ctx, "ram_air_kg_per_s", self.params.ram_air_kg_per_s)
+            result.variables = {
+                **result.variables, "ram_air_kg_per_s": as_array(ctx, ram),
+                "ram_drag_N": as_array(ctx, ram_drag_N(ram, ctx.ambient().true_airspeed_m_per_s))}
+        return result
 
 
 class WingAntiIceParams(PneumaticConsumerParams):
@@ -312,9 +322,10 @@ class WingAntiIceParams(PneumaticConsumerParams):
     mass_flow_kg_per_s: Signal = Field(
         description="hot-air mass flow while on, kg/s (both wings, or one per node)")
     # not `on`: YAML 1.1 (PyYAML) reads the key `on` as the boolean true
-    active: Signal = Field(
-        description="switch 0 (off) / 1 (on), in [0, 1] (a fraction: valve opening): e.g. "
-                    "{phase: {climb: 1, descent: 1}, default: 0}")
+    active: Signal | None = Field(
+        None, description="switch 0 (off) / 1 (on), in [0, 1] (a fraction: valve opening): e.g. "
+                          "{phase: {climb: 1, descent: 1}, default: 0}; default: on while the "
+                          "mission's icing exposure lasts (mission.icing), off without one")
 
 
 @register
@@ -333,7 +344,8 @@ class WingAntiIce(PneumaticConsumer):
     def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
         p = self.params
         flow = self.scheduled_flow(ctx, "mass_flow_kg_per_s", p.mass_flow_kg_per_s)
-        active = ctx.signal((*self.loc, "active"), p.active).value
+        active = (ctx.icing() if p.active is None
+                  else ctx.signal((*self.loc, "active"), p.active).value)
         mass_flow = _located((*self.loc, "active"), consumer_mass_flow_kg_per_s,
                              ctx.uncertain_flow(self.name, flow), active)
         result = self.draw(ctx, upstream, mass_flow)

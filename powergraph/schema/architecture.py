@@ -18,6 +18,7 @@ from pydantic import (
 from powergraph.schema.base import Strict
 from powergraph.schema.mission import Mission
 from powergraph.schema.nodes import PARAM_MODELS, QUALIFIED_NAME_PATTERN, NodeParams
+from powergraph.schema.signals import Signal
 
 FORMAT = "powergraph/1"
 MAX_POINTS = 20_000_000  # ~2 GB per 12 nodes at float64: beyond, use a coarser step
@@ -66,6 +67,23 @@ class TimeGrid(Strict):
         return grid
 
 
+class Aircraft(Strict):
+    """The airframe figures that price drag and mass in fuel (Scholz et al.; see
+    :mod:`powergraph.solver.penalties`): the lift-to-drag ratio over the flight and how the mass
+    is carried (Breguet, exponential or its first-order expansion)."""
+
+    description: str = ""
+    lift_to_drag: Signal = Field(
+        description="lift-to-drag ratio L/D (a signal, e.g. by phase); 0 where no mass penalty "
+                    "applies (on the ground)")
+    breguet: Literal["exponential", "first_order"] = Field(
+        "exponential", description="fuel to carry a mass m: m·(exp(∫k dt) − 1) (exponential "
+                                   "Breguet, the default) or m·∫k dt (first order), "
+                                   "k = g·TSFC/(L/D)")
+    references: dict[str, str] = Field(
+        default_factory=dict, description="source of each number taken from literature, by field")
+
+
 NodeName = Annotated[str, StringConstraints(pattern=QUALIFIED_NAME_PATTERN)]
 
 
@@ -82,6 +100,8 @@ class ArchitectureBase(Strict):
     mission: Mission | None = Field(
         None, description="flight phases (inline, or a mission file path relative to this file)")
     uncertain: bool = Field(False, description="turn every uncertainty block on")
+    aircraft: Aircraft | None = Field(
+        None, description="airframe figures pricing drag and system mass in fuel (lift_to_drag)")
 
     _source: Any = PrivateAttr(default=None)
     _path: Any = PrivateAttr(default=None)

@@ -46,15 +46,23 @@ def _iter_value(value: Any, loc: Loc) -> Iterator[tuple[Loc, Any]]:
             yield from _iter_value(v, (*loc, i))
 
 
+def architecture_signals(arch: ArchitectureBase) -> Iterator[tuple[Loc, Any]]:
+    """Every non-constant signal of the nodes and of the ``aircraft:`` block, located."""
+    for name, node in arch.nodes.items():
+        yield from iter_signals(node, ("nodes", name))
+    aircraft = getattr(arch, "aircraft", None)
+    if aircraft is not None:
+        yield from iter_signals(aircraft, ("aircraft",))
+
+
 def check_signal_coverage(arch: ArchitectureBase) -> list[Problem]:
     """Tables and CSV columns with ``extrapolation: error`` must cover the whole time grid."""
     problems = []
-    for name, node in arch.nodes.items():
-        for loc, signal in iter_signals(node, ("nodes", name)):
-            message = coverage_problem(signal, arch.time.start_s, arch.time.stop)
-            if message:
-                problems.append(arch.source.problem(message, loc) if arch.source else
-                                Problem(message, loc))
+    for loc, signal in architecture_signals(arch):
+        message = coverage_problem(signal, arch.time.start_s, arch.time.stop)
+        if message:
+            problems.append(arch.source.problem(message, loc) if arch.source else
+                            Problem(message, loc))
     return problems
 
 
@@ -67,32 +75,31 @@ def bind_phases(arch: ArchitectureBase) -> list[Problem]:
     phases = arch.phases()
     names = [name for name, _, _ in phases]
     problems = []
-    for name, node in arch.nodes.items():
-        for loc, signal in iter_signals(node, ("nodes", name)):
-            if isinstance(signal, FlightControlSignal):
-                if arch.mission is None:
-                    problems.append(_problem(arch, "a {flight_controls: ...} signal needs a "
-                                                   "mission: add 'mission:' to the architecture", loc))
-                signal.bind(arch.mission, arch.time.start_s)
-                continue
-            if not isinstance(signal, PhaseSignal):
-                continue
-            if not phases:
-                problems.append(_problem(arch, "a {phase: ...} signal needs a mission: add "
-                                               "'mission:' to the architecture", loc))
-                continue
-            for phase in signal.phase:
-                if phase not in names:
-                    problems.append(_problem(
-                        arch, f"no phase '{phase}' in the mission{did_you_mean(phase, names)} "
-                              f"(phases: {', '.join(names)})", (*loc, "phase", phase)))
-            if signal.default is None:
-                missing = [n for n in names if n not in signal.phase]
-                if missing:
-                    problems.append(_problem(
-                        arch, f"no value for phase(s) {', '.join(missing)}: list them or give "
-                              "'default'", (*loc, "phase")))
-            signal.bind(phases)
+    for loc, signal in architecture_signals(arch):
+        if isinstance(signal, FlightControlSignal):
+            if arch.mission is None:
+                problems.append(_problem(arch, "a {flight_controls: ...} signal needs a "
+                                               "mission: add 'mission:' to the architecture", loc))
+            signal.bind(arch.mission, arch.time.start_s)
+            continue
+        if not isinstance(signal, PhaseSignal):
+            continue
+        if not phases:
+            problems.append(_problem(arch, "a {phase: ...} signal needs a mission: add "
+                                           "'mission:' to the architecture", loc))
+            continue
+        for phase in signal.phase:
+            if phase not in names:
+                problems.append(_problem(
+                    arch, f"no phase '{phase}' in the mission{did_you_mean(phase, names)} "
+                          f"(phases: {', '.join(names)})", (*loc, "phase", phase)))
+        if signal.default is None:
+            missing = [n for n in names if n not in signal.phase]
+            if missing:
+                problems.append(_problem(
+                    arch, f"no value for phase(s) {', '.join(missing)}: list them or give "
+                          "'default'", (*loc, "phase")))
+        signal.bind(phases)
     return problems
 
 

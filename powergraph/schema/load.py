@@ -178,8 +178,9 @@ def _merge_architectures(base: dict[str, Any], base_smap: SourceMap, over: dict[
                     smap.update(over_smap.moved(loc, loc))
                     if loc in over_smap.keys:
                         smap.keys[loc] = over_smap.keys[loc]
-        elif key == "time" and isinstance(value, dict) and isinstance(merged.get("time"), dict):
-            deep_merge(merged["time"], value, ("time",), smap, over_smap)
+        elif (key in ("time", "mission", "aircraft") and isinstance(value, dict)
+              and isinstance(merged.get(key), dict)):
+            deep_merge(merged[key], value, (key,), smap, over_smap)
         elif key == "library" and isinstance(value, list) and isinstance(merged.get("library"), list):
             merged["library"] = merged["library"] + value
         else:

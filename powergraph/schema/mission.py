@@ -10,6 +10,15 @@ no hand-made per-second profile::
         - {name: taxi_out, duration_s: 600}
         - {name: climb, duration_s: 1500, altitude_m: [0, 10668], mach: [0.3, 0.78]}
         - {name: cruise, duration_s: 3600, altitude_m: 10668, mach: 0.78}
+
+Two scenario options belong to the mission, not to the systems: ``isa_offset_K`` (a hot or cold
+day, ISA + ΔT at every altitude, pressure altitudes unchanged) and ``icing`` (the exposure to
+icing conditions: the phases and the altitude band flown in icing clouds). Ice protection whose
+switch is not given follows the exposure::
+
+    mission:
+      isa_offset_K: 15                                     # ISA + 15 K (hot day)
+      icing: {phases: [climb, descent], altitude_m: [600, 4500]}
 """
 
 from __future__ import annotations
@@ -41,11 +50,33 @@ class Phase(Strict):
         return (value[0], value[1]) if isinstance(value, list) else (value, value)
 
 
+class Icing(Strict):
+    """Exposure to icing conditions: in the listed phases, within the altitude band (whole
+    phases without a band). Typical layered icing clouds lie between the ground and about
+    FL220 (CS-25 Appendix C continuous maximum icing: up to 22 000 ft)."""
+
+    phases: list[PhaseName] = Field(min_length=1, description="phases flown (partly) in icing")
+    altitude_m: Annotated[list[float], Field(min_length=2, max_length=2)] | None = Field(
+        None, description="[lowest, highest] altitude of the icing layer, m (default: any)")
+
+    @model_validator(mode="after")
+    def _band(self) -> Icing:
+        if self.altitude_m is not None and not self.altitude_m[0] < self.altitude_m[1]:
+            raise ValueError(f"icing altitude_m {self.altitude_m}: give [lowest, highest]")
+        return self
+
+
 class Mission(Strict):
     """The phases of a flight, in order, starting at the architecture's ``time.start_s``."""
 
     description: str = ""
     phases: list[Phase] = Field(min_length=1)
+    isa_offset_K: float = Field(
+        0.0, ge=-60, le=60, description="day temperature offset from ISA, K (hot day > 0, cold "
+                                        "day < 0), at every altitude")
+    icing: Icing | None = Field(
+        None, description="exposure to icing conditions (none by default): ice protection "
+                          "without its own switch follows it")
 
     @model_validator(mode="after")
     def _unique(self) -> Mission:
@@ -54,7 +85,26 @@ class Mission(Strict):
             if phase.name in seen:
                 raise ValueError(f"phase '{phase.name}' is given twice; phase names are unique")
             seen.add(phase.name)
+        if self.icing is not None:
+            for name in self.icing.phases:
+                if name not in seen:
+                    raise ValueError(f"icing: no phase '{name}' in the mission (phases: "
+                                     f"{', '.join(p.name for p in self.phases)})")
         return self
+
+    def icing_exposure(self, time_s: np.ndarray, start_s: float = 0.0) -> np.ndarray:
+        """1 where the flight is in icing conditions, 0 elsewhere (all 0 without ``icing``)."""
+        out = np.zeros(np.shape(time_s))
+        if self.icing is None:
+            return out
+        altitude = self.profile("altitude_m", time_s, start_s)
+        band = self.icing.altitude_m
+        inside = (np.ones(out.shape, dtype=bool) if band is None
+                  else (altitude >= band[0]) & (altitude <= band[1]))
+        for name, t0, t1 in self.boundaries(start_s):
+            if name in self.icing.phases:
+                out[(time_s >= t0) & (time_s <= t1) & inside] = 1.0
+        return out
 
     @property
     def duration_s(self) -> float:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import ConfigDict, Field, PositiveFloat, field_validator
+from pydantic import ConfigDict, Field, NonNegativeFloat, PositiveFloat, field_validator
 
 from powergraph.schema.base import Strict
 from powergraph.schema.signals import Signal
@@ -31,6 +31,9 @@ class NodeParams(Strict):
     description: str = ""
     references: dict[str, str] = Field(
         default_factory=dict, description="source of each number taken from literature, by field")
+    mass_kg: NonNegativeFloat | None = Field(
+        None, description="installed mass of the component, kg (priced in fuel with the "
+                          "architecture's aircraft: lift_to_drag and the engines' tsfc)")
 
 
 class FedParams(NodeParams):

@@ -69,6 +69,8 @@ class Result:
     violations: list[Violation] = field(default_factory=list)
     sample_shape: tuple[int, ...] = ()
     phases: list[tuple[str, float, float]] = field(default_factory=list)  # mission phases
+    notes: list[str] = field(default_factory=list)  # e.g. what drag and mass pricing lacks
+    system_mass_kg: float = 0.0  # Σ mass_kg of the nodes (priced by the mass penalty)
 
     # ------------------------------------------------------------------ access
     def _node(self, name: str) -> NodeResult:
@@ -120,6 +122,59 @@ class Result:
             out[engine] = _scalar(burnt)
         out["total"] = _scalar(sum((np.asarray(v) for v in out.values()), np.asarray(0.0)))
         return out
+
+    def _burnt(self, flow: Any, start_s: float | None = None,
+               stop_s: float | None = None) -> Any:
+        """∫ flow dt over [start_s, stop_s] (the whole grid by default), kg (trapezoid rule,
+        linear in time between grid points at the ends)."""
+        t = self.time
+        q = np.broadcast_to(np.asarray(flow, dtype=float), (*self.sample_shape, t.size))
+        if start_s is None and stop_s is None:
+            return _scalar(np.trapezoid(q, t, axis=-1))
+        cumulative = np.concatenate(
+            [np.zeros((*q.shape[:-1], 1)),
+             np.cumsum(0.5 * (q[..., 1:] + q[..., :-1]) * np.diff(t), axis=-1)], axis=-1)
+
+        def at(time: float) -> Array:
+            k = int(np.clip(np.searchsorted(t, time, side="right") - 1, 0, t.size - 2))
+            w = float(np.clip((time - t[k]) / (t[k + 1] - t[k]), 0.0, 1.0))
+            return cumulative[..., k] * (1 - w) + cumulative[..., k + 1] * w
+
+        return _scalar(at(t[-1] if stop_s is None else stop_s) - at(t[0] if start_s is None
+                                                                     else start_s))
+
+    def fuel_penalty_by_engine(self, start_s: float | None = None,
+                               stop_s: float | None = None) -> dict[str, dict[str, Any]]:
+        """Per engine and APU: extra fuel by cause (shaft, bleed, drag, mass, apu) and its total,
+        kg, over the flight or [start_s, stop_s]; the causes sum to :meth:`fuel_kg`."""
+        from powergraph.solver.penalties import CAUSES, cause_flows
+
+        out: dict[str, dict[str, Any]] = {}
+        for engine in self.engines:
+            flows = cause_flows(self, engine)
+            table = {c: self._burnt(flows[c], start_s, stop_s) if c in flows else 0.0
+                     for c in CAUSES}
+            table["total"] = _scalar(sum((np.asarray(v) for v in table.values()), np.asarray(0.0)))
+            out[engine] = table
+        return out
+
+    def fuel_penalty_kg(self, start_s: float | None = None,
+                        stop_s: float | None = None) -> dict[str, Any]:
+        """Extra fuel by cause over the flight (or [start_s, stop_s]), kg: ``shaft``, ``bleed``
+        (the offtakes), ``drag`` (ram drag of outside air taken on board), ``mass`` (carrying
+        the systems' mass), ``apu`` (the APU's own burn) and ``total`` (= fuel_kg()["total"])."""
+        from powergraph.solver.penalties import CAUSES
+
+        engines = self.fuel_penalty_by_engine(start_s, stop_s)
+        out: dict[str, Any] = {}
+        for cause in (*CAUSES, "total"):
+            out[cause] = _scalar(sum((np.asarray(t[cause]) for t in engines.values()),
+                                     np.asarray(0.0)))
+        return out
+
+    def fuel_penalty_by_phase(self) -> dict[str, dict[str, Any]]:
+        """Extra fuel by cause in each mission phase, kg (empty without a mission)."""
+        return {name: self.fuel_penalty_kg(t0, t1) for name, t0, t1 in self.phases}
 
     # ------------------------------------------------------------------ criteria
     def criteria(self, window_s: float = 1.0) -> dict[str, dict[str, Any]]:

@@ -18,6 +18,7 @@ from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite, 
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
+from powergraph.solver.penalties import apply_fuel_penalties
 from powergraph.solver.result import NodeResult, Result, Violation
 
 if TYPE_CHECKING:
@@ -236,6 +237,7 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         sample_shape=ctx.sample_shape,
     )
     result.violations = _violations(network, ctx, result, limits)
+    apply_fuel_penalties(network, ctx, result)
     return result
 
 

@@ -47,3 +47,31 @@ def total_pressure_Pa(static_Pa: ArrayLike, mach: ArrayLike) -> np.ndarray:
     """Stagnation pressure p_t = p·(1 + (γ−1)/2·M²)^(γ/(γ−1)), Pa."""
     factor = 1.0 + 0.5 * (GAMMA_AIR - 1.0) * np.asarray(mach) ** 2
     return np.asarray(static_Pa) * factor ** (GAMMA_AIR / (GAMMA_AIR - 1.0))
+
+
+def speed_of_sound_m_per_s(static_K: ArrayLike) -> np.ndarray:
+    """Speed of sound a = √(γ·R·T), m/s."""
+    return np.sqrt(GAMMA_AIR * R_AIR * np.asarray(static_K, dtype=float))
+
+
+def true_airspeed_m_per_s(static_K: ArrayLike, mach: ArrayLike) -> np.ndarray:
+    """True airspeed V_TAS = M·√(γ·R·T), m/s (T the static temperature of the day, K)."""
+    return np.asarray(mach, dtype=float) * speed_of_sound_m_per_s(static_K)
+
+
+def ram_drag_N(mass_flow_kg_per_s: ArrayLike, true_airspeed: ArrayLike) -> np.ndarray:
+    """Momentum (ram) drag of outside air taken on board, D = ṁ·V_TAS, N.
+
+    The air is brought to rest relative to the aircraft: its momentum ṁ·V is lost (an upper
+    bound: whatever exit thrust the air recovers is not credited). Scholz et al., "Evaluation of
+    the fuel penalties of aircraft systems" (see shared/REFERENCES.md).
+
+    Parameters
+    ----------
+    mass_flow_kg_per_s : array_like
+        ṁ ≥ 0, outside air taken on board, kg/s (negative values count as 0).
+    true_airspeed : array_like
+        V_TAS, true airspeed, m/s.
+    """
+    return np.maximum(np.asarray(mass_flow_kg_per_s, dtype=float), 0.0) * np.asarray(
+        true_airspeed, dtype=float)
