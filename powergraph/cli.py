@@ -242,6 +242,52 @@ def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, 
     click.echo(str(path))
 
 
+def _parse_margins(values: tuple[str, ...]) -> float | dict[str, float]:
+    """``--margin 0.25`` (every class) and ``--margin generator=0.3`` (one class)."""
+    from powergraph.analysis.sizing import DEFAULT_MARGIN
+
+    margins: dict[str, float] = {"default": DEFAULT_MARGIN}
+    for value in values:
+        key, _, number = value.rpartition("=")
+        try:
+            margins[key or "default"] = float(number)
+        except ValueError:
+            raise click.UsageError(f"--margin takes NUMBER or CLASS=NUMBER, not '{value}'") from None
+    return margins
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--margin", "margins", multiple=True, metavar="[CLASS=]NUMBER",
+              help="margin above the governing peak, e.g. 0.25 (all classes) or generator=0.3; "
+                   "repeatable (default 0.25)")
+@click.option("--models", type=click.Path(dir_okay=False),
+              help="mass models file (default: library/mass_models.yaml)")
+@click.option("-o", "--out", type=click.Path(dir_okay=False),
+              help="write the sized architecture (rating_W and mass_kg set) to this YAML file")
+@click.option("--json", "as_json", is_flag=True, help="print the sizing as JSON")
+@guarded
+def size(file: str, margins: tuple[str, ...], models: str | None, out: str | None,
+         as_json: bool) -> None:
+    """Ratings from the architecture's own peaks (with margins), then mass from the ratings."""
+    import powergraph as pg
+    from powergraph.analysis.sizing import size as size_architecture
+
+    if out and Path(out).suffix.lower() not in (".yaml", ".yml"):
+        raise click.UsageError(f"-o/--out writes an architecture: give a .yaml file, not '{out}'")
+    arch = pg.load(file)
+    sizing = size_architecture(arch, margin=_parse_margins(margins), models=models)
+    if out:
+        sizing.write(out)
+    if as_json:
+        click.echo(json.dumps(sizing.summary(), indent=2))
+    elif not out:
+        click.echo(sizing.table())
+    else:
+        click.echo(f"wrote {out}: {len(sizing.nodes)} components sized, system mass "
+                   f"{sizing.mass_kg:,.0f} kg")
+
+
 def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
     import yaml
 

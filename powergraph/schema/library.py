@@ -25,6 +25,7 @@ from powergraph.errors import Problem, SchemaError
 from powergraph.schema.yamlload import SourceMap, read_yaml
 
 LIBRARY_FORMAT = "powergraph-library/1"
+OTHER_LIBRARY_FORMATS = ("powergraph-mass-models/1",)  # data files beside the presets (sizing)
 
 
 @dataclass(frozen=True)
@@ -84,6 +85,8 @@ def _read_library_file(path: str, mtime: float) -> tuple[tuple[tuple[str, Preset
         pos = smap.locate(loc) or (path, 1, 1)
         problems.append(Problem(message, loc, *pos))
 
+    if isinstance(data, dict) and data.get("format") in OTHER_LIBRARY_FORMATS:
+        return (), ()  # not presets: read by their own stage (powergraph.analysis.sizing)
     if not isinstance(data, dict) or data.get("format") != LIBRARY_FORMAT:
         bad(f"a library file starts with 'format: {LIBRARY_FORMAT}'", ("format",))
         raise SchemaError(problems)
