@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from powergraph import nodes as _nodes  # noqa: F401  (registers the node types)
+from powergraph.analysis.sizing import size
 from powergraph.analysis.study import sweep, variant
 from powergraph.errors import (
     GraphError,
@@ -49,6 +50,7 @@ __all__ = [
     "YamlError",
     "load",
     "monte_carlo",
+    "size",
     "solve",
     "sweep",
     "variant",

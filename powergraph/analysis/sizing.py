@@ -176,26 +176,50 @@ class Sizing:
             lines.append("no mass model (give mass_kg): " + ", ".join(self.unsized))
         return "\n".join(lines)
 
+    def overrides(self) -> dict[str, Any]:
+        """The sized ``rating_W`` and ``mass_kg`` as the ``nodes:`` of a file that extends the
+        original: plain nodes directly, nodes of system instances through ``set:``."""
+        nodes: dict[str, Any] = {}
+        for n in self.nodes:
+            values: dict[str, Any] = {"mass_kg": round(n.mass_kg, 3)}
+            if n.basis == "rating_W" and n.rating > 0:
+                values["rating_W"] = round(n.rating, 1)
+            *instances, leaf = n.node.split(".")
+            entry = nodes
+            for instance in instances:
+                entry = entry.setdefault(instance, {}).setdefault("set", {})
+            entry[leaf] = values
+        return nodes
+
     def write(self, path: str | Path) -> None:
-        """Write the sized architecture as a self-contained file (presets and systems expanded,
-        the mission inline)."""
+        """Write the sized architecture: a file that ``extends`` the original and sets each
+        sized node's ``rating_W`` and ``mass_kg``."""
+        import os
+
         import yaml
 
-        data = dict(self.sized.source.data)
-        for key in ("extends", "library"):
-            data.pop(key, None)
-        header = (f"# {self.architecture.name} sized by `powergraph size` (margin "
-                  + ", ".join(f"{k} {v:g}" for k, v in self.margin.items())
-                  + "): rating_W and mass_kg from library/mass_models.yaml\n")
-        Path(path).write_text(header + yaml.safe_dump(data, sort_keys=False, allow_unicode=True,
-                                                      width=100))
+        original = self.architecture.path
+        if original is None:
+            raise InputError([Problem("writing a sized architecture needs one loaded from a "
+                                      "file (it extends it)", ())])
+        path = Path(path)
+        data = {
+            "format": "powergraph/1",
+            "name": self.sized.name,
+            "description": (f"{self.architecture.name} with ratings and masses from "
+                            "`powergraph size` (library/mass_models.yaml), margins "
+                            + ", ".join(f"{k} {v:g}" for k, v in self.margin.items())),
+            "extends": os.path.relpath(Path(original).resolve(), path.resolve().parent),
+            "nodes": self.overrides(),
+        }
+        path.write_text("# written by `powergraph size`\n"
+                        + yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100))
 
 
 def _margins(margin: float | Mapping[str, float], models: MassModels) -> dict[str, float]:
-    if isinstance(margin, (int, float)):
-        return {name: float(margin) for name in models.classes}
-    out = {name: float(margin.get("default", DEFAULT_MARGIN)) for name in models.classes}
-    for key, value in margin.items():
+    given = {"default": margin} if isinstance(margin, (int, float)) else dict(margin)
+    out = {name: float(given.get("default", DEFAULT_MARGIN)) for name in models.classes}
+    for key, value in given.items():
         if key != "default" and key not in models.classes:
             raise InputError([Problem(f"no component class '{key}' (classes: "
                                       f"{', '.join(models.classes)})", ("margin", key))])
