@@ -6,7 +6,7 @@ name: A320 conventional
 description: >
   A320-family (CFM56-5B, 180 seats): 2 x 90 kVA IDGs at 115 VAC 400 Hz and the 90 kVA APU
   generator on the ground (time-varying bus shares), two TRs to 28 VDC; two bleed-air packs and
-  hot-air wing anti-ice (on in climb and descent, icing demonstration); green (EDP 1), yellow
+  hot-air wing anti-ice (on in the mission's icing exposure); green (EDP 1), yellow
   (EDP 2, electric pump and PTU from green on standby) and blue (electric pump) 3000 psi systems
   with servo-controlled ailerons, elevators, rudder and spoilers, slat/flap PCUs, landing gear
   and brakes; galleys, avionics, lights and fuel pumps.
@@ -17,7 +17,7 @@ nodes:
   gen_1: {system: engine_generator, inputs: {engine: engine_1}}
   gen_2: {system: engine_generator, inputs: {engine: engine_2}}
   apu_gen: {type: apu_generator_90kva, from: apu}
-  apu_feeder: {type: ac_feeder_cable_awg0, from: apu_gen, length_m: 25}
+  apu_feeder: {type: ac_feeder_cable_awg0, from: apu_gen, length_m: 25, mass_kg: 46.7}
   ac_bus_1:
     type: bus
     description: AC BUS 1; the IDG in flight, the APU generator on the ground (bus tie closed)
@@ -110,17 +110,36 @@ nodes:
   bleed_2: {system: bleed_air, inputs: {engine: engine_2}}
   pack_1:
     type: a320_ecs_pack
+    description: >
+      pack flow 0.5675 + 1.83e-5 h_cabin[ft] kg/s (cabin at 0 ft on the ground, about 4 000 ft
+      in climb and descent, 8 000 ft in cruise); ram air through the heat exchangers in flight
     from: bleed_1.duct
-    mass_flow_kg_per_s: &pack_flow {phase: {taxi_out: 0.6, taxi_in: 0.6}, default: 0.55, transition_s: 30}
-  pack_2: {type: a320_ecs_pack, from: bleed_2.duct, mass_flow_kg_per_s: *pack_flow}
+    mass_flow_kg_per_s: &pack_flow
+      phase: {taxi_out: 0.5675, takeoff: 0.5675, climb: 0.641, cruise: 0.714, descent: 0.641,
+              approach: 0.595, landing: 0.5675, taxi_in: 0.5675}
+      transition_s: 120
+    ram_air_kg_per_s: &ram_air 0.35
+    references:
+      mass_flow_kg_per_s: >
+        FlyByWire A32NX community model (acs_controller.rs; shared/REFERENCES.md, not certified
+        data): 0.5675 + 1.83e-5 h_cabin[ft] kg/s per pack; the cabin-altitude schedule is an
+        engineering estimate (8 000 ft in cruise as the electric aircraft's compressors)
+      ram_air_kg_per_s: >
+        engineering estimate: cooling air through the primary and main heat exchangers in
+        flight about half the pack flow (the ram-air inlet flap modulates it), priced as ram
+        drag (Scholz et al.)
+  pack_2: {type: a320_ecs_pack, from: bleed_2.duct, mass_flow_kg_per_s: *pack_flow,
+           ram_air_kg_per_s: *ram_air}
   wing_anti_ice_left:
     type: a320_wing_anti_ice
-    description: left wing (hot air), on in climb and descent (icing-conditions demonstration)
+    description: left wing (hot air), on while the mission's icing exposure lasts (mission.icing)
     from: bleed_1.duct
-    mass_flow_kg_per_s: 0.25
-    active: &icing {phase: {climb: 1, descent: 1}, default: 0}
+    mass_flow_kg_per_s: &wai_flow 0.327
+    references:
+      mass_flow_kg_per_s: >
+        FlyByWire A32NX community model (pneumatic/wing_anti_ice.rs; shared/REFERENCES.md):
+        0.327 kg/s per wing at 22 000 ft, taken constant (the valve regulates the supply)
   wing_anti_ice_right:
     type: a320_wing_anti_ice
     from: bleed_2.duct
-    mass_flow_kg_per_s: 0.25
-    active: *icing
+    mass_flow_kg_per_s: *wai_flow

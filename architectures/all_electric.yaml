@@ -9,7 +9,7 @@ description: >
   125 kW +/-270 VDC starter-generators per engine (the 787-style generator_pair system with
   `replace:`) and two on the APU for the ground, four HVDC buses; four electric cabin-air
   compressors (two per pack, 8 000 ft cabin as the A320), electrothermal wing ice protection (on
-  in climb and descent); EMAs for the ailerons, elevators, rudder and spoilers on three actuation
+  in the mission's icing exposure); EMAs for the ailerons, elevators, rudder and spoilers on three actuation
   buses, electric gear, brakes and slat/flap drives; a 14 kWh Li-ion battery taking a fixed 20 %
   share of actuation bus A (peak shaving); static inverters to 115 VAC 400 Hz and DC/DC
   converters to 28 VDC for the cabin and avionics.
@@ -46,8 +46,8 @@ nodes:
     replace: {vfsg_250kva: hvdc_starter_generator, b787_feeder_cable: hvdc_feeder_cable}
   apu_gen_1: {type: hvdc_apu_generator, from: apu}
   apu_gen_2: {type: hvdc_apu_generator, from: apu}
-  apu_feeder_1: {type: hvdc_feeder_cable, from: apu_gen_1, length_m: 50}
-  apu_feeder_2: {type: hvdc_feeder_cable, from: apu_gen_2, length_m: 50}
+  apu_feeder_1: {type: hvdc_feeder_cable, from: apu_gen_1, length_m: 50, mass_kg: 31.1}
+  apu_feeder_2: {type: hvdc_feeder_cable, from: apu_gen_2, length_m: 50, mass_kg: 31.1}
   hvdc_1:
     type: dc_bus
     description: HVDC bus 1; starter-generator L1 in flight, APU generator 1 on the ground
@@ -83,25 +83,31 @@ nodes:
       packs' fresh-air flow split over four compressors, cabin altitude 8 000 ft as the A320
     from: hvdc_1
     min_cabin_pressure_Pa: 75262
+    ram_air_kg_per_s: &ram_air 0.175
     profile:
-      mass_flow_kg_per_s: &cac_flow {phase: {taxi_out: 0.3, taxi_in: 0.3}, default: 0.275, transition_s: 30}
+      mass_flow_kg_per_s: &cac_flow
+        phase: {taxi_out: 0.284, takeoff: 0.284, climb: 0.32, cruise: 0.357, descent: 0.32,
+                approach: 0.298, landing: 0.284, taxi_in: 0.284}
+        transition_s: 120
+    references:
+      profile: "half the conventional pack's flow (a320_conventional.yaml: the FlyByWire A32NX pack-flow law)"
+      ram_air_kg_per_s: half the conventional pack's heat-exchanger ram air (engineering estimate)
   cac_2: {type: cabin_air_compressor_787, from: hvdc_2, min_cabin_pressure_Pa: 75262,
-          profile: {mass_flow_kg_per_s: *cac_flow}}
+          ram_air_kg_per_s: *ram_air, profile: {mass_flow_kg_per_s: *cac_flow}}
   cac_3: {type: cabin_air_compressor_787, from: hvdc_3, min_cabin_pressure_Pa: 75262,
-          profile: {mass_flow_kg_per_s: *cac_flow}}
+          ram_air_kg_per_s: *ram_air, profile: {mass_flow_kg_per_s: *cac_flow}}
   cac_4: {type: cabin_air_compressor_787, from: hvdc_4, min_cabin_pressure_Pa: 75262,
-          profile: {mass_flow_kg_per_s: *cac_flow}}
+          ram_air_kg_per_s: *ram_air, profile: {mass_flow_kg_per_s: *cac_flow}}
   wing_ice_left:
     type: wing_ice_protection_787
     description: >
       electrothermal ice protection of the left wing's outboard slats (A320-class areas, on the
-      HVDC bus), on in climb and descent
+      HVDC bus), on in the mission's icing exposure
     from: hvdc_2
     supply: dc
     supply_voltage_V: 540
     area_m2: 1.75
     parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.3}
-    profile: {enabled: &icing {phase: {climb: 1, descent: 1}, default: 0}}
   wing_ice_right:
     type: wing_ice_protection_787
     from: hvdc_3
@@ -109,7 +115,6 @@ nodes:
     supply_voltage_V: 540
     area_m2: 1.75
     parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.3}
-    profile: {enabled: *icing}
   # ============================================================== 115 VAC 400 Hz (inverters): cabin, galleys
   inverter_1: {type: hvdc_inverter_115vac, from: hvdc_2}
   inverter_2: {type: hvdc_inverter_115vac, from: hvdc_3}

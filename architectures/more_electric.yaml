@@ -9,11 +9,22 @@ description: >
   mission: 2 x 250 kVA variable-frequency starter-generators per engine at 235 VAC and 2 x 225
   kVA on the APU (on the ground), four 235 VAC buses, four ATRUs to +/-270 VDC for the four cabin
   air compressors (two per pack) and the spoiler EMAs, ATUs to 115 VAC, TRUs to 28 VDC;
-  electrothermal wing ice protection (on in climb and descent); left and right 5000 psi systems
+  electrothermal wing ice protection (on in the mission's icing exposure); left and right 5000 psi systems
   (engine-driven pump plus an electric demand pump on the ground, in take-off and landing) for
   the ailerons, elevators, rudder, high lift and gear; electric brakes; galleys, IFE, cabin.
 extends: common/short_haul.yaml
 time: {step_s: 0.1}
+aircraft:
+  description: 787-8-class airframe
+  lift_to_drag:
+    phase: {taxi_out: 0, takeoff: 10, climb: 17.5, cruise: 20, descent: 18.5, approach: 11,
+            landing: 9, taxi_in: 0}
+    transition_s: 60
+  references:
+    lift_to_drag: >
+      engineering estimate: cruise L/D about 20 for a 787-8-class widebody (the figure behind
+      the reference cruise fuel flow of tests/test_architectures.py), lower in climb, descent and
+      with high lift out; 0 on the ground
 nodes:
   # ============================================================== sources (replace the base's)
   engine_1: &genx
@@ -25,6 +36,10 @@ nodes:
       phase (100 % N2 taken as 12 500 rpm = 1 309 rad/s).
     shaft_sfc_kg_per_kWh: {phase: {climb: 0.134, cruise: 0.121, descent: 0.134}, default: 0.147,
                            transition_s: 120}
+    tsfc_kg_per_N_s:
+      phase: {taxi_out: 0.88e-5, takeoff: 0.92e-5, climb: 1.32e-5, cruise: 1.5e-5, descent: 1.41e-5,
+              approach: 1.1e-5, landing: 1.06e-5, taxi_in: 0.88e-5}
+      transition_s: 120
     speed_rad_per_s:
       phase: {taxi_out: 785, takeoff: 1283, climb: 1244, cruise: 1178, descent: 943,
               approach: 1073, landing: 995, taxi_in: 785}
@@ -34,6 +49,9 @@ nodes:
         derived: 0.17 kg/kWh (pyCycle, sea level) x 0.054 / 0.0626 = 0.147; cruise 0.121 as in
         the genx_class preset
       speed_rad_per_s: engineering estimate (the same % N2 schedule as the CFM56 of the base)
+      tsfc_kg_per_N_s: >
+        derived: the base's CFM56-class schedule x 0.054 / 0.0612 (GEnx-class cruise TSFC
+        0.054 kg/(N h) = 1.5e-5 kg/(N s), the figure of the genx_class preset; engineering estimate)
   engine_2: *genx
   apu:
     type: b787_apu
@@ -55,8 +73,8 @@ nodes:
       generator_2: {frequency_Hz: *wild_frequency}
   apu_gen_1: {type: b787_apu_starter_generator, from: apu}
   apu_gen_2: {type: b787_apu_starter_generator, from: apu}
-  apu_feeder_1: {type: b787_feeder_cable, from: apu_gen_1, length_m: 20}
-  apu_feeder_2: {type: b787_feeder_cable, from: apu_gen_2, length_m: 20}
+  apu_feeder_1: {type: b787_feeder_cable, from: apu_gen_1, length_m: 20, mass_kg: 74.6}
+  apu_feeder_2: {type: b787_feeder_cable, from: apu_gen_2, length_m: 20, mass_kg: 74.6}
   ac_l1:
     type: bus
     description: 235 VAC bus L1; VFSG L1 in flight, APU generator 1 on the ground
@@ -78,12 +96,23 @@ nodes:
   # electric ECS: four cabin-air compressors, two per pack
   cac_1:
     type: cabin_air_compressor_787
+    description: >
+      outside air through its ram-air intake (priced as ram drag ṁ·V, variable ram_drag_N) plus
+      the pack's heat-exchanger ram air, half a pack's per compressor
     from: hvdc_l1
+    ram_air_kg_per_s: &ram_air 0.2
     profile:
       mass_flow_kg_per_s: &cac_flow {phase: {taxi_out: 0.45, taxi_in: 0.45}, default: 0.4, transition_s: 30}
-  cac_2: {type: cabin_air_compressor_787, from: hvdc_l2, profile: {mass_flow_kg_per_s: *cac_flow}}
-  cac_3: {type: cabin_air_compressor_787, from: hvdc_r1, profile: {mass_flow_kg_per_s: *cac_flow}}
-  cac_4: {type: cabin_air_compressor_787, from: hvdc_r2, profile: {mass_flow_kg_per_s: *cac_flow}}
+    references:
+      ram_air_kg_per_s: >
+        engineering estimate: heat-exchanger cooling air about half the pack flow in flight (as
+        the A320's packs), 0.4 kg/s per pack
+  cac_2: {type: cabin_air_compressor_787, from: hvdc_l2, ram_air_kg_per_s: *ram_air,
+          profile: {mass_flow_kg_per_s: *cac_flow}}
+  cac_3: {type: cabin_air_compressor_787, from: hvdc_r1, ram_air_kg_per_s: *ram_air,
+          profile: {mass_flow_kg_per_s: *cac_flow}}
+  cac_4: {type: cabin_air_compressor_787, from: hvdc_r2, ram_air_kg_per_s: *ram_air,
+          profile: {mass_flow_kg_per_s: *cac_flow}}
   spoilers:
     system: spoilers_electric
     inputs: {supply_a: hvdc_l2, supply_b: hvdc_r1, supply_c: hvdc_r2}
@@ -118,17 +147,15 @@ nodes:
   galley_4: {type: galley, from: ac_r2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
   wing_ice_left:
     type: wing_ice_protection_787
-    description: left wing (half of the preset's heated areas), on in climb and descent
+    description: left wing (half of the preset's heated areas), on in the mission's icing exposure
     from: ac_l2
     area_m2: 3
     parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.5}
-    profile: {enabled: &icing {phase: {climb: 1, descent: 1}, default: 0}}
   wing_ice_right:
     type: wing_ice_protection_787
     from: ac_r2
     area_m2: 3
     parting_strip: {power_density_W_per_m2: 20000, area_m2: 0.5}
-    profile: {enabled: *icing}
   # ============================================================== 115 VAC (ATUs) and 28 VDC (TRUs)
   atu_left: {type: b787_atu, from: ac_l1}
   atu_right: {type: b787_atu, from: ac_r1}

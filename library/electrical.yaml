@@ -3,6 +3,7 @@ description: Generators, converters and buses.
 presets:
   idg_90kva:
     type: generator
+    mass_kg: 45.0
     description: A320-family integrated drive generator, 115 VAC 400 Hz three-phase, 90 kVA
     kind: ac
     voltage_V: 115
@@ -13,6 +14,7 @@ presets:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
@@ -23,17 +25,20 @@ presets:
         generator, efficiency falling at part load from no-load losses.
   dc_generator_270v:
     type: generator
+    mass_kg: 30.0
     description: 270 VDC generator (more-electric, e.g. with an active rectifier)
     kind: dc
     voltage_V: 270
     rating_W: 40000
     efficiency: 0.9
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: 787 distribution includes +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate for a demonstrator channel
       efficiency: engineering estimate (generator and rectifier)
   tru_200a:
     type: converter
+    mass_kg: 7.1
     description: transformer-rectifier unit, 115 VAC to 28 VDC, 200 A
     input: ac
     output: dc
@@ -41,6 +46,7 @@ presets:
     rating_W: 5600
     losses: {fixed_W: 150, proportional: 0.08}
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: A320 family type training material, three TRs of 200 A (shared/REFERENCES.md); 28 V x 200 A
       losses: engineering estimate (no-load magnetising loss and rectifier conduction loss)
       voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
@@ -50,6 +56,7 @@ presets:
   # ------------------------------------------------------------------ generators (more types)
   apu_generator_90kva:
     type: generator
+    mass_kg: 45.0
     description: >
       A320-family APU generator, 115 VAC 400 Hz three-phase, 90 kVA, driven at constant speed by
       the APU gearbox (no constant-speed drive, hence a better part-load efficiency than the IDG)
@@ -62,6 +69,7 @@ presets:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
@@ -70,6 +78,7 @@ presets:
       efficiency: engineering estimate (wound-field synchronous generator without a CSD)
   emergency_generator_5kva:
     type: generator
+    mass_kg: 19.5
     description: >
       A320 emergency generator (constant-speed motor/generator on the blue hydraulic system,
       pressurised by the RAT in flight), 115 VAC 400 Hz, 5 kVA; its shaft input is the
@@ -80,6 +89,7 @@ presets:
     rating_W: 5000
     efficiency: 0.85
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
@@ -88,6 +98,7 @@ presets:
       efficiency: engineering estimate (generator only; the hydraulic motor is not included)
   vfsg_250kva:
     type: generator
+    mass_kg: 93.0
     description: >
       787 variable-frequency starter-generator, 235 VAC (line-to-neutral) three-phase, 250 kVA,
       two per engine, directly driven (no CSD): the frequency follows the engine speed, 360-800
@@ -102,6 +113,7 @@ presets:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: >
         787 variable frequency 360-800 Hz (Sinnett 2007; shared/REFERENCES.md); 600 Hz is a
@@ -113,6 +125,7 @@ presets:
   # ------------------------------------------------------------------ converters (more types)
   atru_787:
     type: converter
+    mass_kg: 60.5
     description: >
       787 auto-transformer rectifier unit, 235 VAC to +/-270 VDC (four on the aircraft). The
       bipolar link is modelled pole to pole, voltage_V 540 V, so that current_A = P / 540 V is
@@ -123,6 +136,7 @@ presets:
     rating_W: 150000
     losses: {fixed_W: 1000, proportional: 0.025}
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       input: 787 235 VAC generation (Sinnett 2007; shared/REFERENCES.md)
       voltage_V: >
         787 distribution includes +/-270 VDC from four ATRUs (Sinnett 2007; shared/REFERENCES.md);
@@ -131,6 +145,7 @@ presets:
       losses: engineering estimate (18-pulse autotransformer rectifier, ~97 % at rated power)
   static_inverter_1kva:
     type: converter
+    mass_kg: 5.4
     description: A320 static inverter, 28 VDC (hot battery bus) to 115 VAC 400 Hz single phase, 1 kVA
     input: dc
     output: ac
@@ -139,6 +154,7 @@ presets:
     rating_W: 1000
     efficiency: 0.85
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: >
         A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md);
         taken as 1 kW at unity power factor.
@@ -148,6 +164,7 @@ presets:
   # ------------------------------------------------------------------ distribution
   ac_feeder_cable_awg0:
     type: cable
+    mass_kg: 37.3
     description: >
       Three-phase generator feeder, 20 m of copper AWG 1/0 per phase (e.g. a 90 kVA IDG to its AC
       bus); loss 3 R I^2 with the line current, drop per phase
@@ -156,6 +173,7 @@ presets:
     resistance_ohm_per_m: 0.000322
     max_drop_fraction: 0.035
     references:
+      mass_kg: "copper mass of the conductors (mass model 'cable'): 8 960 kg/m³ x 53.4 mm² (= 1.72e-8 ohm m / R') x 20 m x 3 x 1.3 insulation; give mass_kg again where length_m is changed"
       length_m: engineering estimate (engine to the electronics bay of a single-aisle aircraft)
       resistance_ohm_per_m: >
         engineering estimate: annealed copper AWG 1/0 at 20 deg C, 0.3224 mOhm/m (standard AWG
@@ -164,6 +182,7 @@ presets:
       phases: "three-phase 115/200 VAC generation (shared/REFERENCES.md)"
   dc_cable_awg8:
     type: cable
+    mass_kg: 1.0
     description: >
       28 VDC branch circuit, 10 m loop of copper AWG 8 (a consumer of up to about 40 A: 1 V drop
       at 48 A); a TRU-to-bus feeder of 200 A needs a thicker gauge
@@ -171,6 +190,7 @@ presets:
     resistance_ohm_per_m: 0.00206
     max_drop_fraction: 0.036
     references:
+      mass_kg: "copper mass of the conductors (mass model 'cable'): 8 960 kg/m³ x 8.3 mm² (= 1.72e-8 ohm m / R') x 10 m x 1 x 1.3 insulation; give mass_kg again where length_m is changed"
       length_m: engineering estimate
       resistance_ohm_per_m: >
         engineering estimate: annealed copper AWG 8 at 20 deg C, 2.061 mOhm/m (standard AWG table)

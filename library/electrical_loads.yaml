@@ -62,6 +62,7 @@ presets:
       profile: engineering estimate (about 0.7 kW)
   cabin_air_compressor_787:
     type: ecs_compressor
+    mass_kg: 110.0
     description: >
       787-style electric cabin-air compressor (four on the aircraft, two per pack), motor driven
       through a motor controller from the +/-270 VDC link (540 V pole to pole); the pack needs
@@ -75,6 +76,7 @@ presets:
     delivery_pressure_ratio: 1.4
     intake_recovery: 0.8
     references:
+      mass_kg: "engineering estimate: compressor, motor and motor controller of about 60 kW shaft power (mass model 'compressor': 40 kg + 1.2 kg/kW, ±35 %)"
       supply_voltage_V: >
         787 +/-270 VDC distribution (Sinnett 2007; shared/REFERENCES.md), pole to pole
       isentropic_efficiency: engineering estimate (single-stage centrifugal compressor)
@@ -86,10 +88,12 @@ presets:
       intake_recovery: engineering estimate (ram-air intake)
   wing_ice_protection_787:
     type: ice_protection
+    mass_kg: 25.0
     description: >
       787-style electrothermal wing ice protection, both wings: heater mats in the outboard slats,
       shed zones de-iced in cycle and a continuously heated parting strip, 235 VAC. Give
-      profile.enabled in the architecture (e.g. {phase: {climb: 1, descent: 1}, default: 0}).
+      profile.enabled in the architecture (e.g. {phase: {climb: 1, descent: 1}, default: 0}),
+      or leave it out to follow the mission's icing exposure (mission.icing).
     supply: ac
     supply_voltage_V: 235
     power_density_W_per_m2: 30000
@@ -97,6 +101,7 @@ presets:
     cyclic: {zones: 6, heat_s: 10, period_s: 120}
     parting_strip: {power_density_W_per_m2: 20000, area_m2: 1}
     references:
+      mass_kg: "engineering estimate: heater mats, zone controllers and wiring of one wing's protected leading edge (±50 %)"
       supply_voltage_V: 787 235 VAC distribution (Sinnett 2007; shared/REFERENCES.md)
       power_density_W_per_m2: engineering estimate (electrothermal de-icing mats, 2-5 W/cm2)
       area_m2: engineering estimate (about 0.3 m wrap x 10 m span per wing)

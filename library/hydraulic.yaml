@@ -6,6 +6,7 @@ description: >
 presets:
   b767_edp:
     type: engine_pump
+    mass_kg: 17.6
     description: >
       767-class engine-driven pump, pressure-compensated variable displacement, 3000 psi,
       37 gpm at take-off power (about 48 kW hydraulic)
@@ -16,6 +17,7 @@ presets:
     displacement_m3_per_rad: 6.5e-6
     max_speed_rad_per_s: 420
     references:
+      mass_kg: "mass model 'hydraulic_pump' of library/mass_models.yaml at the rating: 3 kg + 0.3 kg/kW (engineering estimate, ±35 %)"
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       rating_W: >
         767 engine-driven pump 37 gpm at 3000 psi, about 48 kW hydraulic (shared/REFERENCES.md);
@@ -44,6 +46,7 @@ presets:
       displacement_m3_per_rad: engineering estimate, not a published figure
   b767_acmp:
     type: motor_pump
+    mass_kg: 20.6
     description: 767-class AC motor pump, 115 VAC three-phase, 3000 psi, 7 gpm
     supply: ac
     pressure_Pa: 20.7e6
@@ -53,6 +56,7 @@ presets:
     mechanical_efficiency: 0.88
     motor_efficiency: 0.88
     references:
+      mass_kg: "mass model 'motor_pump' of library/mass_models.yaml at the rating: 6 kg + 1.6 kg/kW (engineering estimate, ±35 %)"
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       max_flow_m3_per_s: 767 AC motor pumps 7 gpm (shared/REFERENCES.md); 7 x 6.309e-5 m3/s
       rating_W: 7 gpm at 3000 psi = 9.1 kW hydraulic (derived from shared/REFERENCES.md)

@@ -83,15 +83,16 @@ classes:
     rating: shaft_power_W
     rules:
       - {window_s: 60, overload: 1.0}
-    fixed_kg: 20
-    kg_per_kW: 1.0
+    fixed_kg: 40
+    kg_per_kW: 1.2
     uncertainty: 0.35
     references:
       rules: engineering estimate (continuous duty)
       fixed_kg: >
-        engineering estimate: an electric cabin-air compressor of about 100 kW with its motor
-        and motor controller about 120 kg (the INTERFACE.md example); motor + controller at
-        1.5-2 kW/kg and a centrifugal stage with its volute
+        engineering estimate: an electric cabin-air compressor with its motor and motor
+        controller of the order of 100-120 kg (the INTERFACE.md example gives 120 kg) for
+        50-70 kW of shaft power; motor + controller at 1.5-2 kW/kg, a centrifugal stage with its
+        volute, ducts and check valve
       kg_per_kW: same estimate as fixed_kg
   actuator_drive:
     types: [ema, thermal_ema, eha]

@@ -7,29 +7,35 @@ description: >
 presets:
   a320_precooler:
     type: precooler
+    mass_kg: 15.0
     description: >
       Engine precooler (bleed-air / fan-air heat exchanger) with its fan-air valve, regulating the
       bleed delivered to the aircraft to about 200 degC, with its hot-side pressure loss
     outlet_temperature_K: 473.15
     pressure_drop_Pa: 10000
     references:
+      mass_kg: "engineering estimate: plate-fin air-to-air heat exchanger of one engine's bleed (±40 %)"
       outlet_temperature_K: >
         engineering estimate: A320-class bleed regulated to about 200 degC (473 K) after the
         precooler
       pressure_drop_Pa: engineering estimate (about 0.1 bar hot-side loss)
   a320_prv:
     type: bleed_valve
+    mass_kg: 6.0
     description: >
       Pressure-regulating (and shut-off) valve of an engine bleed system; an ideal regulator that
       cannot raise the pressure above its inlet's
     outlet_pressure_Pa: 280000
     references:
+      mass_kg: "engineering estimate: pressure-regulating and shut-off valves of one engine's bleed, with the HP and check valves (±40 %)"
       outlet_pressure_Pa: engineering estimate (A320-class regulated bleed about 2.5-3 bar)
   bleed_duct:
     type: bleed_valve
+    mass_kg: 30.0
     description: Bleed duct from the pylon to the packs (pressure loss only, isenthalpic)
     pressure_ratio: 0.95
     references:
+      mass_kg: "engineering estimate: about 12 m of insulated 3-4 inch titanium/steel duct at 2.5 kg/m from one pylon to the packs (±40 %)"
       pressure_ratio: engineering estimate (about 5 % pressure loss along the ducts)
   a320_ecs_pack:
     type: ecs_pack
@@ -46,9 +52,12 @@ presets:
       min_supply_pressure_Pa: engineering estimate (pack inlet pressure the air cycle machine needs)
   a320_wing_anti_ice:
     type: wing_anti_ice
+    mass_kg: 15.0
     description: >
       Hot-air wing anti-ice of an A320-class aircraft, both wings (piccolo tubes in the outer
-      slats); give the switch `active` (e.g. by phase) in the architecture
+      slats); give the switch `active` (e.g. by phase) in the architecture, or leave it out to
+      follow the mission's icing exposure (mission.icing)
     mass_flow_kg_per_s: 0.5
     references:
+      mass_kg: "engineering estimate: wing anti-ice valve and piccolo ducts of one wing (±50 %)"
       mass_flow_kg_per_s: engineering estimate (about 0.2-0.3 kg/s per wing, two wings)

@@ -63,7 +63,10 @@ def electrical_load_W(arch, result) -> np.ndarray:
 
 
 def engine_offtake_fuel_kg_per_s(result) -> np.ndarray:
-    return result.variable("engine_1", "fuel_kg_per_s") + result.variable("engine_2", "fuel_kg_per_s")
+    """The engines' extra fuel for their shaft and bleed offtakes (not the drag and mass)."""
+    return sum(result.variable(e, f"{cause}_fuel_kg_per_s")
+               for e in ("engine_1", "engine_2") for cause in ("shaft", "bleed")
+               if f"{cause}_fuel_kg_per_s" in result.nodes[e].variables)
 
 
 def cruise_tsfc_penalty(key: str, arch, result) -> float:
@@ -168,11 +171,18 @@ def test_a320_bleed(solved):
     bleed = (result.variable("engine_1", "bleed_kg_per_s")
              + result.variable("engine_2", "bleed_kg_per_s"))
     cruise = bleed[phase_mask(arch, result, "cruise")].mean()
-    # two packs of 0.4-0.6 kg/s each (library/pneumatic.yaml), at least the 0.76 kg/s of
-    # 14 CFR 25.831(a) for 180 occupants: 0.8-1.5 kg/s in cruise
+    # two packs at the FlyByWire A32NX law 0.5675 + 1.83e-5 h_cabin[ft] kg/s with an 8 000 ft
+    # cabin (REFERENCES.md), at least the 0.76 kg/s of 14 CFR 25.831(a) for 180 occupants
+    assert cruise == pytest.approx(2 * (0.5675 + 1.83e-5 * 8000), rel=1e-3)
     assert 0.8 < cruise < 1.5
-    climb = bleed[phase_mask(arch, result, "climb")].mean()
-    assert climb == pytest.approx(cruise + 0.5, abs=0.01)  # + wing anti-ice in icing conditions
+    # + wing anti-ice, 0.327 kg/s per wing (REFERENCES.md), while the mission's icing lasts
+    icing = arch.mission.icing_exposure(result.time) > 0
+    packs = result.variable("pack_1", "mass_flow_kg_per_s") + result.variable(
+        "pack_2", "mass_flow_kg_per_s")
+    np.testing.assert_allclose((bleed - packs)[icing], 2 * 0.327, rtol=1e-9)
+    np.testing.assert_allclose((bleed - packs)[~icing], 0.0, atol=1e-12)
+    exposure_s = icing.sum() * arch.time.step_s
+    assert 500 < exposure_s < 700  # one 2 000 m layer crossed in the climb and in the descent
 
 
 def test_a320_fuel_is_mostly_bleed(solved):
@@ -256,11 +266,17 @@ def test_comparison_table(solved):
 
 
 def test_same_airframe_offtake_fuel(solved):
-    conventional = solved["conventional"][1].fuel_kg()["total"]
-    all_electric = solved["all_electric"][1].fuel_kg()["total"]
+    def offtakes(key: str) -> float:
+        penalty = solved[key][1].fuel_penalty_kg()
+        return penalty["shaft"] + penalty["bleed"] + penalty["apu"]
+
     # same A320-class cabin, surfaces and engines: the all-electric aircraft burns less for its
     # offtakes (no bleed, no hydraulic leakage, no IDG), but not nothing
-    assert 0.2 < all_electric / conventional < 0.6
+    assert 0.2 < offtakes("all_electric") / offtakes("conventional") < 0.6
+    # its compressors' ram drag and its heavier electrical equipment take part of that back
+    total = {k: solved[k][1].fuel_kg()["total"] for k in ("conventional", "all_electric")}
+    assert offtakes("all_electric") / offtakes("conventional") < \
+        total["all_electric"] / total["conventional"] < 0.9
 
 
 # ------------------------------------------------------------------------------------ all-electric

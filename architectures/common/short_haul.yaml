@@ -9,6 +9,20 @@ description: >
   APS3200-class APU running on the ground (taxi-out and taxi-in) only.
 time: {start_s: 0, step_s: 0.1}
 mission: ../missions/short_haul.yaml
+aircraft:
+  description: >
+    A320-class airframe: lift-to-drag ratio by phase, pricing the systems' mass (Breguet,
+    exponential) and, with the engines' TSFC, their ram drag (fuel_penalty_kg)
+  lift_to_drag:
+    phase: {taxi_out: 0, takeoff: 9, climb: 15, cruise: 17, descent: 16, approach: 10, landing: 8,
+            taxi_in: 0}
+    transition_s: 60
+  references:
+    lift_to_drag: >
+      engineering estimate: cruise L/D about 17 for the A320 class (the value of the Scholz et al.
+      fuel-penalty example, shared/REFERENCES.md: about 0.06 kg of fuel per kg of system mass on
+      a 2.2 h flight); lower in climb and descent, about 8-10 with slats and flaps out; 0 on the
+      ground (no mass penalty while taxiing: rolling friction is neglected)
 nodes:
   engine_1: &cfm56
     type: cfm56_cruise
@@ -21,6 +35,10 @@ nodes:
                            transition_s: 120}
     bleed_fuel_ratio: {phase: {climb: 0.01875, cruise: 0.0194, descent: 0.01875}, default: 0.0181,
                        transition_s: 120}
+    tsfc_kg_per_N_s:
+      phase: {taxi_out: 1.0e-5, takeoff: 1.05e-5, climb: 1.5e-5, cruise: 1.7e-5, descent: 1.6e-5,
+              approach: 1.25e-5, landing: 1.2e-5, taxi_in: 1.0e-5}
+      transition_s: 120
     speed_rad_per_s:
       phase: {taxi_out: 908, takeoff: 1484, climb: 1438, cruise: 1363, descent: 1090,
               approach: 1241, landing: 1150, taxi_in: 908}
@@ -48,6 +66,11 @@ nodes:
         engineering estimate of the intermediate-pressure (5th stage) bleed port, the HP port at
         low power; the pressure-regulating valve limits it to 2.8 bar
       bleed_temperature_K: engineering estimate, at the same ports
+      tsfc_kg_per_N_s: >
+        cruise 1.7e-5 kg/(N s) = 0.6 lb/(lbf h), the upper end of the CFM56-class 1.6-1.7e-5 of
+        shared/REFERENCES.md (Scholz et al.; 0.0626 kg/(N h) = 1.74e-5 in the AST 2013 paper); the
+        other phases are engineering estimates (TSFC falls with flight Mach and altitude: about
+        1.0e-5 kg/(N s) static at sea level for a CFM56-5B)
   engine_2: *cfm56
   apu:
     type: aps3200_class

@@ -2,7 +2,15 @@ format: powergraph-mission/1
 description: >
   A320-class short-haul flight of 2 h 12 min: taxi, take-off, climb to FL350 (10 668 m) at
   M 0.78, one hour of cruise, descent, approach, landing and taxi. Durations and speeds are
-  typical of the class (engineering estimate, not a specific flight).
+  typical of the class (engineering estimate, not a specific flight). Icing scenario: one
+  2 000 m (6 500 ft) layer of icing cloud between 1 500 and 3 500 m crossed in the climb and in
+  the descent (the standard vertical extent of the CS-25 Appendix C continuous-maximum cloud;
+  about 5 min each way); ice protection without its own switch follows it. ISA day.
+icing:
+  # the default scenario: one layer of icing cloud crossed in the climb and in the descent
+  phases: [climb, descent]
+  altitude_m: [1500, 3500]
+isa_offset_K: 0   # ISA day; e.g. 15 for a hot day, -20 for a cold day (sweep mission.isa_offset_K)
 phases:
   - {name: taxi_out, duration_s: 600, altitude_m: 0, mach: 0.02}
   - {name: takeoff, duration_s: 60, altitude_m: [0, 300], mach: [0.0, 0.25]}

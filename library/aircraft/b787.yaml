@@ -37,6 +37,7 @@ presets:
   # ------------------------------------------------------------------ generation, distribution
   b787_apu_starter_generator:
     type: generator
+    mass_kg: 85.5
     description: 787 APU starter-generator, 235 VAC 400 Hz three-phase, 225 kVA (two on the APU)
     kind: ac
     voltage_V: 235
@@ -47,6 +48,7 @@ presets:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: engineering estimate (the APU turns at constant speed)
       rating_W: >
@@ -55,6 +57,7 @@ presets:
       efficiency: engineering estimate (as vfsg_250kva in library/electrical.yaml)
   b787_feeder_cable:
     type: cable
+    mass_kg: 130.7
     description: >
       Three-phase 235 VAC generator feeder of a 787, 35 m per phase of copper AWG 4/0
       (engine to the aft electronics bay); loss 3 R I^2 with the line current
@@ -63,6 +66,7 @@ presets:
     resistance_ohm_per_m: 0.000161
     max_drop_fraction: 0.035
     references:
+      mass_kg: "copper mass of the conductors (mass model 'cable'): 8 960 kg/m³ x 106.8 mm² (= 1.72e-8 ohm m / R') x 35 m x 3 x 1.3 insulation; give mass_kg again where length_m is changed"
       length_m: engineering estimate (widebody engine to the aft electronics bay)
       resistance_ohm_per_m: >
         engineering estimate: annealed copper AWG 4/0 at 20 deg C, 0.1608 mOhm/m (standard AWG
@@ -71,6 +75,7 @@ presets:
       phases: "three-phase AC feeders (787 235 VAC generation; shared/REFERENCES.md)"
   b787_tru:
     type: converter
+    mass_kg: 7.5
     description: 787 transformer-rectifier unit, 235 VAC to 28 VDC, 240 A
     input: ac
     output: dc
@@ -78,11 +83,13 @@ presets:
     rating_W: 6720
     losses: {fixed_W: 150, proportional: 0.07}
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: engineering estimate (28 V x 240 A)
       losses: engineering estimate (as tru_200a, library/electrical.yaml, with a better rectifier)
       voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
   b787_atu:
     type: converter
+    mass_kg: 38.3
     description: >
       787 auto-transformer unit, 235 VAC to 115 VAC three-phase (variable frequency passes
       through), for the 115 VAC equipment
@@ -92,24 +99,28 @@ presets:
     rating_W: 90000
     losses: {fixed_W: 300, proportional: 0.015}
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       voltage_V: 787 distribution mostly at 115 VAC (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate
       losses: engineering estimate (auto-transformer, about 98 % at rated power)
   # ------------------------------------------------------------------ hydraulics (5000 psi)
   b787_edp:
     type: a380_edp
+    mass_kg: 19.2
     description: >
       787-class engine-driven pump at 5000 psi (left and right systems), about 25 gpm at
       take-off power (54 kW hydraulic)
     rating_W: 54000
     max_speed_rad_per_s: 420
     references:
+      mass_kg: "mass model 'hydraulic_pump' of library/mass_models.yaml at the rating: 3 kg + 0.3 kg/kW (engineering estimate, ±35 %)"
       rating_W: >
         engineering estimate: 25 gpm x 6.309e-5 m3/s x 34.5 MPa = 54.4 kW (the hydraulic power
         class of the 767 pump of shared/REFERENCES.md, 48 kW, at the 5000 psi of the A380)
       max_speed_rad_per_s: engineering estimate (about 4 000 rpm pump pad speed)
   b787_emp:
     type: b767_acmp
+    mass_kg: 40.9
     description: >
       787-class electric motor pump at 5000 psi, 235 VAC three-phase, 10 gpm; the demand pump
       of the left and right systems
@@ -119,6 +130,7 @@ presets:
     rating_W: 21800
     motor_efficiency: 0.9
     references:
+      mass_kg: "mass model 'motor_pump' of library/mass_models.yaml at the rating: 6 kg + 1.6 kg/kW (engineering estimate, ±35 %)"
       supply_voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       pressure_Pa: 5000 psi = 34.5 MPa, as the A380 systems (shared/REFERENCES.md)
       max_flow_m3_per_s: engineering estimate (10 gpm)

@@ -10,6 +10,7 @@ presets:
   # ------------------------------------------------------------------ generation and conversion
   hvdc_starter_generator:
     type: generator
+    mass_kg: 55.5
     description: >
       +/-270 VDC starter-generator (wound-field or permanent-magnet machine with an active
       rectifier), 125 kW, two per engine; modelled pole to pole at 540 V like atru_787
@@ -21,6 +22,7 @@ presets:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.72, 0.84, 0.89, 0.90, 0.90]
     references:
+      mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: +/-270 VDC distribution as in the 787 (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate (sized so that the climb load with ice protection stays below half the installed power)
       efficiency: engineering estimate (vfsg_250kva's machine efficiency times a 98 % rectifier)
@@ -29,6 +31,7 @@ presets:
     description: +/-270 VDC APU starter-generator, 125 kW (two on the APU)
   hvdc_feeder_cable:
     type: cable
+    mass_kg: 24.9
     description: >
       +/-270 VDC generator feeder, 20 m of copper AWG 1/0 per pole (40 m loop, modelled pole to
       pole at 540 V)
@@ -36,11 +39,13 @@ presets:
     resistance_ohm_per_m: 0.000322
     max_drop_fraction: 0.02
     references:
+      mass_kg: "copper mass of the conductors (mass model 'cable'): 8 960 kg/m³ x 53.4 mm² (= 1.72e-8 ohm m / R') x 40 m x 1 x 1.3 insulation; give mass_kg again where length_m is changed"
       length_m: engineering estimate (engine to the electronics bay of a single-aisle aircraft, both poles)
       resistance_ohm_per_m: engineering estimate (annealed copper AWG 1/0 at 20 deg C, standard AWG table)
       max_drop_fraction: engineering estimate
   hvdc_dcdc_28v:
     type: converter
+    mass_kg: 8.0
     description: Isolated DC/DC converter, +/-270 VDC to 28 VDC, 8 kW
     input: dc
     output: dc
@@ -48,11 +53,13 @@ presets:
     rating_W: 8000
     losses: {fixed_W: 100, proportional: 0.06}
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: engineering estimate
       losses: engineering estimate (about 93 % at rated power)
       voltage_V: "28 VDC bus of the A320 family (shared/REFERENCES.md)"
   hvdc_inverter_115vac:
     type: converter
+    mass_kg: 19.8
     description: Static inverter, +/-270 VDC to 115 VAC 400 Hz three-phase, 40 kVA, for legacy AC equipment and galleys
     input: dc
     output: ac
@@ -61,12 +68,14 @@ presets:
     rating_W: 40000
     losses: {fixed_W: 250, proportional: 0.035}
     references:
+      mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: engineering estimate (taken as kW at unity power factor)
       losses: engineering estimate (about 96 % at rated power)
       voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
       frequency_Hz: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
   li_ion_hvdc:
     type: battery
+    mass_kg: 44.8
     description: >
       Li-ion battery of 96 cells in series (NMC, 10 A h, about 3.5 kWh) behind a bidirectional
       DC/DC interface to the +/-270 VDC network, for peak shaving of the actuation bus
@@ -80,6 +89,7 @@ presets:
     soc_min: 0.3
     max_step_s: 20
     references:
+      mass_kg: "mass model 'battery' of library/mass_models.yaml: 5.4 kWh (540 V x 10 A h) at 120 Wh/kg pack level (engineering estimate, ±30 %)"
       open_circuit_voltage_V: engineering estimate (96 x 3.0 / 3.4 / 3.65 / 3.9 / 4.1 V per cell)
       capacity_Ah: engineering estimate
       resistance_ohm: engineering estimate (96 cells of about 1 mOhm)

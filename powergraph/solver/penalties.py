@@ -16,7 +16,8 @@ The mass is priced by **Breguet, exponential** by default: the fuel burnt later 
 mass must itself be carried until it is burnt, so the carried mass obeys dM/dt = −k·M with
 k = g·TSFC/(L/D) (TSFC the engines' mean) and M(end) = m, i.e. M(t) = m·exp(∫_t^end k dτ), and the
 whole flight costs m·(exp(∫k dt) − 1). ``aircraft: {breguet: first_order}`` carries M = m
-throughout (m·∫k dt, the first term). Where L/D is 0 (on the ground) no mass penalty applies.
+throughout (m·∫k dt, the first term). Where L/D is 0 (on the ground; below 1) no mass penalty
+applies.
 The fuel for the drag and for the offtakes is not compounded this way (first order: a few per
 cent of it on a two-hour flight, the same for every cause).
 """
@@ -39,6 +40,9 @@ if TYPE_CHECKING:
 Array = np.ndarray
 CAUSES = ("shaft", "bleed", "drag", "mass", "apu")
 """The causes of extra fuel, in the order of ``fuel_penalty_kg``."""
+MIN_LIFT_TO_DRAG = 1.0
+"""L/D below it counts as on the ground (no mass penalty): a smoothed step from 0 to the
+take-off L/D does not turn into an unbounded thrust m·g/(L/D) on the way."""
 CAUSE_VARIABLES = {"shaft": "shaft_fuel_kg_per_s", "bleed": "bleed_fuel_kg_per_s",
                    "drag": "drag_fuel_kg_per_s", "mass": "mass_fuel_kg_per_s"}
 
@@ -90,7 +94,7 @@ def mass_fuel_flow_kg_per_s(time_s: Array, mass_kg: float, tsfc_kg_per_N_s: Arra
     tsfc_kg_per_N_s : array_like
         TSFC ≥ 0 of the engines carrying it (their mean) [kg/(N·s)].
     lift_to_drag : array_like
-        L/D ≥ 0 [-]; 0 where no mass penalty applies.
+        L/D ≥ 0 [-]; 0 (below ``MIN_LIFT_TO_DRAG``, 1) where no mass penalty applies.
     exponential : bool
         Breguet (True) or first order (False).
     """
@@ -98,8 +102,8 @@ def mass_fuel_flow_kg_per_s(time_s: Array, mass_kg: float, tsfc_kg_per_N_s: Arra
     tsfc = np.asarray(tsfc_kg_per_N_s, dtype=float)
     if np.any(ld < 0) or np.any(tsfc < 0):
         raise ValueError("lift_to_drag and tsfc_kg_per_N_s must be >= 0")
-    with np.errstate(divide="ignore", invalid="ignore"):
-        per_kg_thrust = np.where(ld > 0, G0 / np.where(ld > 0, ld, 1.0), 0.0)  # N per kg
+    flying = ld >= MIN_LIFT_TO_DRAG
+    per_kg_thrust = np.where(flying, G0 / np.where(flying, ld, 1.0), 0.0)  # N per kg
     k = tsfc * per_kg_thrust
     return np.asarray(k * carried_mass_kg(time_s, mass_kg, k, exponential), dtype=float)
 
