@@ -265,10 +265,12 @@ def _parse_margins(values: tuple[str, ...]) -> float | dict[str, float]:
               help="mass models file (default: library/mass_models.yaml)")
 @click.option("-o", "--out", type=click.Path(dir_okay=False),
               help="write the sized architecture (rating_W and mass_kg set) to this YAML file")
+@click.option("--keep-mass", is_flag=True,
+              help="keep the nodes' own mass_kg instead of the mass model's at the new size")
 @click.option("--json", "as_json", is_flag=True, help="print the sizing as JSON")
 @guarded
 def size(file: str, margins: tuple[str, ...], models: str | None, out: str | None,
-         as_json: bool) -> None:
+         keep_mass: bool, as_json: bool) -> None:
     """Ratings from the architecture's own peaks (with margins), then mass from the ratings."""
     import powergraph as pg
     from powergraph.analysis.sizing import size as size_architecture
@@ -276,7 +278,8 @@ def size(file: str, margins: tuple[str, ...], models: str | None, out: str | Non
     if out and Path(out).suffix.lower() not in (".yaml", ".yml"):
         raise click.UsageError(f"-o/--out writes an architecture: give a .yaml file, not '{out}'")
     arch = pg.load(file)
-    sizing = size_architecture(arch, margin=_parse_margins(margins), models=models)
+    sizing = size_architecture(arch, margin=_parse_margins(margins), models=models,
+                               keep_mass=keep_mass)
     if out:
         sizing.write(out)
     if as_json:

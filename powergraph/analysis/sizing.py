@@ -9,8 +9,9 @@ demand over T seconds divided by k (a generator: 100 % over 30 min, 150 % over 5
     rating = (1 + margin) · max_rules peak_T(P) / k
 
 and the mass m = fixed_kg + kg_per_kW·rating (batteries per Wh; cables from their copper
-cross-section A = ρ_e/R' and length: m = ρ_Cu·A·L·phases·insulation). A node's own ``mass_kg``
-is kept (given figures win over class averages).
+cross-section A = ρ_e/R' and length: m = ρ_Cu·A·L·phases·insulation). A sized component's
+mass follows its size: the model replaces the node's ``mass_kg`` (the shipped presets carry the
+model's mass at their installed rating), unless ``keep_mass`` keeps the given figures.
 
 The demand is that of the nominal run of the architecture as given: redundancy cases (one
 generator carrying the whole network) are not in it, so size a reconfigured variant for them;
@@ -231,10 +232,11 @@ def _margins(margin: float | Mapping[str, float], models: MassModels) -> dict[st
 
 
 def size(arch: ArchitectureBase, *, margin: float | Mapping[str, float] = DEFAULT_MARGIN,
-         models: MassModels | str | Path | None = None) -> Sizing:
+         models: MassModels | str | Path | None = None, keep_mass: bool = False) -> Sizing:
     """Size every component with a mass model from the nominal run of ``arch``.
 
-    ``margin``: one number for every class, or ``{class: margin, "default": margin}``.
+    ``margin``: one number for every class, or ``{class: margin, "default": margin}``;
+    ``keep_mass``: keep the nodes' own ``mass_kg`` instead of the model's mass at the new size.
     Returns the :class:`Sizing` (its ``sized`` architecture has ``rating_W`` and ``mass_kg`` set).
     """
     from powergraph.analysis.study import variant
@@ -259,7 +261,9 @@ def size(arch: ArchitectureBase, *, margin: float | Mapping[str, float] = DEFAUL
         given = getattr(params, "mass_kg", None)
         node = _size_node(name, params, klass, model, margins[klass], result, t)
         if given is not None:
-            node.mass_kg = node.installed_mass_kg = float(given)
+            node.installed_mass_kg = float(given)
+        if given is not None and keep_mass:
+            node.mass_kg = float(given)
             node.given_mass = True
         out.append(node)
         if model.rating == "rating_W" and node.rating > 0:

@@ -63,9 +63,13 @@ def test_ratings_and_masses_by_hand(write):
     assert nodes["cable"].mass_kg == pytest.approx(8960 * area * 10 * 1.3)
     # a battery from its energy (2.7 kWh at 120 Wh/kg)
     assert nodes["battery"].mass_kg == pytest.approx(0.0083 * 2700)
-    # a given mass is kept; a node without demand keeps its rating
-    assert nodes["spare"].mass_kg == 9 and nodes["spare"].given_mass
+    # a node without demand keeps its rating; its given mass is the installed one, the sized
+    # mass follows the model unless kept
     assert nodes["spare"].rating == 5000
+    assert nodes["spare"].installed_mass_kg == 9
+    assert nodes["spare"].mass_kg == pytest.approx(5 + 0.37 * 5)
+    kept = {n.node: n for n in pg.size(arch, keep_mass=True).nodes}
+    assert kept["spare"].mass_kg == 9 and kept["spare"].given_mass
     sized = sizing.sized
     assert sized.nodes["gen"].rating_W == pytest.approx(gen.rating)
     assert sized.nodes["gen"].mass_kg == pytest.approx(gen.mass_kg)

@@ -188,3 +188,30 @@ def test_icing_exposure_switches_ice_protection(write):
 def test_icing_unknown_phase_is_an_error(write):
     with pytest.raises(SchemaError, match="icing: no phase 'cruise'"):
         pg.load(write(ICING.replace("phases: [climb]", "phases: [cruise]")))
+
+
+def test_monte_carlo_statistics_by_cause(write):
+    text = CAC.format(offset=0, alt=CRUISE_M, aircraft=AIRCRAFT % "exponential").replace(
+        "    profile: {mass_flow_kg_per_s: 1.6}",
+        "    profile: {mass_flow_kg_per_s: 1.6}\n"
+        "    uncertainty: {alpha: {dist: uniform, low: 0.8, high: 1.2}}").replace(
+        "name: cac\n", "name: cac\nuncertain: true\n")
+    mc = pg.monte_carlo(pg.load(write(text)), samples=8, seed=3)
+    summary = mc.summary()
+    stats = summary["fuel_penalty_kg"]
+    assert set(stats) == {"shaft", "bleed", "drag", "mass", "apu", "total"}
+    assert stats["total"]["mean"] == pytest.approx(summary["fuel_kg"]["total"]["mean"])
+    assert stats["shaft"]["std"] > 0  # the compressor's current varies
+    assert not any(k.startswith("cause:") for k in summary["fuel_kg"])
+
+
+def test_sweep_and_compare_by_cause(write):
+    from powergraph.analysis.report import comparison_table, solve_summary, sweep_table
+    from powergraph.analysis.study import sweep_records
+
+    arch = pg.load(write(CAC.format(offset=0, alt=CRUISE_M, aircraft=AIRCRAFT % "exponential")))
+    records = sweep_records(arch, {"mission.isa_offset_K": [-20.0, 20.0]})
+    assert records[1]["fuel_penalty_kg.drag"] > records[0]["fuel_penalty_kg.drag"]  # faster
+    assert "drag kg" in sweep_table(records, ["mission.isa_offset_K"])
+    table = comparison_table([solve_summary(arch, pg.solve(arch), 1.0)])
+    assert "of which mass kg" in table and "system mass kg" in table
