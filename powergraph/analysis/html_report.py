@@ -208,7 +208,7 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
     t = summary["time"]
     fuel = summary["fuel_kg"]
     sources = [n for n, r in result.nodes.items() if r.role == "source"]
-    cards = [(f"{_kg(fuel['total'])} kg", "extra fuel for the offtakes")]
+    cards = [(f"{_kg(fuel['total'])} kg", "extra fuel (offtakes, drag, mass, APU)")]
     for n in sources:
         c = summary["nodes"][n]
         cards.append((f"{_watts(c['peak_W'])} W", f"{n}: peak power (T = {window_s:g} s)"))
