@@ -1,7 +1,8 @@
 """Trade study: the conventional, more-electric and all-electric aircraft on the same mission.
 
 For each architecture: the power taken off the engines by domain (electrical, hydraulic,
-pneumatic bleed), its average and peak, and the fuel the offtakes cost; then a small sweep on the
+pneumatic bleed), its average and peak, and the extra fuel by cause (shaft, bleed, ram drag,
+system mass, APU); then a small sweep on the
 more-electric aircraft (the efficiency of its generators). Writes a figure to
 ``docs/images/compare_architectures.png``.
 
@@ -31,16 +32,18 @@ def main() -> None:
         arch = pg.load(ROOT / "architectures" / name)
         result = pg.solve(arch)
         domains = domain_criteria(result, window_s=1.0)
-        fuel = result.fuel_kg()
+        fuel = result.fuel_penalty_kg()
         rows.append((arch.name, domains, fuel, len(result.violations)))
     print(f"{'architecture':<34}" + "".join(f"{d + ' avg kW':>20}" for d in DOMAINS)
-          + f"{'total peak kW':>16}{'offtake fuel kg':>17}")
+          + f"{'total peak kW':>16}{'extra fuel kg':>17}")
     for name, domains, fuel, _ in rows:
         cells = "".join(f"{domains.get(d, {}).get('average_W', 0.0) / 1e3:>20.1f}" for d in DOMAINS)
         print(f"{name:<34}{cells}{domains['total']['peak_W'] / 1e3:>16.1f}{fuel['total']:>17.1f}")
     base = rows[0][2]["total"]
     for name, _, fuel, _ in rows[1:]:
-        print(f"{name}: offtake fuel {100 * (fuel['total'] - base) / base:+.1f} % vs {rows[0][0]}")
+        print(f"{name}: extra fuel {100 * (fuel['total'] - base) / base:+.1f} % vs {rows[0][0]} ("
+              + ", ".join(f"{c} {fuel[c]:.1f} kg" for c in ("shaft", "bleed", "drag", "mass", "apu"))
+              + ")")
 
     more = pg.load(ROOT / "architectures" / "more_electric.yaml")
     generators = [n for n, p in more.nodes.items() if p.type == "generator"]
@@ -67,9 +70,14 @@ def main() -> None:
     ax.set_ylabel("average power taken at the engines [kW]")
     ax.legend(fontsize=8)
     ax2 = fig.add_subplot(1, 2, 2)
-    ax2.bar(x, [r[2]["total"] for r in rows], color="tab:gray")
+    bottom = np.zeros(len(rows))
+    for cause in ("shaft", "bleed", "drag", "mass", "apu"):
+        values = np.array([r[2][cause] for r in rows])
+        ax2.bar(x, values, bottom=bottom, label=cause)
+        bottom += values
     ax2.set_xticks(x, [r[0] for r in rows], rotation=12, ha="right", fontsize=8)
-    ax2.set_ylabel("fuel for the offtakes over the mission [kg]")
+    ax2.set_ylabel("extra fuel over the mission by cause [kg]")
+    ax2.legend(fontsize=8)
     fig.suptitle("Non-propulsive power and its fuel cost, same mission")
     out = ROOT / "docs" / "images" / "compare_architectures.png"
     fig.savefig(out, dpi=100)
