@@ -265,12 +265,15 @@ def _parse_margins(values: tuple[str, ...]) -> float | dict[str, float]:
               help="mass models file (default: library/mass_models.yaml)")
 @click.option("-o", "--out", type=click.Path(dir_okay=False),
               help="write the sized architecture (rating_W and mass_kg set) to this YAML file")
+@click.option("--case", "case_files", multiple=True, type=click.Path(dir_okay=False),
+              help="a sizing case the ratings must cover too (a variant file, e.g. one generator "
+                   "out); repeatable")
 @click.option("--keep-mass", is_flag=True,
               help="keep the nodes' own mass_kg instead of the mass model's at the new size")
 @click.option("--json", "as_json", is_flag=True, help="print the sizing as JSON")
 @guarded
 def size(file: str, margins: tuple[str, ...], models: str | None, out: str | None,
-         keep_mass: bool, as_json: bool) -> None:
+         case_files: tuple[str, ...], keep_mass: bool, as_json: bool) -> None:
     """Ratings from the architecture's own peaks (with margins), then mass from the ratings."""
     import powergraph as pg
     from powergraph.analysis.sizing import size as size_architecture
@@ -278,8 +281,9 @@ def size(file: str, margins: tuple[str, ...], models: str | None, out: str | Non
     if out and Path(out).suffix.lower() not in (".yaml", ".yml"):
         raise click.UsageError(f"-o/--out writes an architecture: give a .yaml file, not '{out}'")
     arch = pg.load(file)
+    cases = [pg.load(case) for case in case_files]
     sizing = size_architecture(arch, margin=_parse_margins(margins), models=models,
-                               keep_mass=keep_mass)
+                               keep_mass=keep_mass, cases=cases)
     if out:
         sizing.write(out)
     if as_json:

@@ -13,15 +13,16 @@ cross-section A = ρ_e/R' and length: m = ρ_Cu·A·L·phases·insulation). A si
 mass follows its size: the model replaces the node's ``mass_kg`` (the shipped presets carry the
 model's mass at their installed rating), unless ``keep_mass`` keeps the given figures.
 
-The demand is that of the nominal run of the architecture as given: redundancy cases (one
-generator carrying the whole network) are not in it, so size a reconfigured variant for them;
-a node without demand in the run (standby) keeps its rating. The sized architecture, with
+The demand is that of the nominal run of the architecture, and of each sizing case given
+(``cases``: variants of it, e.g. one generator out and the other carrying its bus): each rule
+takes the largest peak over the runs, so that a rating covers the redundancy cases too. A node
+without demand in any run (standby) keeps its rating. The sized architecture, with
 ``rating_W`` and ``mass_kg`` set, feeds the mass penalty (:mod:`powergraph.solver.penalties`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -232,11 +233,14 @@ def _margins(margin: float | Mapping[str, float], models: MassModels) -> dict[st
 
 
 def size(arch: ArchitectureBase, *, margin: float | Mapping[str, float] = DEFAULT_MARGIN,
-         models: MassModels | str | Path | None = None, keep_mass: bool = False) -> Sizing:
+         models: MassModels | str | Path | None = None, keep_mass: bool = False,
+         cases: Sequence[ArchitectureBase] = ()) -> Sizing:
     """Size every component with a mass model from the nominal run of ``arch``.
 
     ``margin``: one number for every class, or ``{class: margin, "default": margin}``;
-    ``keep_mass``: keep the nodes' own ``mass_kg`` instead of the model's mass at the new size.
+    ``keep_mass``: keep the nodes' own ``mass_kg`` instead of the model's mass at the new size;
+    ``cases``: further runs whose peaks the ratings must cover (variants of ``arch``: its nodes
+    are matched by name).
     Returns the :class:`Sizing` (its ``sized`` architecture has ``rating_W`` and ``mass_kg`` set).
     """
     from powergraph.analysis.study import variant
@@ -245,8 +249,7 @@ def size(arch: ArchitectureBase, *, margin: float | Mapping[str, float] = DEFAUL
     if not isinstance(models, MassModels):
         models = load_mass_models(models)
     margins = _margins(margin, models)
-    result = solve(arch)
-    t = result.time
+    results = [solve(arch), *(solve(case) for case in cases)]
     out: list[SizedNode] = []
     unsized: set[str] = set()
     settings: dict[str, Any] = {}
@@ -259,7 +262,7 @@ def size(arch: ArchitectureBase, *, margin: float | Mapping[str, float] = DEFAUL
             continue
         klass, model = found
         given = getattr(params, "mass_kg", None)
-        node = _size_node(name, params, klass, model, margins[klass], result, t)
+        node = _size_node(name, params, klass, model, margins[klass], results)
         if given is not None:
             node.installed_mass_kg = float(given)
         if given is not None and keep_mass:
@@ -274,8 +277,7 @@ def size(arch: ArchitectureBase, *, margin: float | Mapping[str, float] = DEFAUL
 
 
 def _size_node(name: str, params: Any, klass: str, model: MassModel, margin: float,
-               result: Any, t: np.ndarray) -> SizedNode:
-    r = result.nodes[name]
+               results: list[Any]) -> SizedNode:
     if model.rating == "conductor":
         resistance = params.resistance_ohm_per_m
         length = params.length_m
@@ -292,17 +294,22 @@ def _size_node(name: str, params: Any, klass: str, model: MassModel, margin: flo
         mass = model.mass_kg(energy)
         return SizedNode(name, params.type, klass, "energy_Wh", energy, energy, "capacity",
                          energy, mass, mass, False, "not resized (its capacity as given)")
-    power = {"rating_W": r.output_W, "input_W": r.input_W}.get(model.rating)
-    if power is None:
-        power = r.variables[model.rating]
-    power = np.asarray(power, dtype=float)
-    span = float(t[-1] - t[0])
     demand, rule = 0.0, ""
-    for each in model.rules or [Rule(window_s=float(t[1] - t[0]))]:
-        window = min(each.window_s, span)
-        value = float(peak(t, power, window)) / each.overload
-        if value > demand:
-            demand, rule = value, f"{each.window_s:g} s / {each.overload:g}"
+    for index, result in enumerate(results):
+        r = result.nodes.get(name)
+        if r is None:  # a case without this node
+            continue
+        t = result.time
+        power = {"rating_W": r.output_W, "input_W": r.input_W}.get(model.rating)
+        if power is None:
+            power = r.variables[model.rating]
+        power = np.asarray(power, dtype=float)
+        span = float(t[-1] - t[0])
+        for each in model.rules or [Rule(window_s=float(t[1] - t[0]))]:
+            value = float(peak(t, power, min(each.window_s, span))) / each.overload
+            if value > demand:
+                demand, rule = value, (f"{each.window_s:g} s / {each.overload:g}"
+                                       + (f" (case {index})" if index else ""))
     installed = getattr(params, "rating_W", None) if model.rating == "rating_W" else None
     rating = (1.0 + margin) * demand
     note = ""

@@ -146,3 +146,29 @@ def test_mass_models_carry_references():
     for name, model in load_mass_models().classes.items():
         assert model.references, name
         assert np.isfinite(model.uncertainty)
+
+
+def test_sizing_case_one_generator_out(write):
+    """A redundancy case: IDG 2 out, IDG 1 carries both AC buses; its rating covers that run."""
+    arch = pg.load(ROOT / "architectures" / "a320_conventional.yaml")
+    case = pg.load(write(f"""\
+        format: powergraph/1
+        name: IDG 2 out
+        extends: {ROOT / "architectures" / "a320_conventional.yaml"}
+        nodes:
+          ac_bus_2:
+            from:
+              gen_1.feeder: {{phase: {{taxi_out: 0, taxi_in: 0}}, default: 1}}
+              apu_feeder: {{phase: {{taxi_out: 1, taxi_in: 1}}, default: 0}}
+        """))
+    nominal = {n.node: n for n in pg.size(arch, margin=0.0).nodes}
+    sized = {n.node: n for n in pg.size(arch, margin=0.0, cases=[case]).nodes}
+    gen = sized["gen_1.generator"]
+    assert gen.rule.endswith("(case 1)")
+    out = pg.solve(case).nodes["gen_1.generator"].output_W
+    t = pg.solve(case).time
+    assert gen.rating >= float(peak(t, out, 1800)) - 1e-6
+    # about the two generators' nominal demands together (the IDG efficiency map moves a little)
+    both = nominal["gen_1.generator"].demand + nominal["gen_2.generator"].demand
+    assert gen.demand == pytest.approx(both, rel=0.05)
+    assert sized["gen_2.generator"].demand == nominal["gen_2.generator"].demand
