@@ -39,19 +39,48 @@ def one_line(text: str) -> str:
 
 @dataclass(frozen=True)
 class Problem:
-    """One located problem in an input file."""
+    """One located problem in an input file (or on the command line: ``file`` is then the option,
+    e.g. ``--set``).
+
+    ``severity`` is ``"error"`` (the input is refused) or ``"warning"`` (the run goes on but may not
+    do what the file seems to say: see :class:`PowergraphWarning`).
+    """
 
     message: str
     loc: Loc = ()
     file: str | None = None
     line: int | None = None  # 1-based
     column: int | None = None  # 1-based
+    severity: str = "error"
 
     def format(self) -> str:
-        """``FILE:LINE:COL: error: dotted.path: message`` (the CLI's one line per problem)."""
+        """``FILE:LINE:COL: error: dotted.path: message`` (the CLI's one line per problem;
+        ``warning:`` for a warning)."""
         where = self.file or "<input>"
         where += f":{self.line or 1}:{self.column or 1}"
-        return f"{one_line(where)}: error: {dotted(self.loc)}: {one_line(self.message)}"
+        return f"{one_line(where)}: {self.severity}: {dotted(self.loc)}: {one_line(self.message)}"
+
+    def as_warning(self) -> Problem:
+        return Problem(self.message, self.loc, self.file, self.line, self.column, "warning")
+
+
+class PowergraphWarning(UserWarning):
+    """A located warning: the input is valid but a run may not do what it seems to say (a sine
+    aliased by the grid, a grid that ends before the mission...). ``problem`` is the
+    :class:`Problem` (severity ``"warning"``); ``str()`` is its one-line CLI form."""
+
+    def __init__(self, problem: Problem):
+        self.problem = problem
+        super().__init__(problem.format())
+
+
+def warn(problems: Iterable[Problem], stacklevel: int = 3) -> None:
+    """Issue each warning problem as a :class:`PowergraphWarning` (the CLI prints them on stderr as
+    ``FILE:LINE:COL: warning: dotted.path: message``)."""
+    import warnings
+
+    for problem in problems:
+        warnings.warn(PowergraphWarning(problem.as_warning()), stacklevel=stacklevel)
 
 
 class PowergraphError(Exception):

@@ -48,61 +48,126 @@ def _split_path(data: dict[str, Any], path: str) -> tuple[Any, ...]:
     return ("nodes", parts[1], *parts[2:])
 
 
-def _set(data: dict[str, Any], loc: tuple[Any, ...], value: Any, path: str) -> None:
+def _set(data: dict[str, Any], loc: tuple[Any, ...], value: Any, path: str,
+         origin: str | None = None) -> None:
     target = data
     for i, key in enumerate(loc[:-1]):
         if not isinstance(target, dict):
             raise InputError([Problem(f"cannot set '{path}': '{'.'.join(map(str, loc[:i]))}' is "
-                                      "not a mapping", loc)])
+                                      "not a mapping", loc, origin, 1, 1)])
         if key not in target:
             if i == 1 and loc[0] == "nodes":
-                raise InputError([Problem(f"no node '{key}'{did_you_mean(str(key), target)}", loc)])
+                raise InputError([Problem(f"no node '{key}'{did_you_mean(str(key), target)}", loc,
+                                          origin, 1, 1)])
             target[key] = {}
         target = target[key]
     if not isinstance(target, dict):
-        raise InputError([Problem(f"cannot set '{path}': its parent is not a mapping", loc)])
+        raise InputError([Problem(f"cannot set '{path}': its parent is not a mapping", loc,
+                                  origin, 1, 1)])
     if value is None:
         target.pop(loc[-1], None)
     else:
         target[loc[-1]] = copy.deepcopy(value)
 
 
+def _declared_type(source: Source, name: str, node: Any) -> Any:
+    """The ``type`` a node was written with (its first preset, before presets were applied)."""
+    chain = source.presets.get(name)
+    return chain[0] if chain else (node.get("type") if isinstance(node, dict) else None)
+
+
 def variant(arch: ArchitectureBase, *, set: Mapping[str, Any] | None = None,
-            replace: Mapping[str, Any] | None = None, name: str | None = None) -> ArchitectureBase:
+            replace: Mapping[str, Any] | None = None, name: str | None = None,
+            origin: str | None = None) -> ArchitectureBase:
     """A validated copy of ``arch`` with fields set (dotted paths, ``None`` removes) and nodes
     replaced whole (``{"nodes.gen": {...}}``, ``None`` removes the node).
+
+    Setting a node's ``type`` to another node type or library preset exchanges its class as an
+    ``extends:`` file does (INTERFACE.md): the node keeps its place, ``from``, ``profile`` and
+    ``uncertainty`` and loses the old type's other parameters; other paths set on the same node
+    apply to the new class. Presets named in ``set`` or ``replace`` are expanded.
+
+    Problems are located in the original files (what the variant sets at the position of the value
+    it replaces, or of its node); with ``origin`` (the CLI passes ``--set``), those in what the
+    variant sets are located there instead.
 
     Raises
     ------
     InputError
-        When the variant is not a valid architecture (located in the original files where the
-        problem is in unchanged parts).
+        When the variant is not a valid architecture.
     """
+    from powergraph.schema.load import _apply_presets, is_redeclare, redeclare
+
     source = arch.source
     if source is None:
         data = arch.model_dump(by_alias=True, exclude_none=True)
         source = Source("<variant>", data, SourceMap())
     data = copy.deepcopy(source.data)
+    smap = SourceMap(dict(source.smap.values), dict(source.smap.keys))
+    presets = dict(source.presets)
+    touched: list[tuple[Any, ...]] = []  # what the variant wrote: its problems are the origin's
+    swapped: list[str] = []
     for path, value in (replace or {}).items():
         loc = _split_path(data, path)
         if len(loc) != 2 or loc[0] != "nodes":
-            raise InputError([Problem(f"replace takes node paths 'nodes.<name>', not '{path}'", loc)])
+            raise InputError([Problem(f"replace takes node paths 'nodes.<name>', not '{path}'", loc,
+                                      origin, 1, 1)])
+        presets.pop(loc[1], None)
+        smap.drop(loc)
         if value is None:
             data["nodes"].pop(loc[1], None)
         else:
             data["nodes"][loc[1]] = copy.deepcopy(value)
-    for path, value in (set or {}).items():
-        _set(data, _split_path(data, path), value, path)
+            touched.append(loc)
+    settings = list((set or {}).items())
+    # class exchanges first, so that the other paths set on a node apply to its new class
+    settings.sort(key=lambda item: _split_path(data, item[0])[2:] != ("type",))
+    for path, value in settings:
+        loc = _split_path(data, path)
+        nodes = data.get("nodes", {})
+        if len(loc) == 3 and loc[0] == "nodes" and loc[2] == "type" and loc[1] in nodes:
+            node = nodes[loc[1]]
+            if value == _declared_type(source, loc[1], node):
+                continue  # the node's own class: nothing to exchange
+            if is_redeclare(node, {"type": value}):
+                nodes[loc[1]] = redeclare(node, {"type": value}, loc[:2], smap, SourceMap())
+                presets.pop(loc[1], None)
+                swapped.append(loc[1])
+                touched.append(loc)
+                continue
+        _set(data, loc, value, path, origin)
+        touched.append(loc)
     if name is not None:
         data["name"] = name
-    new_source = Source(source.file, data, source.smap, list(source.files), dict(source.presets),
-                        dict(source.systems))
-    new_source.presets_available = getattr(source, "presets_available", {})  # type: ignore[attr-defined]
-    new = validate_source(new_source)
-    problems = check_architecture(new) + check_graph(new)
+    new_source = Source(source.file, data, smap, list(source.files), presets, dict(source.systems))
+    available = getattr(source, "presets_available", {})
+    new_source.presets_available = available  # type: ignore[attr-defined]
+    try:
+        _apply_presets(new_source, available)
+        new = validate_source(new_source)
+        problems = check_architecture(new) + check_graph(new)
+    except InputError as exc:
+        raise InputError(_at_origin(exc.problems, touched, swapped, origin)) from None
     if problems:
-        raise InputError(problems)
+        raise InputError(_at_origin(problems, touched, swapped, origin))
     return new
+
+
+def _at_origin(problems: list[Problem], touched: list[tuple[Any, ...]], swapped: list[str],
+               origin: str | None) -> list[Problem]:
+    """Problems in what a variant wrote (or in the parameters a class exchange brought) located at
+    ``origin`` instead of the file."""
+    from powergraph.schema.load import KEPT_ON_REDECLARE
+
+    if origin is None:
+        return problems
+    out = []
+    for p in problems:
+        mine = any(tuple(p.loc[:len(t)]) == tuple(t) for t in touched) or (
+            len(p.loc) >= 2 and p.loc[0] == "nodes" and p.loc[1] in swapped
+            and (len(p.loc) < 3 or p.loc[2] not in KEPT_ON_REDECLARE or p.loc[2] == "type"))
+        out.append(Problem(p.message, p.loc, origin, 1, 1, p.severity) if mine else p)
+    return out
 
 
 @dataclass(frozen=True)
@@ -130,8 +195,8 @@ def cases(parameters: Mapping[str, Sequence[Any]], mode: str = "factorial") -> l
     out = []
     for combo in combos:
         values = dict(zip(names, combo, strict=True))
-        label = ", ".join(f"{n.split('.')[-2] if n.count('.') > 1 else n}.{n.split('.')[-1]}={v}"
-                          for n, v in values.items())
+        # the full path but the leading "nodes." (node names may hold dots: fcs.aileron_l.type)
+        label = ", ".join(f"{n.removeprefix('nodes.')}={v}" for n, v in values.items())
         out.append(Case(label, values))
     return out
 

@@ -22,7 +22,9 @@ from powergraph.schema.library import Preset, System, builtin_library_dir, load_
 from powergraph.schema.nodes import NODE_NAME_PATTERN, PARAM_MODELS
 from powergraph.schema.yamlload import SourceMap, read_yaml
 
-SIGNAL_FORMS = frozenset({"sine", "table", "csv"})
+SIGNAL_FORMS = frozenset({"sine", "table", "csv", "phase", "flight_controls"})
+#: What a node keeps when its class is exchanged (INTERFACE.md, a Modelica ``redeclare``).
+KEPT_ON_REDECLARE = ("from", "profile", "uncertainty")
 MAX_EXTENDS_DEPTH = 16
 MAX_PRESET_DEPTH = 16
 
@@ -96,11 +98,46 @@ def _read_mission(data: dict[str, Any], smap: SourceMap, path: Path) -> None:
 
 
 def _replaces(key: Any, old: Any, new: Any) -> bool:
-    """True when ``new`` must replace ``old`` whole instead of merging into it."""
+    """True when ``new`` must replace ``old`` whole instead of merging into it: a ``from``, or a
+    signal whose form changes (``sine`` → ``table``, a constant → ``{phase: ...}``...)."""
     if key == "from":
         return True
     forms_new = SIGNAL_FORMS & set(new)
     return bool(forms_new) and forms_new != SIGNAL_FORMS & set(old)
+
+
+def is_redeclare(old: Any, entry: Any) -> bool:
+    """True when ``entry`` exchanges the class of the node ``old``: both typed mappings, another
+    ``type`` (a system instance, with no ``type``, is replaced whole instead)."""
+    return (isinstance(old, dict) and isinstance(entry, dict) and "type" in old
+            and "type" in entry and entry["type"] != old["type"])
+
+
+def redeclare(old: dict[str, Any], entry: dict[str, Any], loc: Loc, smap: SourceMap,
+              entry_smap: SourceMap) -> dict[str, Any]:
+    """The node ``entry`` makes of ``old`` when it names another ``type`` (a Modelica ``redeclare``).
+
+    The node keeps its place and its ``from``, ``profile`` and ``uncertainty`` (each whole, unless
+    the entry gives its own; ``key: null`` in the entry drops it) and loses the old type's other
+    parameters. ``smap`` (positions of ``old`` at ``loc``) is updated in place to those of the
+    result, taken from ``entry_smap`` for what the entry gives.
+    """
+    kept = {key: copy.deepcopy(old[key]) for key in KEPT_ON_REDECLARE
+            if key in old and key not in entry}
+    kept_positions = [smap.moved((*loc, key), (*loc, key)) for key in kept]
+    key_position = smap.keys.get(loc)
+    node = {"type": entry["type"], **kept,
+            **{k: copy.deepcopy(v) for k, v in entry.items() if k != "type" and v is not None}}
+    smap.drop(loc)
+    for positions in kept_positions:
+        smap.update(positions)
+    smap.update(entry_smap.moved(loc, loc))
+    for key in entry:
+        if entry[key] is None:
+            smap.drop((*loc, key))
+    if loc not in smap.keys and key_position is not None:
+        smap.keys[loc] = key_position
+    return node
 
 
 def deep_merge(base: dict[Any, Any], over: dict[Any, Any], loc: Loc, smap: SourceMap,
@@ -172,6 +209,8 @@ def _merge_architectures(base: dict[str, Any], base_smap: SourceMap, over: dict[
                 elif node is None:  # `name: null` removes a base node
                     nodes.pop(name, None)
                     smap.drop(loc)
+                elif is_redeclare(old, node):  # a class exchange keeps from/profile/uncertainty
+                    nodes[name] = redeclare(old, node, loc, smap, over_smap)
                 else:
                     nodes[name] = copy.deepcopy(node)
                     smap.drop(loc)
@@ -287,17 +326,20 @@ def _expand_systems(source: Source, systems: dict[str, System], depth: int = 0) 
                     for k in list(smap.values):  # positions follow the renamed feeders
                         if k[:3] == (*new_loc, "from") and len(k) > 3:
                             smap.values[(*new_loc, "from", rename(k[3]), *k[4:])] = smap.values[k]
-                if body.get("type") in replace:
-                    body["type"] = replace[body["type"]]
-                    smap.values[(*new_loc, "type")] = source.smap.values.get(
-                        (*loc, "replace", body["type"]), source.smap.locate((*loc, "replace"))
-                        or (source.file, 1, 1))
+                if isinstance(body.get("type"), str) and body["type"] in replace:
+                    old_type = body["type"]
+                    where = source.smap.values.get((*loc, "replace", old_type),
+                                                   source.smap.locate((*loc, "replace"))
+                                                   or (source.file, 1, 1))
+                    swap = {"type": replace[old_type]}
+                    if is_redeclare(body, swap):
+                        body = redeclare(body, swap, new_loc, smap, SourceMap())
+                    smap.values[(*new_loc, "type")] = where
                 override = settings.get(sub)
                 if isinstance(override, dict):
                     own = instance_smap.moved((*loc, "set", sub), new_loc)
-                    if "type" in override and override["type"] != body.get("type"):
-                        body = copy.deepcopy(override)
-                        smap = own
+                    if is_redeclare(body, override):
+                        body = redeclare(body, override, new_loc, smap, own)
                     else:
                         deep_merge(body, override, new_loc, smap, own)
                     if isinstance(body.get("from"), str):
