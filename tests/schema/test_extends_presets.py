@@ -44,7 +44,7 @@ def test_extends_type_change_replaces_node(write):
     with pytest.raises(pg.InputError) as info:
         pg.load(child)
     (problem,) = info.value.problems
-    assert problem.loc == ("nodes", "l1", "type")  # replaced whole: no profile merged from base
+    assert problem.loc == ("nodes", "l1", "type")  # a class exchange: only the unknown type
     child.write_text(child.read_text().replace(
         "{type: ema_like_load_replaced, from: bus}",
         "{type: load, profile: {power_W: null, current_A: 10}}"))
