@@ -21,6 +21,7 @@ from powergraph.errors import (
     InputError,
     ModelError,
     PowergraphError,
+    PowergraphWarning,
     Problem,
     SchemaError,
     SignalError,
@@ -41,6 +42,7 @@ __all__ = [
     "InputError",
     "ModelError",
     "PowergraphError",
+    "PowergraphWarning",
     "Problem",
     "Result",
     "SchemaError",
@@ -67,6 +69,23 @@ def load(path: str | Path) -> Architecture:
     problems = check_graph(arch)
     if problems:
         raise GraphError(problems)
+    return checked(arch)
+
+
+def checked(arch: Architecture, known: list[Problem] | None = None) -> Architecture:
+    """``arch`` after the checks that need its signals on the grid (time-varying shares: an error)
+    and the warnings (attached as ``arch.warnings``, each issued as a :class:`PowergraphWarning`
+    unless it is in ``known``)."""
+    from powergraph.errors import warn
+    from powergraph.schema.checks import architecture_warnings
+    from powergraph.solver.solve import check_shares
+
+    errors = check_shares(arch)
+    if errors:
+        raise GraphError([locate(arch, e).problems[0] for e in errors])
+    arch._warnings = architecture_warnings(arch)
+    seen = {(p.loc, p.message) for p in known or []}
+    warn([p for p in arch._warnings if (p.loc, p.message) not in seen], stacklevel=4)
     return arch
 
 

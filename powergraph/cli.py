@@ -28,18 +28,40 @@ def _fail(lines: list[str]) -> None:
     sys.exit(1)
 
 
+def _show_warning(message: Any, category: type[Warning], filename: str, lineno: int,
+                  file: Any = None, line: str | None = None) -> None:
+    """Located warnings as their one line on stderr; any other warning as Python prints it."""
+    from powergraph.errors import PowergraphWarning
+
+    if issubclass(category, PowergraphWarning):
+        click.echo(str(message), err=True)
+    else:
+        click.echo(warnings.formatwarning(message, category, filename, lineno, line).rstrip(),
+                   err=True)
+
+
+def warn_option(option: str, message: str) -> None:
+    """A warning about a command-line option: ``--window:1:1: warning: --window: message``."""
+    from powergraph.errors import Problem, warn
+
+    warn([Problem(message, (option,), option, 1, 1, "warning")])
+
+
 def guarded(func: F) -> F:
-    """Turn every error into located one-line messages and exit status 1."""
+    """Turn every error into located one-line messages and exit status 1; print every located
+    warning (:class:`powergraph.PowergraphWarning`) as ``FILE:LINE:COL: warning: path: message``."""
 
     @functools.wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        from powergraph.errors import InputError, ModelError, PowergraphError
+        from powergraph.errors import InputError, ModelError, PowergraphError, PowergraphWarning
 
         try:
             # Overflows and invalid values are detected and reported as located problems; the
             # numpy/scipy warnings would only add unlocated lines.
             with np.errstate(all="ignore"), warnings.catch_warnings():
                 warnings.simplefilter("ignore", RuntimeWarning)
+                warnings.simplefilter("always", PowergraphWarning)
+                warnings.showwarning = _show_warning
                 return func(*args, **kwargs)
         except InputError as exc:
             _fail([p.format() for p in exc.problems])

@@ -150,7 +150,12 @@ def variant(arch: ArchitectureBase, *, set: Mapping[str, Any] | None = None,
         raise InputError(_at_origin(exc.problems, touched, swapped, origin)) from None
     if problems:
         raise InputError(_at_origin(problems, touched, swapped, origin))
-    return new
+    from powergraph import checked
+
+    try:  # a variant warns only about what the original did not already have
+        return checked(new, known=arch.warnings)
+    except InputError as exc:
+        raise InputError(_at_origin(exc.problems, touched, swapped, origin)) from None
 
 
 def _at_origin(problems: list[Problem], touched: list[tuple[Any, ...]], swapped: list[str],

@@ -85,6 +85,7 @@ class ArchitectureBase(Strict):
 
     _source: Any = PrivateAttr(default=None)
     _path: Any = PrivateAttr(default=None)
+    _warnings: list[Any] = PrivateAttr(default_factory=list)
 
     nodes: dict[str, NodeParams]
 
@@ -110,6 +111,13 @@ class ArchitectureBase(Strict):
     @property
     def path(self) -> Any:
         return self._path
+
+    @property
+    def warnings(self) -> list[Any]:
+        """The located warnings found when loading (:class:`~powergraph.errors.Problem` records of
+        severity ``"warning"``: a sine aliased by the grid, a grid that ends before the mission...);
+        each was also issued as a :class:`~powergraph.errors.PowergraphWarning`."""
+        return list(self._warnings)
 
 
 @cache

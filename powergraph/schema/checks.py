@@ -99,3 +99,95 @@ def bind_phases(arch: ArchitectureBase) -> list[Problem]:
 def check_architecture(arch: ArchitectureBase) -> list[Problem]:
     """All schema-level consistency checks (and binding of phase signals to the mission)."""
     return check_signal_coverage(arch) + bind_phases(arch)
+
+
+# --------------------------------------------------------------------------- warnings
+#
+# A warning is a located Problem with severity "warning": the file is valid, but a run would not do
+# what it seems to say. They are collected at load time (powergraph.load attaches them to the
+# architecture, ``arch.warnings``, and issues each as a PowergraphWarning); the CLI prints them on
+# stderr as FILE:LINE:COL: warning: dotted.path: message. A clean file has none.
+
+
+def _warning(arch: ArchitectureBase, message: str, loc: Loc) -> Problem:
+    return _problem(arch, message, loc).as_warning()
+
+
+def warn_aliased_sines(arch: ArchitectureBase) -> list[Problem]:
+    """A sine at or above the grid's Nyquist frequency 1/(2·step_s) is sampled as another, slower
+    signal (a constant at exactly k/step_s): its power, peaks and energy are wrong."""
+    step = arch.time.step_s
+    nyquist = 0.5 / step
+    out = []
+    for name, node in arch.nodes.items():
+        for loc, signal in iter_signals(node, ("nodes", name)):
+            if isinstance(signal, SineSignal) and signal.sine.frequency_Hz >= nyquist \
+                    and signal.sine.amplitude != 0:
+                f = signal.sine.frequency_Hz
+                out.append(_warning(arch, (
+                    f"the sine's {f:g} Hz is at or above the grid's Nyquist frequency "
+                    f"{nyquist:g} Hz (step_s {step:g} s): sampled, it is aliased to another signal; "
+                    f"use time.step_s < {0.5 / f:.3g} s (about {0.1 / f:.3g} s to resolve it)"),
+                    (*loc, "sine", "frequency_Hz")))
+            filt = getattr(signal, "filter", None)
+            if filt is not None and filt.cutoff_Hz >= nyquist:
+                out.append(_warning(arch, (
+                    f"the filter's cut-off {filt.cutoff_Hz:g} Hz is at or above the grid's Nyquist "
+                    f"frequency {nyquist:g} Hz: it smooths nothing the grid can show; lower "
+                    "cutoff_Hz or time.step_s"), (*loc, "filter", "cutoff_Hz")))
+    return out
+
+
+def warn_grid_vs_mission(arch: ArchitectureBase) -> list[Problem]:
+    """A time grid that ends before the mission (phases cut off) or after it (the last phase's
+    values and ambient held beyond the flight)."""
+    if arch.mission is None:
+        return []
+    start, stop = arch.time.start_s, arch.time.stop
+    end = start + arch.mission.duration_s
+    if abs(stop - end) <= 0.5 * arch.time.step_s:
+        return []
+    if stop > end:
+        message = (f"the time grid ends at {stop:g} s, {stop - end:g} s after the mission's end "
+                   f"({end:g} s): beyond it the last phase's values and ambient are held; remove "
+                   "time.stop_s (the mission sets the end) or lengthen the last phase")
+    else:
+        cut = [n for n, a, b in arch.phases() if b > stop + 0.5 * arch.time.step_s]
+        message = (f"the time grid ends at {stop:g} s, {end - stop:g} s before the mission's end "
+                   f"({end:g} s): phase(s) {', '.join(cut)} are cut off; remove time.stop_s "
+                   "(the mission sets the end) or shorten the mission")
+    return [_warning(arch, message, ("time", "stop_s"))]
+
+
+def warn_negative_loads(arch: ArchitectureBase) -> list[Problem]:
+    """A plain load's constant power or current below zero feeds power back into the network, which
+    a load does not do (a sign slip, or a source in disguise)."""
+    out = []
+    for name, node in arch.nodes.items():
+        if getattr(node, "type", None) != "load":
+            continue
+        profile = getattr(node, "profile", None)
+        for key in ("power_W", "current_A"):
+            value = getattr(profile, key, None)
+            if isinstance(value, (int, float)) and not isinstance(value, bool) and value < 0:
+                out.append(_warning(arch, (
+                    f"a load with a constant {key} of {value:g} feeds power back into the network "
+                    "all flight (a load draws power: check the sign; a source is a battery, "
+                    "generator or engine)"), ("nodes", name, "profile", key)))
+    return out
+
+
+def warn_uncertain_without_model(arch: ArchitectureBase) -> list[Problem]:
+    """``uncertain: true`` with no ``uncertainty:`` block anywhere: every Monte Carlo sample is the
+    nominal run."""
+    if not arch.uncertain or any(getattr(n, "uncertainty", None) is not None
+                                 for n in arch.nodes.values()):
+        return []
+    return [_warning(arch, "uncertain: true, but no node has an 'uncertainty:' block: every Monte "
+                           "Carlo sample would be the nominal run", ("uncertain",))]
+
+
+def architecture_warnings(arch: ArchitectureBase) -> list[Problem]:
+    """Every warning about a valid architecture (severity "warning"), in file order of checks."""
+    return (warn_grid_vs_mission(arch) + warn_uncertain_without_model(arch)
+            + warn_aliased_sines(arch) + warn_negative_loads(arch))

@@ -92,8 +92,11 @@ class Network:
                 bad = np.abs(np.asarray(total) - 1.0) > SHARE_TOLERANCE
                 if np.any(bad):
                     k = int(np.argmax(bad))
-                    raise ModelError(f"the shares sum to {np.asarray(total)[k]:g} at "
-                                     f"t = {ctx.time_s[k]:g} s; they must sum to 1 at every time",
+                    value = float(np.asarray(total)[k])
+                    what = (f"{100 * (1 - value):.3g} % of the demand is fed by no feeder"
+                            if value < 1 else f"{100 * (value - 1):.3g} % too much is drawn")
+                    raise ModelError(f"the shares sum to {value:g} at t = {ctx.time_s[k]:g} s "
+                                     f"({what}); they must sum to 1 at every time",
                                      (*self.nodes[name].loc, "from"))
             self.shares[name] = values
 
@@ -281,6 +284,21 @@ def _violations(network: Network, ctx: SolveContext, result: Result,
         add(name, "unserved", missing, float(np.max(np.abs(unserved))),
             "demand not met: every feeder is at its limit")
     return out
+
+
+def check_shares(arch: ArchitectureBase) -> list[ModelError]:
+    """Time-varying shares evaluated on the grid without solving (``validate`` runs this): each in
+    [0, 1] and summing to 1 at every time, else part of a demand is fed by no feeder (or twice)."""
+    if all(all(isinstance(v, (int, float)) for v in getattr(p, "shares", {}).values())
+           for p in arch.nodes.values()):
+        return []
+    network = Network(arch)
+    ctx = SolveContext(arch.time.grid(), (), mission=arch.mission, keep_signals=False)
+    try:
+        network.evaluate_shares(ctx)
+    except ModelError as exc:
+        return [exc]
+    return []
 
 
 def solve(arch: ArchitectureBase, *, sample_shape: tuple[int, ...] = (),

@@ -78,11 +78,15 @@ def test_rating_violation_reported(write):
 
 def test_back_flow_dissipated_or_passed(write):
     text = BASIC.replace("power_W: 1000", "power_W: -500")
-    result = pg.solve(pg.load(write(text)))
+    with pytest.warns(pg.PowergraphWarning, match="nodes.l1.profile.power_W: a load with a constant"):
+        arch = pg.load(write(text))
+    result = pg.solve(arch)
     np.testing.assert_allclose(result.power("gen"), 0.0)
     np.testing.assert_allclose(result.nodes["gen"].dissipated_W, 500.0)
     assert np.abs(result.energy_balance_W()).max() < 1e-9
-    result = pg.solve(pg.load(write(text.replace("efficiency: 0.9", "efficiency: 0.9, bidirectional: true"))))
+    with pytest.warns(pg.PowergraphWarning):
+        arch = pg.load(write(text.replace("efficiency: 0.9", "efficiency: 0.9, bidirectional: true")))
+    result = pg.solve(arch)
     np.testing.assert_allclose(result.power("gen"), -450.0)
     assert np.abs(result.energy_balance_W()).max() < 1e-9
 
@@ -146,8 +150,8 @@ def test_time_varying_shares_reconfigure(write):
 
 def test_time_varying_shares_must_sum_to_one(write):
     text = RECONFIGURATION.replace("value: [0.5, 0.5, 1.0, 1.0]", "value: [0.5, 0.5, 0.9, 0.9]")
-    arch = pg.load(write(text))
-    with pytest.raises(pg.InputError) as info:
-        pg.solve(arch)
+    with pytest.raises(pg.InputError) as info:  # found by load (validate), before any solve
+        pg.load(write(text))
     (p,) = info.value.problems
     assert p.loc == ("nodes", "ac_bus", "from") and "t = 51 s" in p.message and p.line == 11
+    assert "10 % of the demand is fed by no feeder" in p.message
