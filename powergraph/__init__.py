@@ -170,7 +170,13 @@ def monte_carlo(
 
         d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
             else 0
-        samples = saltelli_base(samples, d) * (d + 2) if d else samples
+        used = saltelli_base(samples, d) * (d + 2) if d else samples
+        if used != samples:
+            from powergraph.errors import warn
+
+            warn([Problem(f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
+                          f"parameters: {used} instead of {samples}", ("samples",))])
+        samples = used
     plan = Plan(samples=samples, seed=seed, sampler=sampler, window_s=window_s,
                 chunk_size=chunk_size or default_chunk_size(arch.time.points),
                 band_nodes=tuple(band_nodes),

@@ -47,6 +47,105 @@ def warn_option(option: str, message: str) -> None:
     warn([Problem(message, (option,), option, 1, 1, "warning")])
 
 
+# ------------------------------------------------------------------ command-line problems
+# A mistake in an option is located at the option: ``--window:1:1: error: --window: message``.
+
+
+def option_error(option: str, message: str, loc: tuple[Any, ...] | None = None) -> Exception:
+    """An :class:`~powergraph.InputError` located at a command-line option."""
+    from powergraph.errors import InputError, Problem
+
+    return InputError([Problem(message, loc or (option,), option, 1, 1)])
+
+
+#: what each command writes, by option and extension (checked before any work)
+OUTPUTS: dict[str, tuple[str, ...]] = {
+    "solve --out": (".csv", ".parquet", ".nc"),
+    "sweep --out": (".csv", ".parquet"),
+    "montecarlo --out": (".csv",),
+    "montecarlo --band": (".csv",),
+    "plot --out": (".png", ".svg", ".pdf"),
+    "report --out": (".html", ".htm"),
+}
+
+
+def check_output(command: str, path: str | None) -> None:
+    """Refuse an output file whose extension the command does not write (before any work)."""
+    if path is None:
+        return
+    if command == "solve --out":
+        from powergraph.analysis import export
+
+        allowed = tuple(getattr(export, "SUFFIXES", OUTPUTS[command]))
+    else:
+        allowed = OUTPUTS[command]
+    option = command.split()[1]
+    suffix = Path(path).suffix.lower()
+    if suffix not in allowed:
+        raise option_error(option, f"cannot write '{path}': {command.split()[0]} writes "
+                                   f"{', '.join(allowed)} files, chosen by the extension "
+                                   f"(got '{suffix or 'no extension'}')")
+    if Path(path).is_dir():
+        raise option_error(option, f"'{path}' is a folder: give a file name")
+
+
+def check_window(arch: Any, window_s: float) -> None:
+    """``--window`` against the grid: longer than the flight is an error, shorter than one step a
+    warning (the peak is then nearly the largest sample: no averaging)."""
+    duration = arch.time.stop - arch.time.start_s
+    if window_s > duration * (1 + 1e-9):
+        raise option_error("--window", f"the averaging window {window_s:g} s is longer than the "
+                                       f"flight of {arch.name!r} ({duration:g} s): choose "
+                                       f"--window {duration:g} or less")
+    if window_s < arch.time.step_s * (1 - 1e-9):
+        warn_option("--window", f"the averaging window {window_s:g} s is shorter than the grid "
+                                f"step {arch.time.step_s:g} s of {arch.name!r}: the peak is then "
+                                "about the largest sample, not averaged; choose a window of "
+                                "several steps (or a smaller time.step_s)")
+
+
+def check_scheduler(address: str | None, timeout_s: float = 5.0) -> None:
+    """Fail fast (in seconds) when a ``tcp://HOST:PORT`` Dask scheduler cannot be reached."""
+    import socket
+    from urllib.parse import urlsplit
+
+    if address is None or address == "local":
+        return
+    parts = urlsplit(address if "://" in address else f"tcp://{address}")
+    try:
+        host, port = parts.hostname, parts.port
+    except ValueError:  # a port that is not a number
+        host = port = None
+    if parts.scheme not in ("tcp", "tls") or not host or not port:
+        raise option_error("--scheduler", f"'{address}' is not a scheduler address: give "
+                                          "tcp://HOST:PORT (e.g. tcp://10.0.0.5:8786) or 'local'")
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s):
+            pass
+    except OSError as exc:
+        raise option_error("--scheduler", f"cannot reach a Dask scheduler at {address} within "
+                                          f"{timeout_s:g} s ({exc.strerror or exc}): start one "
+                                          "(dask scheduler) or check the address") from None
+
+
+def check_nodes(option: str, arch: Any, names: Any) -> None:
+    """Node names given by an option exist in the architecture."""
+    from powergraph.schema.hints import did_you_mean
+
+    for name in names:
+        if name not in arch.nodes:
+            raise option_error(option, f"no node '{name}' in {arch.name!r}"
+                                       f"{did_you_mean(str(name), list(arch.nodes))}")
+
+
+def _given(name: str) -> bool:
+    """True when the option ``name`` was given on the command line (not its default)."""
+    from click.core import ParameterSource
+
+    ctx = click.get_current_context(silent=True)
+    return ctx is not None and ctx.get_parameter_source(name) == ParameterSource.COMMANDLINE
+
+
 def guarded(func: F) -> F:
     """Turn every error into located one-line messages and exit status 1; print every located
     warning (:class:`powergraph.PowergraphWarning`) as ``FILE:LINE:COL: warning: path: message``."""
@@ -65,6 +164,13 @@ def guarded(func: F) -> F:
                 return func(*args, **kwargs)
         except InputError as exc:
             _fail([p.format() for p in exc.problems])
+        except click.ClickException as exc:  # a usage error found in a command's body
+            hint = getattr(exc, "param_hint", None) or "<command line>"
+            _fail([f"{hint}:1:1: error: {hint}: {exc.format_message()}"])
+        except OSError as exc:  # a file that cannot be read or written: located at its name
+            name = exc.filename or "<input>"
+            _fail([f"{name}:1:1: error: <root>: cannot write or read '{name}': "
+                   f"{exc.strerror or exc}"])
         except ModelError as exc:
             _fail([f"<input>:1:1: error: {exc}"])
         except PowergraphError as exc:
@@ -147,7 +253,11 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
     from powergraph.analysis.export import export
     from powergraph.analysis.report import criteria_table
 
+    check_output("solve --out", out)
+    if everything and not out:
+        warn_option("--everything", "ignored without --out: it chooses what --out FILE.csv writes")
     arch = pg.load(file)
+    check_window(arch, window_s)
     result = pg.solve(arch)
     summary = _solve_json(arch, result, window_s)
     if out:
@@ -171,6 +281,8 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: b
     from powergraph.analysis.report import comparison_table
 
     archs = [pg.load(f) for f in files]
+    for a in archs:
+        check_window(a, window_s)
     runs = [_solve_json(a, pg.solve(a), window_s) for a in archs]
     if as_json:
         click.echo(json.dumps({"runs": runs}, indent=2))
@@ -217,11 +329,18 @@ def _phase_option(values: tuple[str, ...]) -> list[tuple[str, float, float]]:
 def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[str, ...],
          out: str) -> None:
     """Draw one figure of the nominal run."""
+    check_output("plot --out", out)
     _need_matplotlib()
     import powergraph as pg
     from powergraph.analysis import plots
 
+    if node is not None and kind != "node":
+        warn_option("--node", f"ignored with --kind {kind}: it chooses the node of --kind node")
+    if phases and kind in ("graph", "sankey"):
+        warn_option("--phase", f"ignored with --kind {kind}: phases shade --kind node and domain")
     arch = pg.load(file)
+    check_window(arch, window_s)
+    check_nodes("--node", arch, [node] if node else [])
     result = pg.solve(arch)
     spans = _phase_option(phases) if phases else arch.phases()
     if kind == "node":
@@ -252,11 +371,21 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
 def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, ...],
            samples: int | None, seed: int, uncertain: bool | None) -> None:
     """One self-contained HTML page: tables, comparison, figures (and Monte Carlo)."""
+    check_output("report --out", out)
     _need_matplotlib()
     import powergraph as pg
     from powergraph.analysis.html_report import write_report
 
+    if samples is None:
+        for option, name in (("--seed", "seed"), ("--uncertain", "uncertain")):
+            if _given(name):
+                warn_option(option, "ignored without --samples (it sets the Monte Carlo runs)")
     archs = [pg.load(f) for f in files]
+    for a in archs:
+        check_window(a, window_s)
+        check_nodes("--node", a, nodes)
+        if samples and uncertain:
+            _check_uncertain_model(a)
     runs = [(a, pg.solve(a)) for a in archs]
     mcs = ([pg.monte_carlo(a, samples=samples, seed=seed, window_s=window_s, uncertain=uncertain)
             for a in archs] if samples else None)
@@ -265,15 +394,34 @@ def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, 
 
 
 def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
+    """``PATH=V1,V2,...`` options: each value read as YAML (``0.9``, ``1e3``, ``msl_dcpm_ema``,
+    ``{fixed_W: 100}``; commas inside brackets or braces do not split)."""
     import yaml
+
+    from powergraph.schema.yamlload import _Loader
 
     parameters: dict[str, list[Any]] = {}
     for item in values:
         path, sep, listed = item.partition("=")
-        if not sep or not path or not listed:
-            raise click.BadParameter(f"'{item}': write PATH=V1,V2,... e.g. nodes.gen.efficiency=0.9,0.95",
-                                     param_hint="--set")
-        parameters[path.strip()] = [yaml.safe_load(v) for v in listed.split(",")]
+        path = path.strip()
+        if not sep or not path or not listed.strip():
+            raise option_error("--set", f"'{item}': write PATH=V1,V2,... e.g. "
+                                        "nodes.gen.efficiency=0.9,0.95",
+                               tuple(path.split(".")) if path else None)
+        if path in parameters:
+            raise option_error("--set", f"'{path}' is given twice: list all its values in one "
+                                        f"--set {path}=V1,V2,...", tuple(path.split(".")))
+        try:
+            parsed = yaml.load(f"[{listed}]", Loader=_Loader)  # a SafeLoader subclass
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            where = f" at column {mark.column} of the values" if mark is not None else ""
+            raise option_error("--set", f"cannot read the values '{listed}'{where}: write "
+                                        "V1,V2,... (YAML values)", tuple(path.split("."))) from None
+        if not isinstance(parsed, list) or not parsed or any(v is None for v in parsed):
+            raise option_error("--set", f"'{listed}': give one or more values, V1,V2,...",
+                               tuple(path.split(".")))
+        parameters[path] = parsed
     return parameters
 
 
@@ -295,12 +443,20 @@ def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, a
     from powergraph.analysis.report import sweep_table
     from powergraph.analysis.study import sweep_records
 
+    check_output("sweep --out", out)
+    parameters = _parse_set(settings)
+    if listed and len({len(v) for v in parameters.values()}) > 1:
+        raise option_error("--listed", "listed cases take the i-th value of every --set: give "
+                                       "each the same number of values (got "
+                                       f"{', '.join(f'{p}: {len(v)}' for p, v in parameters.items())})")
     arch = pg.load(file)
-    records = sweep_records(arch, _parse_set(settings), mode="listed" if listed else "factorial",
-                            window_s=window_s)
+    check_window(arch, window_s)
+    records = sweep_records(arch, parameters, mode="listed" if listed else "factorial",
+                            window_s=window_s, origin="--set")
     if out:
         import pandas as pd
 
+        Path(out).parent.mkdir(parents=True, exist_ok=True)
         frame = pd.DataFrame.from_records(records)
         if out.endswith(".parquet"):
             frame.to_parquet(out, index=False)
@@ -309,7 +465,35 @@ def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, a
     if as_json:
         click.echo(json.dumps({"cases": records}, indent=2))
     else:
-        click.echo(sweep_table(records, list(_parse_set(settings))))
+        click.echo(sweep_table(records, list(parameters)))
+
+
+def _check_uncertain_model(arch: Any) -> None:
+    """``--uncertain`` on a file whose nodes carry no ``uncertainty:`` block would run N identical
+    samples: refused."""
+    from powergraph.solver.sampling import uncertain_parameters
+
+    if not uncertain_parameters(arch):
+        raise option_error("--uncertain", f"{arch.name!r} has no 'uncertainty:' block on any node: "
+                                          "every sample would be the nominal run; add "
+                                          "uncertainty: {alpha: ..., delta: ...} to consumers")
+
+
+def _saltelli_samples(arch: Any, samples: int, sampler: str, uncertain: bool | None) -> int:
+    """The sample count a Saltelli design runs, N·(d + 2): a warning when it is not ``--samples``."""
+    if sampler != "saltelli":
+        return samples
+    from powergraph.solver.sampling import saltelli_base, uncertain_parameters
+
+    d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) else 0
+    if not d:
+        return samples
+    used = saltelli_base(samples, d) * (d + 2)
+    if used != samples:
+        warn_option("--samples", f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
+                                 f"parameters: {used} instead of {samples} (give a multiple of "
+                                 f"{d + 2} to run exactly that many)")
+    return used
 
 
 def _source_names(arch: Any) -> list[str]:
@@ -387,11 +571,27 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
     import powergraph as pg
 
     if resume and not out:
-        raise click.UsageError("--resume continues the run streamed to --out FILE: give --out")
+        raise option_error("--resume", "--resume continues the run streamed to --out FILE: give --out")
+    check_output("montecarlo --out", out)
+    check_output("montecarlo --band", band_file)
+    if band_nodes and not (band_file or plot_dir):
+        warn_option("--band-node", "ignored without --band FILE.csv or --plot DIR")
+    if scheduler not in (None, "local") and _given("workers"):
+        warn_option("--workers", "ignored with a remote --scheduler (its workers do the work)")
+    check_scheduler(scheduler)
     arch = pg.load(file)
+    check_window(arch, window_s)
+    check_nodes("--band-node", arch, band_nodes)
+    if uncertain:
+        _check_uncertain_model(arch)
     if not (arch.uncertain if uncertain is None else uncertain):
-        click.echo("note: the architecture is not uncertain (uncertain: false): every sample is "
-                   "the nominal run; add --uncertain to turn the uncertainty blocks on", err=True)
+        from powergraph.errors import Problem, warn
+
+        where = arch.source.problem("", ("uncertain",)) if arch.source else Problem("")
+        warn([Problem("the architecture is not uncertain (uncertain: false): every sample is the "
+                      "nominal run; add --uncertain to turn the uncertainty blocks on",
+                      ("uncertain",), where.file, where.line, where.column, "warning")])
+    samples = _saltelli_samples(arch, samples, sampler, uncertain)
     bands: Any = None
     if band_file:
         bands = list(band_nodes) if band_nodes else "auto"

@@ -247,7 +247,11 @@ def _dask(arch: ArchitectureBase, plan: Plan, todo: list[int], scheduler: str,
                                dashboard_address=None)
         client = Client(cluster)
     else:
-        client = Client(scheduler)
+        try:  # fail fast on an address that does not answer (distributed waits 30 s by default)
+            client = Client(scheduler, timeout=10)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise PowergraphError(f"cannot reach a Dask scheduler at {scheduler!r} within 10 s "
+                                  f"({exc}): start one (dask scheduler) or check the address") from None
     try:
         arch_future = client.scatter(arch, broadcast=True)
         futures = {client.submit(_dask_task, arch_future, plan, i, pure=False): i for i in todo}

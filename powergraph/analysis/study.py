@@ -162,15 +162,13 @@ def _at_origin(problems: list[Problem], touched: list[tuple[Any, ...]], swapped:
                origin: str | None) -> list[Problem]:
     """Problems in what a variant wrote (or in the parameters a class exchange brought) located at
     ``origin`` instead of the file."""
-    from powergraph.schema.load import KEPT_ON_REDECLARE
-
     if origin is None:
         return problems
     out = []
     for p in problems:
+        # a swapped node's problems (its kept profile not fitting the new class too) are the swap's
         mine = any(tuple(p.loc[:len(t)]) == tuple(t) for t in touched) or (
-            len(p.loc) >= 2 and p.loc[0] == "nodes" and p.loc[1] in swapped
-            and (len(p.loc) < 3 or p.loc[2] not in KEPT_ON_REDECLARE or p.loc[2] == "type"))
+            len(p.loc) >= 2 and p.loc[0] == "nodes" and p.loc[1] in swapped)
         out.append(Problem(p.message, p.loc, origin, 1, 1, p.severity) if mine else p)
     return out
 
@@ -206,9 +204,11 @@ def cases(parameters: Mapping[str, Sequence[Any]], mode: str = "factorial") -> l
     return out
 
 
-def run_case(arch: ArchitectureBase, case: Case, window_s: float) -> dict[str, Any]:
-    """Solve one case: a flat record of its values, criteria and fuel."""
-    solved = variant(arch, set=case.values)
+def run_case(arch: ArchitectureBase, case: Case, window_s: float,
+             origin: str | None = None) -> dict[str, Any]:
+    """Solve one case: a flat record of its values, criteria and fuel (``origin``: see
+    :func:`variant`)."""
+    solved = variant(arch, set=case.values, origin=origin)
     result = solve(solved)
     record: dict[str, Any] = {"case": case.label, **case.values}
     for node, table in result.criteria(window_s).items():
@@ -221,9 +221,11 @@ def run_case(arch: ArchitectureBase, case: Case, window_s: float) -> dict[str, A
 
 
 def sweep_records(arch: ArchitectureBase, parameters: Mapping[str, Sequence[Any]], *,
-                  mode: str = "factorial", window_s: float = 1.0) -> list[dict[str, Any]]:
-    """The records of every case of a sweep (no pandas needed)."""
-    return [run_case(arch, case, window_s) for case in cases(parameters, mode)]
+                  mode: str = "factorial", window_s: float = 1.0,
+                  origin: str | None = None) -> list[dict[str, Any]]:
+    """The records of every case of a sweep (no pandas needed); problems in what the cases set
+    are located at ``origin`` when given (the CLI's ``--set``)."""
+    return [run_case(arch, case, window_s, origin) for case in cases(parameters, mode)]
 
 
 def sweep(arch: ArchitectureBase, parameters: Mapping[str, Sequence[Any]], *,

@@ -67,7 +67,8 @@ def test_sweep_cli(write, tmp_path):
     assert [c["nodes.gen.efficiency"] for c in cases] == [0.8, 0.9]
     assert out.read_text().splitlines()[0].startswith("case,nodes.gen.efficiency")
     bad = CliRunner().invoke(main, ["sweep", str(write(BASIC)), "--set", "nodes.gen.efficiency=3"])
-    assert bad.exit_code == 1 and ":6:" in bad.stderr and "Traceback" not in bad.stderr
+    # a bad value set on the command line is located there, not in the file (issue 10)
+    assert bad.exit_code == 1 and bad.stderr.startswith("--set:1:1: error: nodes.gen.efficiency: ")
 
 
 @pytest.mark.parametrize("suffix", [".csv", ".parquet", ".nc"])
