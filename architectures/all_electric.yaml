@@ -123,7 +123,7 @@ nodes:
       power_W: &galley_profile
         phase: {taxi_out: 1500, takeoff: 800, climb: 3000, cruise: 9000, descent: 3000,
                 approach: 800, landing: 800, taxi_in: 1500}
-        transition_s: 120
+        transition_s: 30  # shorter than take-off (60 s): the shed value is reached
   galley_aft: {type: galley, from: ac_2, supply_voltage_V: 115, profile: {power_W: *galley_profile}}
   avionics_ac_1: {type: avionics_115vac, from: ac_1}
   avionics_ac_2: {type: avionics_115vac, from: ac_2}

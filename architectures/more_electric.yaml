@@ -112,7 +112,7 @@ nodes:
       power_W: &galley_profile
         phase: {taxi_out: 2000, takeoff: 1000, climb: 5000, cruise: 12000, descent: 4000,
                 approach: 1000, landing: 1000, taxi_in: 2000}
-        transition_s: 120
+        transition_s: 30  # shorter than take-off (60 s): the shed value is reached
   galley_2: {type: galley, from: ac_l2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
   galley_3: {type: galley, from: ac_r1, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
   galley_4: {type: galley, from: ac_r2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}

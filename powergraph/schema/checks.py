@@ -187,7 +187,48 @@ def warn_uncertain_without_model(arch: ArchitectureBase) -> list[Problem]:
                            "Carlo sample would be the nominal run", ("uncertain",))]
 
 
+def warn_phases_on_the_grid(arch: ArchitectureBase) -> list[Problem]:
+    """Mission phases and ``{phase: ...}`` transitions the grid cannot show: a phase shorter than one
+    step (it may fall between grid points), a transition shorter than one step (a jump on the grid:
+    the inverse models' derivatives miss it) or longer than a phase it enters (that phase's value
+    is never reached)."""
+    if arch.mission is None:
+        return []
+    step = arch.time.step_s
+    phases = arch.phases()
+    out = [_warning(arch, f"phase '{p.name}' lasts {p.duration_s:g} s, less than the grid step "
+                          f"{step:g} s: it may fall between grid points; choose a smaller "
+                          "time.step_s", ("mission", "phases", i, "duration_s"))
+           for i, p in enumerate(arch.mission.phases) if 0 < p.duration_s < step]
+    for name, node in arch.nodes.items():
+        for loc, signal in iter_signals(node, ("nodes", name)):
+            if not isinstance(signal, PhaseSignal) or not signal.transition_s or not signal.phases:
+                continue
+            w = signal.transition_s
+            try:
+                values = signal.values()
+            except ValueError:
+                continue  # reported by bind_phases
+            if w < step:
+                out.append(_warning(arch, (
+                    f"transition_s {w:g} s is shorter than the grid step {step:g} s: each change "
+                    "is a jump on the grid and its rate is missed; use transition_s of several "
+                    "steps (or 0 for a deliberate step)"), (*loc, "transition_s")))
+                continue
+            for k, (phase, start, stop) in enumerate(phases):
+                # a transition takes w/2 on each side of a boundary: a phase whose value differs
+                # from both neighbours and lasts less than w never reaches it
+                if 0 < k < len(phases) - 1 and values[k] != values[k - 1] \
+                        and values[k] != values[k + 1] and stop - start < w:
+                    out.append(_warning(arch, (
+                        f"transition_s {w:g} s is longer than phase '{phase}' ({stop - start:g} s): "
+                        f"its value {values[k]:g} is never reached; shorten transition_s"),
+                        (*loc, "transition_s")))
+                    break
+    return out
+
+
 def architecture_warnings(arch: ArchitectureBase) -> list[Problem]:
     """Every warning about a valid architecture (severity "warning"), in file order of checks."""
     return (warn_grid_vs_mission(arch) + warn_uncertain_without_model(arch)
-            + warn_aliased_sines(arch) + warn_negative_loads(arch))
+            + warn_phases_on_the_grid(arch) + warn_aliased_sines(arch) + warn_negative_loads(arch))

@@ -141,7 +141,8 @@ def test_filter_above_nyquist_warned(write):
 
 
 def test_variant_warns_only_about_what_is_new(write):
-    arch = pg.load(write(BASIC.replace("power_W: 1000", "power_W: -500")))
+    with pytest.warns(pg.PowergraphWarning):
+        arch = pg.load(write(BASIC.replace("power_W: 1000", "power_W: -500")))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         new = pg.variant(arch, set={"nodes.gen.efficiency": 0.8})
@@ -310,3 +311,27 @@ def test_unwritable_output_is_located(tmp_path):
     code, _, err = run("sweep", DEMO, "--set", "nodes.gen.efficiency=0.9", "--out",
                        blocker / "x.csv")
     assert code == 1 and "internal error" not in err and ERROR.match(err.strip())
+
+
+@pytest.mark.parametrize("profile, words", [
+    ("{phase: {taxi: 100, short: 100, climb: 900}, transition_s: 0.05}", "shorter than the grid step"),
+    ("{phase: {taxi: 100, short: 5000, climb: 900}, transition_s: 30}", "never reached"),
+])
+def test_phase_transitions_the_grid_cannot_show_warned(write, profile, words):
+    text = MISSION.replace("                   {name: climb",
+                           "                   {name: short, duration_s: 20, altitude_m: 0, mach: 0},\n"
+                           "                   {name: climb")
+    (w,) = load_warnings(write(text.replace("power_W: 1000", f"power_W: {profile}")))
+    assert w.loc == ("nodes", "l1", "profile", "power_W", "transition_s") and words in w.message
+    # a transition shorter than the phase, or a value shared with a neighbour: silent
+    quiet = "{phase: {taxi: 100, short: 100, climb: 900}, transition_s: 30}"
+    assert load_warnings(write(text.replace("power_W: 1000", f"power_W: {quiet}"))) == []
+
+
+def test_phase_shorter_than_a_step_warned(write):
+    text = MISSION.replace("{name: taxi, duration_s: 60,", "{name: taxi, duration_s: 60.05,")
+    text = text.replace("                   {name: climb",
+                        "                   {name: blip, duration_s: 0.05, altitude_m: 0, mach: 0},\n"
+                        "                   {name: climb", 1).replace("duration_s: 100,", "duration_s: 99.9,")
+    (w,) = load_warnings(write(text))
+    assert w.loc == ("mission", "phases", 1, "duration_s") and "blip" in w.message
