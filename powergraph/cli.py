@@ -300,17 +300,19 @@ def _need_matplotlib() -> None:
 
 
 def _phase_option(values: tuple[str, ...]) -> list[tuple[str, float, float]]:
-    from powergraph.errors import ModelError
-
     phases = []
-    for i, text in enumerate(values):
+    for text in values:
         name, _, span = text.partition("=")
         start, _, stop = span.partition(":")
         try:
-            phases.append((name, float(start), float(stop)))
+            phase = (name, float(start), float(stop))
         except ValueError:
-            raise ModelError(f"--phase takes NAME=START:STOP (seconds), not '{text}'",
-                             ("phase", i)) from None
+            raise option_error("--phase", f"--phase takes NAME=START:STOP (seconds), not "
+                                          f"'{text}'") from None
+        if not name or not phase[2] > phase[1]:
+            raise option_error("--phase", f"'{text}': give a name and STOP after START, e.g. "
+                                          "cruise=1200:4800")
+        phases.append(phase)
     return phases
 
 

@@ -167,7 +167,10 @@ def _at_origin(problems: list[Problem], touched: list[tuple[Any, ...]], swapped:
     out = []
     for p in problems:
         # a swapped node's problems (its kept profile not fitting the new class too) are the swap's
-        mine = any(tuple(p.loc[:len(t)]) == tuple(t) for t in touched) or (
+        mine = any(tuple(p.loc[:len(t)]) == tuple(t) for t in touched) or any(
+            # a check on a mapping that holds what was set (time: stop_s vs step_s...)
+            len(p.loc) >= 1 and tuple(p.loc) != ("nodes",) and tuple(t[:len(p.loc)]) == tuple(p.loc)
+            for t in touched) or (
             len(p.loc) >= 2 and p.loc[0] == "nodes" and p.loc[1] in swapped)
         out.append(Problem(p.message, p.loc, origin, 1, 1, p.severity) if mine else p)
     return out

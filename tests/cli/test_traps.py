@@ -335,3 +335,15 @@ def test_phase_shorter_than_a_step_warned(write):
                         "                   {name: climb", 1).replace("duration_s: 100,", "duration_s: 99.9,")
     (w,) = load_warnings(write(text))
     assert w.loc == ("mission", "phases", 1, "duration_s") and "blip" in w.message
+
+
+@pytest.mark.parametrize("phase", ["bad", "a=1:x", "a=30:10"])
+def test_phase_option_mistakes_located(tmp_path, phase):
+    pytest.importorskip("matplotlib")
+    code, _, err = run("plot", DEMO, "--phase", phase, "--out", tmp_path / "p.png")
+    assert code == 1 and err.startswith("--phase:1:1: error: --phase: ")
+
+
+def test_set_breaking_a_check_on_its_parent_located_at_set(write):
+    code, _, err = run("sweep", write(BASIC), "--set", "time.stop_s=1e9")
+    assert code == 1 and err.startswith("--set:1:1: error: time: ") and "points" in err
