@@ -46,7 +46,9 @@ ROOT = Path(__file__).resolve().parents[2]
 LINE = re.compile(r"^.+:\d+:\d+: error: \S+: .+$")
 # A record that is "FILE:LINE:COL: error: something: message" once continuation lines are joined.
 LOOSE = re.compile(r"^.+:\d+:\d+: error: .+: .+$", re.DOTALL)
-RECORD_START = re.compile(r"^\S.*:\d+:\d+: error: ")
+RECORD_START = re.compile(r"^\S.*:\d+:\d+: (?:error|warning): ")
+# A located warning (a valid input that may not do what it says): allowed on success and failure.
+WARNING_LINE = re.compile(r"^.+:\d+:\d+: warning: \S+: .+$")
 
 LOADER_MAX_BYTES = 50 * 1024 * 1024  # powergraph.schema.yamlload.MAX_FILE_BYTES
 MAIN = "arch.yaml"
@@ -1492,8 +1494,9 @@ def classify(exit_code: int | None, stdout: str, stderr: str, command: str, seco
                 json.loads(stdout, parse_constant=_reject_constant)
             except ValueError as exc:
                 return outcome("bad-json", str(exc))
-        if stderr.strip():
-            return outcome("stderr-on-success", stderr.strip().split("\n")[0])
+        other = [ln for ln in stderr.strip().split("\n") if ln and not WARNING_LINE.match(ln)]
+        if other:
+            return outcome("stderr-on-success", other[0])
         return outcome("ok")
     if exit_code != 1:
         return outcome("exit", f"exit status {exit_code}")
@@ -1502,10 +1505,12 @@ def classify(exit_code: int | None, stdout: str, stderr: str, command: str, seco
         lines.pop()
     if not lines:
         return outcome("unlocated", "exit 1 without any message")
-    bad = [ln for ln in lines if not LINE.match(ln)]
+    bad = [ln for ln in lines if not LINE.match(ln) and not WARNING_LINE.match(ln)]
     if bad:
         return outcome("unlocated", f"{len(bad)} line(s) not FILE:LINE:COL: error: path: message, "
                                     f"first {bad[0][:200]!r}")
+    if not any(LINE.match(ln) for ln in lines):
+        return outcome("unlocated", "exit 1 with warnings only, no located error")
     return outcome("located")
 
 
