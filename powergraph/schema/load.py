@@ -202,7 +202,8 @@ def _merge_architectures(base: dict[str, Any], base_smap: SourceMap, over: dict[
                 loc = ("nodes", name)
                 old = nodes.get(name)
                 same_type = (isinstance(node, dict) and isinstance(old, dict)
-                             and node.get("type", old.get("type")) == old.get("type"))
+                             and node.get("type", old.get("type")) == old.get("type")
+                             and ("system" in node) <= ("system" in old))  # typed → system: whole
                 if node is not None and same_type:
                     deep_merge(old, node, loc, smap, over_smap)
                     smap.keys[loc] = over_smap.keys.get(loc, smap.keys.get(loc, ("", 1, 1)))

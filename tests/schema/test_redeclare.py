@@ -197,3 +197,15 @@ def test_sine_to_flight_controls_replaced_whole(write):
     arch = pg.load(child)
     assert arch.nodes["aileron"].profile.hinge_moment_Nm == 100
     pg.solve(arch)
+
+
+def test_extends_typed_node_replaced_by_a_system_instance(write):
+    arch = pg.load(write(f"""\
+        format: powergraph/1
+        name: child
+        extends: {ALL_ELECTRIC}
+        nodes:
+          cac_1: {{system: primary_flight_controls_electric,
+                  inputs: {{supply_a: act_a, supply_b: act_b, supply_c: act_c}}}}
+        """))
+    assert "cac_1" not in arch.nodes and "cac_1.aileron_left" in arch.nodes
