@@ -96,7 +96,7 @@ def variant(arch: ArchitectureBase, *, set: Mapping[str, Any] | None = None,
     InputError
         When the variant is not a valid architecture.
     """
-    from powergraph.schema.load import _apply_presets, is_redeclare, redeclare
+    from powergraph.schema.load import _apply_presets, redeclare
 
     source = arch.source
     if source is None:
@@ -129,7 +129,7 @@ def variant(arch: ArchitectureBase, *, set: Mapping[str, Any] | None = None,
             node = nodes[loc[1]]
             if value == _declared_type(source, loc[1], node):
                 continue  # the node's own class: nothing to exchange
-            if is_redeclare(node, {"type": value}):
+            if isinstance(node, dict) and "type" in node:  # another class than declared
                 nodes[loc[1]] = redeclare(node, {"type": value}, loc[:2], smap, SourceMap())
                 presets.pop(loc[1], None)
                 swapped.append(loc[1])

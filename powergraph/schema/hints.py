@@ -16,5 +16,5 @@ def closest(word: str, candidates: Iterable[str]) -> str | None:
 
 def did_you_mean(word: str, candidates: Iterable[str]) -> str:
     """``"; did you mean 'efficiency'?"`` or ``""`` when no candidate is close."""
-    hit = closest(word, candidates)
+    hit = closest(word, (c for c in candidates if c != word))  # never the word itself
     return f"; did you mean '{hit}'?" if hit else ""

@@ -347,3 +347,11 @@ def test_phase_option_mistakes_located(tmp_path, phase):
 def test_set_breaking_a_check_on_its_parent_located_at_set(write):
     code, _, err = run("sweep", write(BASIC), "--set", "time.stop_s=1e9")
     assert code == 1 and err.startswith("--set:1:1: error: time: ") and "points" in err
+
+
+def test_report_uncertain_without_a_model_refused(write, tmp_path):
+    pytest.importorskip("matplotlib")
+    code, _, err = run("report", write(BASIC), "-o", tmp_path / "r.html", "--samples", "2",
+                       "--uncertain")
+    assert code == 1 and err.startswith("--uncertain:1:1: error: --uncertain: ")
+    assert not (tmp_path / "r.html").exists()

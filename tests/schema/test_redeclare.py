@@ -209,3 +209,18 @@ def test_extends_typed_node_replaced_by_a_system_instance(write):
                   inputs: {{supply_a: act_a, supply_b: act_b, supply_c: act_c}}}}
         """))
     assert "cac_1" not in arch.nodes and "cac_1.aileron_left" in arch.nodes
+
+
+def test_variant_to_the_base_type_drops_the_preset_parameters():
+    base = pg.load(DEMO)
+    with pytest.raises(pg.InputError) as info:  # as an extends file would: ema needs its motor
+        pg.variant(base, set={"nodes.aileron.type": "ema"}, origin="--set")
+    assert all(p.file == "--set" for p in info.value.problems)
+    assert any("motor" in str(p.loc) or "motor" in p.message for p in info.value.problems)
+
+
+def test_did_you_mean_never_suggests_the_word_itself():
+    from powergraph.schema.hints import did_you_mean
+
+    assert did_you_mean("msl_dcpm_ema", ["msl_dcpm_ema"]) == ""
+    assert did_you_mean("msl_dcpm_emma", ["msl_dcpm_ema"]) == "; did you mean 'msl_dcpm_ema'?"
