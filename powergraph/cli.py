@@ -598,6 +598,12 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
                       "nominal run; add --uncertain to turn the uncertainty blocks on",
                       ("uncertain",), where.file, where.line, where.column, "warning")])
     samples = _saltelli_samples(arch, samples, sampler, uncertain)
+    tail = (1 - level) / 2
+    if samples * tail < 1:
+        warn_option("--level", f"the band's tails ({100 * tail:.3g} % each side) rest on fewer "
+                               f"than one of the {samples} samples: the bounds are the extreme "
+                               f"samples; use at least {int(np.ceil(1 / tail))} samples or a lower "
+                               "--level")
     bands: Any = None
     if band_file:
         bands = list(band_nodes) if band_nodes else "auto"

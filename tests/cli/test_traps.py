@@ -194,14 +194,14 @@ def test_uncertain_flag_without_a_model_refused(write):
 
 
 def test_montecarlo_on_a_nominal_file_warns_at_the_switch():
-    code, _, err = run("montecarlo", DEMO, "--samples", "2", "--seed", "1")
+    code, _, err = run("montecarlo", DEMO, "--samples", "4", "--seed", "1", "--level", "0.5")
     (line,) = lines(err)
     assert code == 0 and WARNING.match(line) and line.startswith(f"{DEMO}:8:")
 
 
 def test_saltelli_rounding_warned():
     code, _, err = run("montecarlo", DEMO, "--samples", "10", "--seed", "1", "--uncertain",
-                       "--sampler", "saltelli", "--json")
+                       "--sampler", "saltelli", "--level", "0.5", "--json")
     (line,) = lines(err)
     assert code == 0 and line.startswith("--samples:1:1: warning: --samples: ")
     assert "8 instead of 10" in line  # d = 2: N·(d + 2) = 2·4
@@ -209,15 +209,15 @@ def test_saltelli_rounding_warned():
         mc = pg.monte_carlo(pg.load(DEMO), samples=10, seed=1, sampler="saltelli", uncertain=True)
     assert mc.samples == 8
     code, _, err = run("montecarlo", DEMO, "--samples", "8", "--seed", "1", "--uncertain",
-                       "--sampler", "saltelli", "--json")
+                       "--sampler", "saltelli", "--level", "0.5", "--json")
     assert code == 0 and err == ""
 
 
 @pytest.mark.parametrize("args, option", [
     (["solve", "{f}", "--everything"], "--everything"),
     (["plot", "{f}", "--kind", "sankey", "--node", "gen", "--out", "{d}/p.png"], "--node"),
-    (["montecarlo", "{f}", "--samples", "2", "--seed", "1", "--uncertain", "--band-node", "gen"],
-     "--band-node"),
+    (["montecarlo", "{f}", "--samples", "4", "--seed", "1", "--uncertain", "--level", "0.5",
+      "--band-node", "gen"], "--band-node"),
     (["report", "{f}", "-o", "{d}/r.html", "--seed", "4"], "--seed"),
 ])
 def test_ignored_options_warned(tmp_path, args, option):
@@ -355,3 +355,12 @@ def test_report_uncertain_without_a_model_refused(write, tmp_path):
                        "--uncertain")
     assert code == 1 and err.startswith("--uncertain:1:1: error: --uncertain: ")
     assert not (tmp_path / "r.html").exists()
+
+
+def test_band_level_beyond_the_sample_count_warned():
+    code, _, err = run("montecarlo", DEMO, "--samples", "10", "--seed", "1", "--uncertain",
+                       "--level", "0.95", "--json")
+    (line,) = lines(err)
+    assert code == 0 and line.startswith("--level:1:1: warning: --level: ") and "40 samples" in line
+    code, _, err = run("montecarlo", DEMO, "--samples", "40", "--seed", "1", "--uncertain", "--json")
+    assert code == 0 and err == ""
