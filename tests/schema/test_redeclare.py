@@ -224,3 +224,18 @@ def test_did_you_mean_never_suggests_the_word_itself():
 
     assert did_you_mean("msl_dcpm_ema", ["msl_dcpm_ema"]) == ""
     assert did_you_mean("msl_dcpm_emma", ["msl_dcpm_ema"]) == "; did you mean 'msl_dcpm_ema'?"
+
+
+def test_sweep_over_classes_on_the_shipped_all_electric_aircraft():
+    node = "primary_fcs.aileron_left"
+    result = CliRunner().invoke(main, ["sweep", str(ALL_ELECTRIC), "--json", "--set",
+                                       f"nodes.{node}.type=a320e_aileron_ema,a320e_aileron_eha"])
+    assert result.exit_code == 0, result.stderr
+    assert result.stderr == ""
+    cases = json.loads(result.stdout)["cases"]
+    assert [c["case"] for c in cases] == [f"{node}.type=a320e_aileron_ema",
+                                          f"{node}.type=a320e_aileron_eha"]
+    ema, eha = (c[f"{node}.energy_J"] for c in cases)
+    assert ema > 0 and eha > 0 and ema != eha  # another class, another draw
+    # the other aileron is untouched by the swap
+    assert cases[0]["primary_fcs.aileron_right.energy_J"] == cases[1]["primary_fcs.aileron_right.energy_J"]
