@@ -22,6 +22,7 @@ from powergraph.errors import (
     InputError,
     ModelError,
     PowergraphError,
+    PowergraphWarning,
     Problem,
     SchemaError,
     SignalError,
@@ -42,6 +43,7 @@ __all__ = [
     "InputError",
     "ModelError",
     "PowergraphError",
+    "PowergraphWarning",
     "Problem",
     "Result",
     "SchemaError",
@@ -69,6 +71,23 @@ def load(path: str | Path) -> Architecture:
     problems = check_graph(arch)
     if problems:
         raise GraphError(problems)
+    return checked(arch)
+
+
+def checked(arch: Architecture, known: list[Problem] | None = None) -> Architecture:
+    """``arch`` after the checks that need its signals on the grid (time-varying shares: an error)
+    and the warnings (attached as ``arch.warnings``, each issued as a :class:`PowergraphWarning`
+    unless it is in ``known``)."""
+    from powergraph.errors import warn
+    from powergraph.schema.checks import architecture_warnings
+    from powergraph.solver.solve import check_shares
+
+    errors = check_shares(arch)
+    if errors:
+        raise GraphError([locate(arch, e).problems[0] for e in errors])
+    arch._warnings = architecture_warnings(arch)
+    seen = {(p.loc, p.message) for p in known or []}
+    warn([p for p in arch._warnings if (p.loc, p.message) not in seen], stacklevel=4)
     return arch
 
 
@@ -153,7 +172,13 @@ def monte_carlo(
 
         d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
             else 0
-        samples = saltelli_base(samples, d) * (d + 2) if d else samples
+        used = saltelli_base(samples, d) * (d + 2) if d else samples
+        if used != samples:
+            from powergraph.errors import warn
+
+            warn([Problem(f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
+                          f"parameters: {used} instead of {samples}", ("samples",))])
+        samples = used
     plan = Plan(samples=samples, seed=seed, sampler=sampler, window_s=window_s,
                 chunk_size=chunk_size or default_chunk_size(arch.time.points),
                 band_nodes=tuple(band_nodes),
