@@ -121,5 +121,7 @@ def test_summary_duration_is_the_exceeded_points_times_the_step(values, limit):
         (s,) = summarise(found, time=time)
         assert s.intervals == runs
         assert s.duration_s == pytest.approx(exceeded.sum() * 0.5)
-        assert s.worst == value[exceeded].max() and s.margin == limit - value[exceeded].max()
+        # the worst is the largest excess over the limit (ties in floating point: any of them)
+        assert s.worst - limit == pytest.approx(value[exceeded].max() - limit, rel=1e-12)
+        assert s.margin == pytest.approx(limit - value[exceeded].max(), rel=1e-12)
         assert all(v.start_s <= v.worst_s <= v.stop_s for v in found)
