@@ -39,7 +39,7 @@ nodes:
     tsfc_kg_per_N_s:
       phase: {taxi_out: 0.88e-5, takeoff: 0.92e-5, climb: 1.32e-5, cruise: 1.5e-5, descent: 1.41e-5,
               approach: 1.1e-5, landing: 1.06e-5, taxi_in: 0.88e-5}
-      transition_s: 120
+      transition_s: 20
     speed_rad_per_s:
       phase: {taxi_out: 785, takeoff: 1283, climb: 1244, cruise: 1178, descent: 943,
               approach: 1073, landing: 995, taxi_in: 785}

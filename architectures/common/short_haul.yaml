@@ -38,7 +38,7 @@ nodes:
     tsfc_kg_per_N_s:
       phase: {taxi_out: 1.0e-5, takeoff: 1.05e-5, climb: 1.5e-5, cruise: 1.7e-5, descent: 1.6e-5,
               approach: 1.25e-5, landing: 1.2e-5, taxi_in: 1.0e-5}
-      transition_s: 120
+      transition_s: 20
     speed_rad_per_s:
       phase: {taxi_out: 908, takeoff: 1484, climb: 1438, cruise: 1363, descent: 1090,
               approach: 1241, landing: 1150, taxi_in: 908}
