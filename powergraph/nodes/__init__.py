@@ -8,6 +8,7 @@ from powergraph.nodes import (  # noqa: F401  (registers)
     electrical,
     electrical_loads,
     engine,
+    fmu,
     gearbox,
     hydraulic,
     pneumatic,

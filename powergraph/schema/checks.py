@@ -96,6 +96,17 @@ def bind_phases(arch: ArchitectureBase) -> list[Problem]:
     return problems
 
 
+def check_external_files(arch: ArchitectureBase) -> list[Problem]:
+    """Files a node refers to besides CSV signals (an FMU and its variables): a node's params
+    may define ``external_problems() -> [(message, loc inside the node)]``."""
+    problems: list[Problem] = []
+    for name, node in arch.nodes.items():
+        check = getattr(node, "external_problems", None)
+        if check is not None:
+            problems.extend(_problem(arch, message, ("nodes", name, *loc)) for message, loc in check())
+    return problems
+
+
 def check_architecture(arch: ArchitectureBase) -> list[Problem]:
     """All schema-level consistency checks (and binding of phase signals to the mission)."""
-    return check_signal_coverage(arch) + bind_phases(arch)
+    return check_signal_coverage(arch) + bind_phases(arch) + check_external_files(arch)

@@ -64,12 +64,15 @@ def _is_file(path: Path) -> bool:
 
 
 def _resolve_paths(data: Any, base_dir: Path) -> None:
-    """Make CSV paths and library entries absolute, relative to the file that names them."""
+    """Make CSV and FMU paths and library entries absolute, relative to the file that names them."""
     if isinstance(data, dict):
         if isinstance(data.get("csv"), str):
             data["csv"] = str(_resolved(base_dir / data["csv"]))
-        for value in data.values():
-            _resolve_paths(value, base_dir)
+        if isinstance(data.get("fmu"), str):  # an FMU node's file (not its start values)
+            data["fmu"] = str(_resolved(base_dir / data["fmu"]))
+        for key, value in data.items():
+            if key != "parameters":
+                _resolve_paths(value, base_dir)
     elif isinstance(data, list):
         for value in data:
             _resolve_paths(value, base_dir)
