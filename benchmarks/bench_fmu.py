@@ -55,8 +55,9 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=200)
     args = parser.parse_args()
 
-    import powergraph as pg
     from fmu_models import build_fmu
+
+    import powergraph as pg
     from powergraph.nodes import fmu as fmu_node
 
     stop = (args.points - 1) * 0.1

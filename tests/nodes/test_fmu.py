@@ -10,6 +10,8 @@ import pytest
 
 import powergraph as pg
 from powergraph.nodes import fmu as fmu_node
+from powergraph.nodes.base import SolveContext
+from powergraph.solver.solve import Network, solve_network
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE))
@@ -185,3 +187,22 @@ def test_without_fmpy_the_error_names_the_extra(tmp_path: Path,
     (problem,) = _problems(path)
     assert problem.loc == ("nodes", "fan", "type")
     assert "pip install 'powergraph[fmi]'" in problem.message
+
+
+def test_standard_checks(fmus: Path) -> None:
+    """The checks tests/nodes/test_node_types.py runs on every other type: balanced,
+    deterministic, and a leading sample axis passes through unchanged."""
+    path = fmus / "std.yaml"
+    path.write_text(arch_text())
+    arch = pg.load(path)
+    fmu_node._HISTORIES.clear()
+    first, second = pg.solve(arch), pg.solve(arch)
+    scale = max(np.abs(first.power(n)).max() for n in first.nodes)
+    assert np.abs(first.energy_balance_W()).max() <= 1e-9 * scale
+    for name in first.nodes:
+        np.testing.assert_array_equal(first.power(name), second.power(name))
+    sampled = solve_network(Network(arch), SolveContext(arch.time.grid(), (3,)))
+    for name in first.nodes:
+        power = np.broadcast_to(sampled.power(name), (3, arch.time.points))
+        np.testing.assert_allclose(power, np.broadcast_to(first.power(name), power.shape),
+                                   rtol=1e-12)

@@ -68,6 +68,9 @@ EXTRA: dict[str, dict[str, Any]] = {
                                                              "offset": 100}}}},
 }
 
+# Types whose standard checks need a file built at test time, with the test that runs them.
+SEPARATE = {"fmu": "tests/nodes/test_fmu.py::test_standard_checks (an FMU built by pythonfmu3)"}
+
 PRESETS = load_presets([builtin_library_dir()])
 TYPES = sorted(NODE_TYPES)
 
@@ -132,7 +135,8 @@ def harness(type_name: str) -> dict[str, Any]:
 
 
 def test_every_type_has_an_example():
-    assert set(EXTRA) == set(NODE_TYPES), "add the new node type to EXTRA"
+    assert set(EXTRA) | set(SEPARATE) == set(NODE_TYPES), "add the new node type to EXTRA"
+    assert not set(EXTRA) & set(SEPARATE)
 
 
 @pytest.mark.parametrize("type_name", TYPES)
@@ -179,7 +183,7 @@ def test_presets_cite_existing_fields(type_name):
                 assert key in cited, f"preset {name}: give the source of '{key}' in references"
 
 
-@pytest.mark.parametrize("type_name", TYPES)
+@pytest.mark.parametrize("type_name", [t for t in TYPES if t not in SEPARATE])
 def test_solves_balanced_deterministic_and_vectorised(type_name, write):
     path = write(yaml.safe_dump(harness(type_name), sort_keys=False))
     arch = pg.load(path)
