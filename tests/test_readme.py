@@ -29,3 +29,20 @@ def test_readme_trade_study_lines_run():
     fewer = pg.variant(base, replace={"nodes.window_heat": None})
     assert better.nodes["gen_1.generator"].rating_W == 120000
     assert "window_heat" not in fewer.nodes and "tr_1" in base.nodes
+
+
+def test_readme_node_table_is_current():
+    """The node-type table is generated from the node types (docs/update_node_table.py)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("update_node_table",
+                                                  ROOT / "docs" / "update_node_table.py")
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert module.current(text) == text, "run: PYTHONPATH=. python3 docs/update_node_table.py"
+    from powergraph.nodes import NODE_TYPES
+
+    for name in NODE_TYPES:
+        assert f"| `{name}` |" in text

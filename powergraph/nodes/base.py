@@ -13,6 +13,7 @@ Arrays have time on the last axis; leading axes are Monte Carlo samples (``ctx.s
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
@@ -278,9 +279,31 @@ class ElectricalInput:
 NODE_TYPES: dict[str, type[Node]] = {}
 
 
+def _domain_text(domain: str | tuple[str, ...] | None) -> str:
+    if domain == ELECTRICAL:
+        return "electrical"
+    if domain == SAME_AS_INPUT:
+        return "same"
+    if isinstance(domain, tuple):
+        return " + ".join(_domain_text(d) for d in domain)
+    return {ELECTRICAL_AC: "AC", ELECTRICAL_DC: "DC"}.get(str(domain), str(domain))
+
+
+def ports_text(cls: type[Node]) -> str:
+    """``mechanical → AC + DC``, ``electrical consumer``, ``source → DC (dynamic)``."""
+    if cls.role == "consumer":
+        text = f"{_domain_text(cls.input_domain)} consumer"
+    elif cls.role == "source":
+        text = f"source → {_domain_text(cls.output_domain)}"
+    else:
+        text = f"{_domain_text(cls.input_domain)} → {_domain_text(cls.output_domain)}"
+    return text + (" (dynamic)" if cls.dynamic else "")
+
+
 def register(cls: type[Node]) -> type[Node]:
     """Class decorator: make ``cls`` the node type ``cls.type_name``."""
-    register_params(cls.type_name, cls.Params)
+    register_params(cls.type_name, cls.Params,
+                    {"ports": ports_text(cls), "doc": inspect.cleandoc(cls.__doc__ or "")})
     NODE_TYPES[cls.type_name] = cls
     return cls
 

@@ -20,6 +20,9 @@ QUALIFIED_NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$"
 SHARE_TOLERANCE = 1e-6
 
 PARAM_MODELS: dict[str, type[NodeParams]] = {}
+# What the physics stage tells about each registered type, for `powergraph describe` and the
+# README table: {"ports": "mechanical → electrical", "doc": the class docstring}.
+TYPE_INFO: dict[str, dict[str, str]] = {}
 
 
 class NodeParams(Strict):
@@ -84,7 +87,7 @@ class ConsumerParams(FedParams):
     uncertainty: Uncertainty | None = None
 
 
-def register_params(type_name: str, model: type[NodeParams]) -> None:
+def register_params(type_name: str, model: type[NodeParams], info: dict[str, str] | None = None) -> None:
     """Make ``type: type_name`` valid in architecture files, validated by ``model``."""
     annotation = model.model_fields["type"].annotation
     args: tuple[Any, ...] = getattr(annotation, "__args__", ())
@@ -94,3 +97,5 @@ def register_params(type_name: str, model: type[NodeParams]) -> None:
     if existing is not None and existing is not model:
         raise TypeError(f"node type {type_name!r} is registered twice")
     PARAM_MODELS[type_name] = model
+    if info is not None:
+        TYPE_INFO[type_name] = info
