@@ -90,12 +90,14 @@ def validate(files: tuple[str, ...]) -> None:
 
 
 @main.command()
+@click.option("--library", "libraries", multiple=True, type=click.Path(exists=True),
+              help="also offer the presets and systems of this library folder or file (repeatable)")
 @guarded
-def schema() -> None:
+def schema(libraries: tuple[str, ...]) -> None:
     """Print the JSON Schema (draft 2020-12) of an architecture file."""
-    from powergraph.schema.jsonschema import architecture_json_schema
+    from powergraph.schema.jsonschema import schema_text
 
-    click.echo(json.dumps(architecture_json_schema(), indent=2))
+    click.echo(schema_text([Path(p) for p in libraries]))
 
 
 @main.command()

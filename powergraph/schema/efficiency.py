@@ -11,7 +11,8 @@ class EfficiencyMapSpec(Strict):
     """η tabulated over the load fraction P_out / rating_W (linear interpolation, clamped)."""
 
     load_fraction: list[float] = Field(min_length=2)
-    efficiency: list[float] = Field(min_length=2)
+    efficiency: list[float] = Field(
+        min_length=2, json_schema_extra={"items": {"type": "number", "exclusiveMinimum": 0, "maximum": 1}})
 
     @model_validator(mode="after")
     def _check(self) -> EfficiencyMapSpec:
@@ -51,7 +52,9 @@ class EfficiencyParams(Strict):
     """
 
     efficiency: float | EfficiencyMap | None = Field(
-        None, description="constant efficiency in (0, 1], or {map: {load_fraction, efficiency}}")
+        None, description="constant efficiency in (0, 1], or {map: {load_fraction, efficiency}}",
+        # the range of the number for editors (the validator below checks it with its message)
+        json_schema_extra={"exclusiveMinimum": 0, "maximum": 1})
     losses: Losses | None = None
     rating_W: PositiveFloat | None = Field(None, description="rated output power, W")
     bidirectional: bool = Field(
