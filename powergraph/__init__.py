@@ -9,10 +9,10 @@ profile back to engine shaft power, bleed and fuel.
 >>> result.criteria(window_s=1.0)["gen"]["peak_W"]  # doctest: +SKIP
 """
 
-from __future__ import annotations
-
-from pathlib import Path
-from typing import Any
+# No `from __future__ import annotations` and no bare imported names here: `dir(pg)` is the
+# public API (__all__), the subpackages and dunder names (tests/test_namespace.py).
+from pathlib import Path as _Path
+from typing import Any as _Any
 
 from powergraph import nodes as _nodes  # noqa: F401  (registers the node types)
 from powergraph.analysis.study import sweep, variant
@@ -27,9 +27,10 @@ from powergraph.errors import (
     SolverError,
     YamlError,
 )
+from powergraph.progress import stage as _stage
 from powergraph.schema.architecture import ArchitectureBase as Architecture
-from powergraph.schema.load import load_architecture
-from powergraph.solver.graph import check_graph
+from powergraph.schema.load import load_architecture as _load_architecture
+from powergraph.solver.graph import check_graph as _check_graph
 from powergraph.solver.result import Result
 from powergraph.solver.solve import solve as _solve
 
@@ -48,6 +49,7 @@ __all__ = [
     "SolverError",
     "YamlError",
     "load",
+    "locate",
     "monte_carlo",
     "solve",
     "sweep",
@@ -55,7 +57,7 @@ __all__ = [
 ]
 
 
-def load(path: str | Path) -> Architecture:
+def load(path: str | _Path) -> Architecture:
     """Read, validate and check an architecture file.
 
     Raises
@@ -63,8 +65,9 @@ def load(path: str | Path) -> Architecture:
     InputError
         With one located :class:`Problem` per issue (YAML, schema, signals, graph).
     """
-    arch = load_architecture(path)
-    problems = check_graph(arch)
+    with _stage(f"loading {path}"):
+        arch = _load_architecture(path)
+        problems = _check_graph(arch)
     if problems:
         raise GraphError(problems)
     return arch
@@ -78,10 +81,11 @@ def locate(arch: Architecture, error: ModelError) -> InputError:
     return InputError([source.problem(error.message, error.loc)])
 
 
-def solve(arch: Architecture, **options: Any) -> Result:
+def solve(arch: Architecture, **options: _Any) -> Result:
     """The nominal inverse run of ``arch`` (see :func:`powergraph.solver.solve`)."""
     try:
-        return _solve(arch, **options)
+        with _stage(f"solving {arch.name} ({len(arch.nodes)} nodes, {arch.time.points:,} points)"):
+            return _solve(arch, **options)
     except ModelError as exc:
         raise locate(arch, exc) from None
 
@@ -96,13 +100,13 @@ def monte_carlo(
     sampler: str = "random",
     window_s: float = 1.0,
     level: float = 0.95,
-    bands: Any = "auto",
+    bands: _Any = "auto",
     chunk_size: int | None = None,
-    checkpoint: str | Path | None = None,
+    checkpoint: str | _Path | None = None,
     resume: bool = False,
     uncertain: bool | None = None,
     progress: bool | None = False,
-) -> Any:
+) -> _Any:
     """Monte Carlo of the uncertain consumers: distributions of the criteria and bands over time.
 
     Parameters
@@ -158,7 +162,7 @@ def monte_carlo(
                 uncertain=arch.uncertain if uncertain is None else uncertain)
     try:
         result = run_chunks(arch, plan, workers=workers, scheduler=scheduler,
-                            checkpoint=Path(checkpoint) if checkpoint else None, resume=resume,
+                            checkpoint=_Path(checkpoint) if checkpoint else None, resume=resume,
                             progress=progress)
     except ModelError as exc:
         raise locate(arch, exc) from None

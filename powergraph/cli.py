@@ -58,6 +58,26 @@ def guarded(func: F) -> F:
     return wrapper  # type: ignore[return-value]
 
 
+def _set_progress(ctx: click.Context, param: click.Parameter, value: bool | None) -> None:
+    from powergraph import progress
+
+    progress.configure(value)  # None: when standard error is a terminal
+
+
+def _progress_flag() -> bool:
+    from powergraph import progress
+
+    return progress.enabled()
+
+
+def progress_option(func: F) -> F:
+    """``--progress/--no-progress``: the running step and its time on standard error (default:
+    when standard error is a terminal)."""
+    return click.option("--progress/--no-progress", default=None, expose_value=False,
+                        callback=_set_progress, is_eager=True,
+                        help="show the running step and its time on stderr (default: on a terminal)")(func)
+
+
 def _check_window(ctx: click.Context, param: click.Parameter, value: float) -> float:
     if not value > 0:
         raise click.BadParameter("the window must be > 0 s")
@@ -72,6 +92,7 @@ def main() -> None:
 
 @main.command()
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@progress_option
 @guarded
 def validate(files: tuple[str, ...]) -> None:
     """Check architecture files; exit 0 when all are valid."""
@@ -163,6 +184,7 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
               help="write the time series and criteria: .csv, .parquet or .nc, by extension")
 @click.option("--everything", is_flag=True,
               help="with a .csv --out: every quantity (losses, currents...), not only each power")
+@progress_option
 @guarded
 def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool) -> None:
     """Nominal inverse run: per-node criteria and fuel."""
@@ -187,6 +209,7 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print {\"runs\": [solve JSON, ...]}")
 @click.option("--nodes", "all_nodes", is_flag=True, help="show every node, not only the sources")
+@progress_option
 @guarded
 def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool) -> None:
     """Solve several architectures and show them side by side."""
@@ -236,6 +259,7 @@ def _phase_option(values: tuple[str, ...]) -> list[tuple[str, float, float]]:
               help="a flight phase to shade, s (repeatable; default: the mission's phases)")
 @click.option("--out", required=True, type=click.Path(dir_okay=False),
               help="FILE.png, FILE.svg or FILE.pdf")
+@progress_option
 @guarded
 def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[str, ...],
          out: str) -> None:
@@ -246,6 +270,8 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
 
     arch = pg.load(file)
     result = pg.solve(arch)
+    from powergraph.progress import stage
+
     spans = _phase_option(phases) if phases else arch.phases()
     if kind == "node":
         fig = plots.node_power(result, node or result.sources[0], window_s, phases=spans)
@@ -255,7 +281,9 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
         fig = plots.architecture_graph(result, window_s=window_s)
     else:
         fig = plots.sankey(result)
-    click.echo(str(plots.save(fig, out)))
+    with stage(f"drawing {out}"):
+        saved = plots.save(fig, out)
+    click.echo(str(saved))
 
 
 @main.command()
@@ -271,6 +299,7 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
 @click.option("--seed", type=int, default=1, show_default=True, help="seed of the Monte Carlo runs")
 @click.option("--uncertain/--nominal", "uncertain", default=None,
               help="override the files' uncertain: switch for the Monte Carlo runs")
+@progress_option
 @guarded
 def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, ...],
            samples: int | None, seed: int, uncertain: bool | None) -> None:
@@ -283,7 +312,10 @@ def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, 
     runs = [(a, pg.solve(a)) for a in archs]
     mcs = ([pg.monte_carlo(a, samples=samples, seed=seed, window_s=window_s, uncertain=uncertain)
             for a in archs] if samples else None)
-    path = write_report(Path(out), runs, window_s, mcs, node_plots=list(nodes) or "auto")
+    from powergraph.progress import stage
+
+    with stage(f"writing the report {out}"):
+        path = write_report(Path(out), runs, window_s, mcs, node_plots=list(nodes) or "auto")
     click.echo(str(path))
 
 
@@ -310,6 +342,7 @@ def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print the cases as JSON records")
 @click.option("--out", type=click.Path(dir_okay=False), help="write the table: .csv or .parquet")
+@progress_option
 @guarded
 def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, as_json: bool,
           out: str | None) -> None:
@@ -401,6 +434,7 @@ def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
 @click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
               help="write histogram, band and convergence figures (PNG) of the --band-node nodes "
                    "(default: the sources) into this folder")
+@progress_option
 @guarded
 def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str | None,
                sampler: str, window_s: float, level: float, as_json: bool, band_file: str | None,
@@ -426,7 +460,7 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
     mc = pg.monte_carlo(arch, samples=samples, seed=seed, workers=workers, scheduler=scheduler,
                         sampler=sampler, window_s=window_s, level=level, bands=bands,
                         chunk_size=chunk_size, checkpoint=f"{out}.parts" if out else None,
-                        resume=resume, uncertain=uncertain, progress=None)
+                        resume=resume, uncertain=uncertain, progress=_progress_flag())
     if out:
         mc.write_samples_csv(Path(out))
         shutil.rmtree(f"{out}.parts", ignore_errors=True)  # complete: the checkpoint is spent

@@ -1,18 +1,25 @@
-"""Exports of a solve: time series and criteria as CSV, Parquet or NetCDF, by file extension.
+"""Exports of a solve: time series and criteria as CSV, Parquet or NetCDF, by file extension,
+and the same data as a pandas DataFrame or an xarray Dataset.
 
-- ``.csv``: ``time_s,<node>_W,...`` (each node's power; with ``everything=True`` also
-  ``<node>.input_W``, ``<node>.loss_W``, flow variables such as ``<node>.current_A``), and the
-  criteria beside it in ``<stem>.criteria.csv`` (``node,type,average_W,peak_W,max_W,min_W,energy_J``).
-- ``.parquet`` (pyarrow): the same two tables, every quantity included, units in column names.
-- ``.nc`` (xarray, NetCDF 3 through scipy; no compiled NetCDF library needed): one dataset with
-  a ``time`` coordinate [s], one variable per node and quantity with a ``units`` attribute, and the
-  criteria on a ``node`` dimension.
+One naming scheme everywhere: a quantity of a node is ``<node>.<quantity>`` with the unit in the
+quantity's suffix (``gen_1.power_W``, ``gen_1.input_W``, ``ail_l.current_A``; a node of a system
+instance keeps its dotted name, ``fcs.aileron_l.power_W``: the quantity is after the last dot).
+
+- ``.csv``: ``time_s,<node>.power_W,...`` (each node's power; with ``everything=True`` also
+  ``<node>.input_W``, ``.output_W``, ``.loss_W``, ``.dissipated_W`` and the node's variables such
+  as ``<node>.current_A``), then ``phase`` when the architecture has a mission; the criteria beside
+  it in ``<stem>.criteria.csv`` (``node,type,average_W,peak_W,max_W,min_W,energy_J``).
+- ``.parquet`` (pyarrow): the same two tables, every quantity included.
+- ``.nc`` (xarray): one tidy dataset, :func:`dataset`: per quantity a (node, time) array with its
+  ``units``, the mission phase as a coordinate along time, the criteria and fuel per node;
+  compressed (zlib, through h5netcdf) when h5netcdf is installed, NetCDF 3 through scipy otherwise.
 
 All read back with pandas (``read_csv``, ``read_parquet``) and xarray (``open_dataset``).
 """
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Any
 
@@ -23,31 +30,57 @@ from powergraph.errors import InputError, Problem
 from powergraph.solver.result import Result
 
 FORMATS = (".csv", ".parquet", ".nc")
+# The quantities every node has, in this order; then each node's own variables.
+POWERS = ("power_W", "input_W", "output_W", "loss_W", "dissipated_W")
+NETCDF_CHUNK = 8192  # time points per compressed chunk
 
 
 def _unit(name: str) -> str:
-    """The SI unit in a quantity's suffix (``current_A`` → ``A``); "1" when dimensionless."""
-    for suffix, unit in (("_W", "W"), ("_V", "V"), ("_A", "A"), ("_Nm", "N m"),
-                         ("_rad_per_s", "rad/s"), ("_kg_per_s", "kg/s"), ("_m3_per_s", "m3/s"),
-                         ("_Pa", "Pa"), ("_K", "K"), ("_Hz", "Hz"), ("_J", "J"), ("_J_per_kg", "J/kg"),
-                         ("_rad", "rad"), ("_s", "s"), ("_kg", "kg")):
-        if name.endswith(suffix):
-            return unit
-    return "1"
+    """The unit in a quantity's suffix as UDUNITS/CF writes it (``current_A`` → ``A``,
+    ``torque_Nm`` → ``N m``, ``flow_m3_per_s`` → ``m3/s``); "1" when dimensionless."""
+    from powergraph.schema.catalog import unit_of
+
+    unit = unit_of(name)
+    for old, new in (("·", " "), ("²", "2"), ("³", "3"), ("Ω", "ohm")):
+        unit = unit.replace(old, new)
+    return unit or "1"
+
+
+def node_quantities(result: Result, everything: bool = True) -> dict[str, dict[str, np.ndarray]]:
+    """Node → quantity → array over time (``power_W`` only, unless ``everything``), nodes in the
+    result's order; arrays broadcast to ``(*sample_shape, points)``, as float."""
+    shape = (*result.sample_shape, result.time.size)
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for name, node in result.nodes.items():
+        values = {"power_W": node.power_W}
+        if everything:
+            values |= {key: getattr(node, key) for key in POWERS[1:]}
+            values |= {key: v for key, v in node.variables.items() if key not in values}
+        out[name] = {key: np.broadcast_to(np.asarray(v, dtype=float), shape)
+                     for key, v in values.items()}
+    return out
+
+
+def phase_labels(result: Result) -> np.ndarray | None:
+    """The mission phase at every time point (``""`` outside every phase), or None without a
+    mission. A boundary point belongs to the phase that starts there; the stop of the last phase
+    to the last phase."""
+    if not result.phases:
+        return None
+    labels = np.full(result.time.size, "", dtype=object)
+    for i, (name, start, stop) in enumerate(result.phases):
+        last = i == len(result.phases) - 1
+        inside = (result.time >= start) & ((result.time <= stop) if last else (result.time < stop))
+        labels[inside] = name
+    return labels.astype(str)
 
 
 def time_series(result: Result, everything: bool = False) -> dict[str, np.ndarray]:
-    """Column name → array over time (nominal results: 1-D)."""
-    n = result.time.size
+    """Column name → array over time: ``time_s``, then ``<node>.<quantity>`` (nominal: 1-D)."""
     columns: dict[str, np.ndarray] = {"time_s": result.time}
-    for name, node in result.nodes.items():
-        columns[f"{name}_W"] = np.broadcast_to(node.power_W, (n,))
-        if not everything:
-            continue
-        for key in ("input_W", "output_W", "loss_W", "dissipated_W"):
-            columns[f"{name}.{key}"] = np.broadcast_to(getattr(node, key), (n,))
-        for key, values in node.variables.items():
-            columns[f"{name}.{key}"] = np.broadcast_to(values, (n,))
+    for name, values in node_quantities(result, everything).items():
+        for key, array in values.items():
+            columns[f"{name}.{key}"] = array
     return columns
 
 
@@ -65,14 +98,140 @@ def criteria_path(path: Path) -> Path:
     return path.with_name(f"{path.stem}.criteria{path.suffix}")
 
 
+def dataframe(result: Result, everything: bool = False, phase: bool = False) -> Any:
+    """The time series as a pandas DataFrame: index ``time_s``, columns (node, quantity)."""
+    import pandas as pd
+
+    if result.sample_shape:
+        raise ValueError("to_dataframe takes a nominal result (no sample axis); use to_xarray")
+    quantities = node_quantities(result, everything)
+    columns = pd.MultiIndex.from_tuples(
+        [(n, q) for n, values in quantities.items() for q in values], names=["node", "quantity"])
+    data = np.column_stack([v for values in quantities.values() for v in values.values()]) \
+        if len(columns) else np.empty((result.time.size, 0))
+    frame = pd.DataFrame(data, index=pd.Index(result.time, name="time_s"), columns=columns)
+    labels = phase_labels(result)
+    if phase and labels is not None:
+        frame[("phase", "")] = labels
+    frame.attrs |= {"architecture": result.architecture,
+                    "units": {q: _unit(q) for q in dict.fromkeys(columns.get_level_values(1))}}
+    return frame
+
+
+def dataset(result: Result, window_s: float = 1.0, everything: bool = True) -> Any:
+    """The solve as one tidy xarray Dataset.
+
+    Dimensions ``node`` (the nodes in the result's order) and ``time``; a leading ``sample`` for
+    sampled results. Every node has the ``POWERS`` quantities, ``(node, time)`` arrays; a
+    variable only some nodes have (``current_A``, ``flow_m3_per_s``...) is a ``(<q>_node, time)``
+    array over the nodes that have it, its coordinate ``<q>_node`` naming them (all nodes: on
+    ``node`` itself). Coordinates: ``time`` [s], ``phase`` along time (with a mission),
+    ``node_type``, ``role`` and ``domain`` per node. Criteria (``average_W``, ``peak_W``,
+    ``max_W``, ``min_W``, ``energy_J``) and ``fuel_kg`` per node; every variable has ``units``.
+    """
+    import xarray as xr
+
+    sample = ("sample",) if result.sample_shape else ()
+    if len(result.sample_shape) > 1:
+        raise ValueError("to_xarray takes results with at most one sample axis")
+    quantities = node_quantities(result, everything)
+    nodes = list(quantities)
+    names: dict[str, list[str]] = {}
+    for node, values in quantities.items():
+        for key in values:
+            names.setdefault(key, []).append(node)
+    taken = set(CRITERIA) | {"fuel_kg", "time", "phase", "node", "node_type", "role", "domain"}
+    variables: dict[str, Any] = {}
+    coords: dict[str, Any] = {
+        "time": ("time", np.asarray(result.time), {"units": "s", "long_name": "time"}),
+        "node": ("node", np.asarray(nodes, dtype=str)),
+        "node_type": ("node", np.asarray([result.nodes[n].type for n in nodes], dtype=str)),
+        "role": ("node", np.asarray([result.nodes[n].role for n in nodes], dtype=str)),
+        "domain": ("node", np.asarray([result.nodes[n].input_domain or "source" for n in nodes],
+                                      dtype=str)),
+    }
+    for key, holders in names.items():
+        name = key if key not in taken else f"{key}_variable"
+        if len(holders) == len(nodes):
+            dim = "node"
+        else:
+            dim = f"{name}_node"
+            coords[dim] = (dim, np.asarray(holders, dtype=str))
+        data = np.stack([quantities[n][key] for n in holders], axis=-2)
+        variables[name] = xr.Variable((*sample, dim, "time"), data,
+                                      attrs={"units": _unit(key), "long_name": key.replace("_", " ")})
+    labels = phase_labels(result)
+    if labels is not None:
+        coords["phase"] = ("time", labels, {"long_name": "mission phase"})
+        coords["mission_phase"] = ("mission_phase", np.asarray([p[0] for p in result.phases],
+                                                               dtype=str))
+        variables["phase_start_s"] = xr.Variable(("mission_phase",),
+                                                 np.asarray([p[1] for p in result.phases]),
+                                                 attrs={"units": "s"})
+        variables["phase_stop_s"] = xr.Variable(("mission_phase",),
+                                                np.asarray([p[2] for p in result.phases]),
+                                                attrs={"units": "s"})
+    criteria = result.criteria(window_s)
+    for key in CRITERIA:
+        data = np.stack([np.asarray(criteria[n][key], dtype=float) for n in nodes], axis=-1)
+        variables[key] = xr.Variable((*sample, "node"), data,
+                                     attrs={"units": _unit(key), "window_s": window_s})
+    fuel = result.fuel_kg() if result.engines else {}
+    fuel_data = np.stack([np.broadcast_to(np.asarray(fuel.get(n, np.nan), dtype=float),
+                                          result.sample_shape) for n in nodes], axis=-1)
+    variables["fuel_kg"] = xr.Variable((*sample, "node"), fuel_data,
+                                       attrs={"units": "kg", "long_name": "extra fuel burnt"})
+    return xr.Dataset(variables, coords=coords, attrs={
+        "architecture": result.architecture, "window_s": window_s, "source": "powergraph",
+        "fuel_total_kg": float(np.mean(fuel["total"])) if fuel else 0.0,
+        "Conventions": "CF-1.8"})
+
+
+def _write_netcdf(ds: Any, path: Path) -> None:
+    """Compressed NetCDF 4 (zlib, shuffle) through h5netcdf when it is installed; else NetCDF 3."""
+    try:
+        import h5netcdf  # noqa: F401
+        import h5py  # noqa: F401
+    except ImportError:
+        ds.to_netcdf(path, engine="scipy")
+        return
+    # zlib level 1 with byte shuffle, in chunks of 8192 time points: on the A320 (78 nodes,
+    # 79 201 points, every quantity) 63 MB in 9 s, against 435 MB as NetCDF 3 (level 4: 61 MB
+    # in 15 s; whole-variable chunks: 74 MB)
+    encoding = {name: {"zlib": True, "complevel": 1, "shuffle": True,
+                       "chunksizes": tuple(min(size, NETCDF_CHUNK) if dim == "time" else size
+                                           for size, dim in zip(var.shape, var.dims, strict=True))}
+                for name, var in ds.data_vars.items() if var.dtype.kind == "f" and var.size > 1}
+    ds.to_netcdf(path, engine="h5netcdf", encoding=encoding)
+
+
+def _write_csv(path: Path, series: dict[str, np.ndarray], labels: np.ndarray | None) -> None:
+    data = np.column_stack([np.asarray(v, dtype=float) for v in series.values()])
+    header = ",".join(series) + (",phase" if labels is not None else "")
+    body = io.StringIO()
+    np.savetxt(body, data, delimiter=",", fmt="%.9g")
+    with path.open("w") as handle:
+        handle.write(header + "\n")
+        if labels is None:
+            handle.write(body.getvalue())
+        else:
+            for line, label in zip(body.getvalue().splitlines(), labels, strict=True):
+                handle.write(f"{line},{label}\n")
+
+
 def export(result: Result, path: Path, window_s: float = 1.0, everything: bool = False) -> list[Path]:
     """Write ``result`` to ``path`` in the format its extension names; returns the files written."""
+    from powergraph.progress import stage
+
+    with stage(f"writing {path}"):
+        return _export(result, path, window_s, everything)
+
+
+def _export(result: Result, path: Path, window_s: float, everything: bool) -> list[Path]:
     suffix = path.suffix.lower()
     path.parent.mkdir(parents=True, exist_ok=True)
     if suffix == ".csv":
-        series = time_series(result, everything)
-        data = np.column_stack(list(series.values()))
-        np.savetxt(path, data, delimiter=",", header=",".join(series), comments="", fmt="%.9g")
+        _write_csv(path, time_series(result, everything), phase_labels(result))
         crit = criteria_table(result, window_s)
         with criteria_path(path).open("w") as handle:
             handle.write(",".join(crit) + "\n")
@@ -83,29 +242,15 @@ def export(result: Result, path: Path, window_s: float = 1.0, everything: bool =
     if suffix == ".parquet":
         import pandas as pd
 
-        pd.DataFrame(time_series(result, True)).to_parquet(path, index=False)
+        frame = pd.DataFrame(time_series(result, True))
+        labels = phase_labels(result)
+        if labels is not None:
+            frame["phase"] = labels
+        frame.to_parquet(path, index=False)
         pd.DataFrame(criteria_table(result, window_s)).to_parquet(criteria_path(path), index=False)
         return [path, criteria_path(path)]
     if suffix == ".nc":
-        import xarray as xr
-
-        variables: dict[str, Any] = {}
-        for column, values in time_series(result, True).items():
-            if column == "time_s":
-                continue
-            variables[column] = xr.Variable(("time",), np.asarray(values, dtype=float),
-                                            attrs={"units": _unit(column)})
-        crit = criteria_table(result, window_s)
-        for key in CRITERIA:
-            variables[f"criteria.{key}"] = xr.Variable(("node",), np.asarray(crit[key]),
-                                                       attrs={"units": _unit(key)})
-        ds = xr.Dataset(variables, coords={
-            "time": ("time", result.time, {"units": "s"}),
-            "node": ("node", np.asarray(crit["node"], dtype=str)),
-            "node_type": ("node", np.asarray(crit["type"], dtype=str)),
-        }, attrs={"architecture": result.architecture, "window_s": window_s,
-                  "source": "powergraph"})
-        ds.to_netcdf(path, engine="scipy")
+        _write_netcdf(dataset(result, window_s, everything=True), path)
         return [path]
     raise InputError([Problem(f"cannot write '{path.name}': choose a .csv, .parquet or .nc file",
                               ("out",))])

@@ -153,7 +153,15 @@ def run_case(arch: ArchitectureBase, case: Case, window_s: float) -> dict[str, A
 def sweep_records(arch: ArchitectureBase, parameters: Mapping[str, Sequence[Any]], *,
                   mode: str = "factorial", window_s: float = 1.0) -> list[dict[str, Any]]:
     """The records of every case of a sweep (no pandas needed)."""
-    return [run_case(arch, case, window_s) for case in cases(parameters, mode)]
+    from powergraph.progress import stage
+
+    todo = list(cases(parameters, mode))
+    records = []
+    with stage(f"sweep of {len(todo)} cases"):
+        for i, case in enumerate(todo):
+            with stage(f"case {i + 1}/{len(todo)}"):
+                records.append(run_case(arch, case, window_s))
+    return records
 
 
 def sweep(arch: ArchitectureBase, parameters: Mapping[str, Sequence[Any]], *,

@@ -145,6 +145,23 @@ class Result:
                 out[name] = table
         return out
 
+    # ------------------------------------------------------------------ tables
+    def to_dataframe(self, everything: bool = False, phase: bool = False) -> Any:
+        """The time series as a pandas DataFrame: index ``time_s``, columns (node, quantity);
+        ``power_W`` of every node, or (``everything``) also its input, output, loss, dissipated
+        power and variables; ``phase=True`` adds the mission phase as a column."""
+        from powergraph.analysis.export import dataframe
+
+        return dataframe(self, everything=everything, phase=phase)
+
+    def to_xarray(self, window_s: float = 1.0, everything: bool = True) -> Any:
+        """The solve as an xarray Dataset: per quantity a (node, time) array with units, the
+        mission phase as a coordinate, criteria and fuel per node (see
+        :func:`powergraph.analysis.export.dataset`)."""
+        from powergraph.analysis.export import dataset
+
+        return dataset(self, window_s=window_s, everything=everything)
+
     # ------------------------------------------------------------------ checks
     def energy_balance_W(self) -> Array:
         """Σ source outputs + unserved − Σ consumer inputs − Σ converter losses and surplus, W.

@@ -80,11 +80,13 @@ def test_export_round_trip(write, tmp_path, suffix):
     criteria = result.criteria(2.0)
     if suffix == ".nc":
         xr = pytest.importorskip("xarray")
-        ds = xr.open_dataset(path, engine="scipy")
+        ds = xr.open_dataset(path)
         np.testing.assert_allclose(ds["time"].values, result.time)
-        np.testing.assert_allclose(ds["gen_W"].values, result.power("gen"), rtol=1e-12)
-        assert ds["gen_W"].attrs["units"] == "W" and ds["l1.current_A"].attrs["units"] == "A"
-        peak = ds["criteria.peak_W"].sel(node="gen").item()
+        np.testing.assert_allclose(ds["power_W"].sel(node="gen").values, result.power("gen"),
+                                   rtol=1e-12)
+        assert ds["power_W"].dims == ("node", "time") and list(ds["node"].values) == list(result.nodes)
+        assert ds["power_W"].attrs["units"] == "W" and ds["current_A"].attrs["units"] == "A"
+        peak = ds["peak_W"].sel(node="gen").item()
         assert peak == pytest.approx(criteria["gen"]["peak_W"], rel=1e-12)
         ds.close()
         return
@@ -92,7 +94,7 @@ def test_export_round_trip(write, tmp_path, suffix):
     read = pd.read_csv if suffix == ".csv" else pd.read_parquet
     series, table = read(written[0]), read(written[1])
     np.testing.assert_allclose(series["time_s"], result.time)
-    np.testing.assert_allclose(series["gen_W"], result.power("gen"), rtol=1e-8)
+    np.testing.assert_allclose(series["gen.power_W"], result.power("gen"), rtol=1e-8)
     row = table.set_index("node").loc["gen"]
     assert row["type"] == "generator"
     assert row["peak_W"] == pytest.approx(criteria["gen"]["peak_W"], rel=1e-9)

@@ -63,7 +63,7 @@ def test_solve_table_and_out_csv(write, tmp_path):
     code, out, _ = run("solve", str(write(BASIC)), "--out", str(out_csv))
     assert code == 0 and "peak W" in out and "fuel for the offtakes" in out
     header = out_csv.read_text().splitlines()[0]
-    assert header == "time_s,eng_W,gen_W,bus_W,l1_W"
+    assert header == "time_s,eng.power_W,gen.power_W,bus.power_W,l1.power_W"  # <node>.<quantity>
     data = np.loadtxt(out_csv, delimiter=",", skiprows=1)
     assert data.shape == (101, 5)
     np.testing.assert_allclose(data[:, 4], 1000.0)
