@@ -288,6 +288,17 @@ class _Instance:
         self.output_vr = (ctypes.c_uint32 * 1)(plan.output.value_reference)
         self.output_value = (ctypes.c_double * 1)()
         self.start_s, self.stop_s = start_s, stop_s
+        # The per-step calls go to the library directly (fmpy's wrappers check and log each
+        # call: about half the time of a step); their status is checked here.
+        dll, self.component = self.fmu.dll, self.fmu.component
+        if self.fmi3:
+            self._set, self._get, self._do = dll.fmi3SetFloat64, dll.fmi3GetFloat64, dll.fmi3DoStep
+            self._flags = [ctypes.c_bool() for _ in range(3)]
+            self._refs = [ctypes.byref(f) for f in self._flags]
+            self._last_time = ctypes.c_double()
+            self._last_ref = ctypes.byref(self._last_time)
+        else:
+            self._set, self._get, self._do = dll.fmi2SetReal, dll.fmi2GetReal, dll.fmi2DoStep
 
     def _set_start(self, var: FmuVariable, value: Any) -> None:
         f, vr = self.fmu, [var.value_reference]
@@ -313,29 +324,38 @@ class _Instance:
         self.set_inputs(inputs)
         self.fmu.exitInitializationMode()
 
-    def set_inputs(self, values: np.ndarray) -> None:
+    def _check(self, status: int, what: str, time_s: float) -> None:
+        if status > 1:  # 0 OK, 1 warning; discard, error, fatal
+            kind = {2: "discard", 3: "error", 4: "fatal"}.get(status, str(status))
+            raise FmuProblem(f"the FMU returned '{kind}' from {what} at t = {time_s:g} s")
+
+    def set_inputs(self, values: np.ndarray, time_s: float = 0.0) -> None:
         if not self.n_in:
             return
         self.input_values[:] = values.tolist()
         if self.fmi3:
-            self.fmu.fmi3SetFloat64(self.fmu.component, self.input_vr, self.n_in, self.input_values,
-                                    self.n_in)
+            status = self._set(self.component, self.input_vr, self.n_in, self.input_values,
+                               self.n_in)
         else:
-            self.fmu.fmi2SetReal(self.fmu.component, self.input_vr, self.n_in, self.input_values)
+            status = self._set(self.component, self.input_vr, self.n_in, self.input_values)
+        self._check(status, "setting the inputs", time_s)
 
-    def get_output(self) -> float:
+    def get_output(self, time_s: float = 0.0) -> float:
         if self.fmi3:
-            self.fmu.fmi3GetFloat64(self.fmu.component, self.output_vr, 1, self.output_value, 1)
+            status = self._get(self.component, self.output_vr, 1, self.output_value, 1)
         else:
-            self.fmu.fmi2GetReal(self.fmu.component, self.output_vr, 1, self.output_value)
+            status = self._get(self.component, self.output_vr, 1, self.output_value)
+        self._check(status, "reading the output", time_s)
         return float(self.output_value[0])
 
     def step(self, time_s: float, step_s: float) -> bool:
         """One communication step; False when the FMU asks to terminate or returns early."""
         if self.fmi3:
-            _, terminate, early, _ = self.fmu.doStep(time_s, step_s)
+            status = self._do(self.component, time_s, step_s, True, *self._refs, self._last_ref)
+            self._check(status, "doStep", time_s)
+            _, terminate, early = (f.value for f in self._flags)
             return not (terminate or early)
-        self.fmu.doStep(currentCommunicationPoint=time_s, communicationStepSize=step_s)
+        self._check(self._do(self.component, time_s, step_s, True), "doStep", time_s)
         return True
 
     def close(self) -> None:
@@ -370,8 +390,8 @@ def simulate(plan: FmuPlan, time_s: np.ndarray, inputs: np.ndarray, instance_nam
                 t = float(time_s[i - 1])
                 if not inst.step(t, float(time_s[i]) - t):
                     raise FmuProblem(f"the FMU stopped at t = {t:g} s (it asked to terminate)")
-                inst.set_inputs(inputs[:, i])
-                out[i] = inst.get_output()
+                inst.set_inputs(inputs[:, i], float(time_s[i]))
+                out[i] = inst.get_output(float(time_s[i]))
         finally:
             inst.close()
     except FmuProblem:

@@ -50,6 +50,8 @@ class {name}(Fmi3Slave):
         self.{output} = self.k_gain * self.speed_cmd
 
     def do_step(self, current_time, step_size):
+        if current_time >= float("{fail_after_s}"):
+            return False
         a = 1.0 - math.exp(-step_size / self.tau_s)
         self.{output} = self.{output} + a * (self.k_gain * self.speed_cmd - self.{output})
         return True
@@ -81,6 +83,8 @@ class {name}(Fmi2Slave):
         self.{output} = self.k_gain * self.speed_cmd
 
     def do_step(self, current_time, step_size):
+        if current_time >= float("{fail_after_s}"):
+            return False
         a = 1.0 - math.exp(-step_size / self.tau_s)
         self.{output} = self.{output} + a * (self.k_gain * self.speed_cmd - self.{output})
         return True
@@ -91,7 +95,7 @@ DIMENSIONS = {"A": "A=1", "W": "kg=1, m=2, s=-3", "kW": "kg=1, m=2, s=-3, factor
 
 
 def build_fmu(folder: Path, version: str = "3.0", name: str = "Fan", output: str = "I_motor",
-              unit: str = "A") -> Path:
+              unit: str = "A", fail_after_s: float = float("inf")) -> Path:
     """Build ``folder/<name>.fmu`` (FMI ``version``) whose output ``output`` is in ``unit``.
 
     The FMI 2.0 builder writes no units: the unit and its definition are added to the model
@@ -103,11 +107,11 @@ def build_fmu(folder: Path, version: str = "3.0", name: str = "Fan", output: str
         from pythonfmu3.builder import FmuBuilder
 
         script.write_text(FMI3_SOURCE.format(name=name, output=output, unit=unit,
-                                             dimension=DIMENSIONS[unit]))
+                                             dimension=DIMENSIONS[unit], fail_after_s=fail_after_s))
         return Path(FmuBuilder.build_FMU(script, dest=folder))
     from pythonfmu.builder import FmuBuilder as Fmi2Builder
 
-    script.write_text(FMI2_SOURCE.format(name=name, output=output))
+    script.write_text(FMI2_SOURCE.format(name=name, output=output, fail_after_s=fail_after_s))
     path = Path(Fmi2Builder.build_FMU(script, dest=folder))
     _add_fmi2_unit(path, output, unit)
     return path

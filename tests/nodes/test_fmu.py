@@ -55,6 +55,7 @@ def fmus(tmp_path_factory: pytest.TempPathFactory) -> Path:
     models = folder / "models"
     build_fmu(models, "3.0", name="Fan", output="I_motor", unit="A")
     build_fmu(models, "3.0", name="Volt", output="U_out", unit="V")
+    build_fmu(models, "3.0", name="Broken", output="I_motor", unit="A", fail_after_s=5.0)
     if _has("pythonfmu"):
         build_fmu(models, "2.0", name="Fan2", output="P_el", unit="kW")
     return folder
@@ -133,6 +134,17 @@ def test_unknown_fmu_variable_is_located_and_lists_the_variables(
     assert listed in problem.message
     assert "all its variables: time (independent), k_gain (parameter), tau_s (parameter), " \
            "speed_cmd (input), I_motor (output, A)" in problem.message
+
+
+def test_a_failing_step_is_a_located_error(fmus: Path) -> None:
+    path = fmus / "broken.yaml"
+    path.write_text(arch_text(fmu="models/Broken.fmu"))
+    arch = pg.load(path)
+    with pytest.raises(pg.InputError) as info:
+        pg.solve(arch)
+    (problem,) = info.value.problems
+    assert problem.loc == ("nodes", "fan") and problem.line == 8
+    assert "from doStep at t = 5 s" in problem.message
 
 
 def test_output_in_the_wrong_unit_is_refused(fmus: Path) -> None:
