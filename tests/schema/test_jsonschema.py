@@ -297,5 +297,27 @@ def test_yaml_language_server_completes_types_and_fields(tmp_path: Path,
         fields = _labels(lsp.request("textDocument/completion", {
             "textDocument": {"uri": uri}, "position": {"line": 8, "character": 4}}))
         assert {"motor", "gear", "profile", "from", "electronics_efficiency"} <= set(fields)
+        # diagnostics as the editor shows them: none on valid files (an override file too)
+        docs = {"base": BASE, "override": OVERRIDE,
+                "gear": BASE.replace("from: hvdc, profile", "from: hvdc, gear: {efficency: 0.9}, profile"),
+                "range": BASE.replace("efficiency: 0.9}", "efficiency: 1.2}")}
+        for name, body in docs.items():
+            lsp.notify("textDocument/didOpen", {"textDocument": {
+                "uri": (tmp_path / f"{name}.yaml").as_uri(), "languageId": "yaml", "version": 1,
+                "text": body}})
+        seen: dict[str, list[tuple[int, str]]] = {}
+        end = time.monotonic() + 60
+        while len(seen) < len(docs) and time.monotonic() < end:
+            try:
+                message = lsp.messages.get(timeout=0.5)
+            except queue.Empty:
+                continue
+            if message.get("method") == "textDocument/publishDiagnostics":
+                name = message["params"]["uri"].rsplit("/", 1)[-1].removesuffix(".yaml")
+                seen[name] = [(d["range"]["start"]["line"], d["message"])
+                              for d in message["params"]["diagnostics"]]
+        assert seen["base"] == [] and seen["override"] == []
+        assert seen["gear"] == [(8, "Property efficency is not allowed.")]
+        assert seen["range"] == [(5, "Value is above the maximum of 1.")]
     finally:
         lsp.close()
