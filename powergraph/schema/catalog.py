@@ -341,12 +341,25 @@ def _snippet(node: str, body: dict[str, Any]) -> str:
 
 
 def _required_leaves(fields: list[FieldInfo]) -> list[FieldInfo]:
-    """Required fields whose parents are all required (the ones a minimal node must give),
-    without those that are models themselves (their required children are listed)."""
+    """The fields a minimal node must give: required fields whose parents are all required,
+    without the models themselves (their required children are listed); a required model none
+    of whose fields is required (one of several, ``profile: {power_W | current_A}``) by its
+    first field."""
     required = {f.path for f in fields if f.required}
-    parents = {f.path.rsplit(".", 1)[0] for f in fields if "." in f.path}
-    return [f for f in fields if f.required and f.path not in parents and
-            all(".".join(f.path.split(".")[:i]) in required for i in range(1, f.path.count(".") + 1))]
+    children: dict[str, list[FieldInfo]] = {}
+    for f in fields:
+        if "." in f.path:
+            children.setdefault(f.path.rsplit(".", 1)[0], []).append(f)
+    out = []
+    for f in fields:
+        if not all(".".join(f.path.split(".")[:i]) in required
+                   for i in range(1, f.path.count(".") + 1)):
+            continue
+        if f.required and f.path not in children:
+            out.append(f)
+        elif f.path in required and not any(c.required for c in children.get(f.path, [])):
+            out.append(children[f.path][0])
+    return out
 
 
 def _describe_type(type_name: str, lib: Library) -> dict[str, Any]:
