@@ -186,6 +186,26 @@ def guarded(func: F) -> F:
     return wrapper  # type: ignore[return-value]
 
 
+def _set_progress(ctx: click.Context, param: click.Parameter, value: bool | None) -> None:
+    from powergraph import progress
+
+    progress.configure(value)  # None: when standard error is a terminal
+
+
+def _progress_flag() -> bool:
+    from powergraph import progress
+
+    return progress.enabled()
+
+
+def progress_option(func: F) -> F:
+    """``--progress/--no-progress``: the running step and its time on standard error (default:
+    when standard error is a terminal)."""
+    return click.option("--progress/--no-progress", default=None, expose_value=False,
+                        callback=_set_progress, is_eager=True,
+                        help="show the running step and its time on stderr (default: on a terminal)")(func)
+
+
 def _check_window(ctx: click.Context, param: click.Parameter, value: float) -> float:
     if not value > 0:
         raise click.BadParameter("the window must be > 0 s")
@@ -200,6 +220,7 @@ def main() -> None:
 
 @main.command()
 @click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@progress_option
 @guarded
 def validate(files: tuple[str, ...]) -> None:
     """Check architecture files; exit 0 when all are valid."""
@@ -218,12 +239,57 @@ def validate(files: tuple[str, ...]) -> None:
 
 
 @main.command()
+@click.option("--library", "libraries", multiple=True, type=click.Path(exists=True),
+              help="also offer the presets and systems of this library folder or file (repeatable)")
 @guarded
-def schema() -> None:
+def schema(libraries: tuple[str, ...]) -> None:
     """Print the JSON Schema (draft 2020-12) of an architecture file."""
-    from powergraph.schema.jsonschema import architecture_json_schema
+    from powergraph.schema.jsonschema import schema_text
 
-    click.echo(json.dumps(architecture_json_schema(), indent=2))
+    click.echo(schema_text([Path(p) for p in libraries]))
+
+
+@main.command()
+@click.argument("pattern", required=False)
+@click.option("--types", "with_types", is_flag=True, help="list the node types too")
+@click.option("--library", "libraries", multiple=True, type=click.Path(exists=True),
+              help="an extra library folder or file (repeatable)")
+@click.option("--json", "as_json", is_flag=True, help="print the list as JSON")
+@guarded
+def presets(pattern: str | None, with_types: bool, libraries: tuple[str, ...], as_json: bool) -> None:
+    """List the library's presets and systems (their type and description); PATTERN is a glob
+    (*ema*) on names and types, or a substring of names, types and descriptions."""
+    from powergraph.schema.catalog import listing_text, matching
+
+    kinds = ("type", "preset", "system") if with_types else ("preset", "system")
+    found = matching(pattern, [Path(p) for p in libraries], kinds)
+    if as_json:
+        click.echo(json.dumps([{"name": e.name, "kind": e.kind, "type": e.type,
+                                "description": e.description, "file": e.file} for e in found],
+                              indent=2))
+    elif found:
+        click.echo(listing_text(found), nl=False)
+    else:
+        click.echo(f"nothing matches '{pattern}' (powergraph presets --types lists everything)",
+                   err=True)
+        sys.exit(1)
+
+
+@main.command()
+@click.argument("name")
+@click.option("--library", "libraries", multiple=True, type=click.Path(exists=True),
+              help="an extra library folder or file (repeatable)")
+@click.option("--json", "as_json", is_flag=True, help="print the description as JSON")
+@guarded
+def describe(name: str, libraries: tuple[str, ...], as_json: bool) -> None:
+    """Parameters (units, defaults, limits, allowed values), sources and an example of a node
+    type, preset or system; also the topics 'signal', 'uncertainty' and the distributions
+    (normal, uniform, truncnormal, lognormal)."""
+    from powergraph.schema.catalog import describe as describe_entry
+    from powergraph.schema.catalog import describe_text
+
+    info = describe_entry(name, [Path(p) for p in libraries])
+    click.echo(json.dumps(info, indent=2, default=str) if as_json else describe_text(info), nl=False)
 
 
 def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
@@ -249,6 +315,7 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
 @click.option("--violations", "violations", type=click.Choice(["summary", "all"]),
               default="summary", show_default=True,
               help="limits exceeded: one line per node and kind, or every interval")
+@progress_option
 @guarded
 def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool,
           violations: str) -> None:
@@ -278,6 +345,7 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print {\"runs\": [solve JSON, ...]}")
 @click.option("--nodes", "all_nodes", is_flag=True, help="show every node, not only the sources")
+@progress_option
 @guarded
 def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool) -> None:
     """Solve several architectures and show them side by side."""
@@ -331,6 +399,7 @@ def _phase_option(values: tuple[str, ...]) -> list[tuple[str, float, float]]:
               help="a flight phase to shade, s (repeatable; default: the mission's phases)")
 @click.option("--out", required=True, type=click.Path(dir_okay=False),
               help="FILE.png, FILE.svg or FILE.pdf")
+@progress_option
 @guarded
 def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[str, ...],
          out: str) -> None:
@@ -348,6 +417,8 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
     check_window(arch, window_s)
     check_nodes("--node", arch, [node] if node else [])
     result = pg.solve(arch)
+    from powergraph.progress import stage
+
     spans = _phase_option(phases) if phases else arch.phases()
     if kind == "node":
         fig = plots.node_power(result, node or result.sources[0], window_s, phases=spans)
@@ -357,7 +428,9 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
         fig = plots.architecture_graph(result, window_s=window_s)
     else:
         fig = plots.sankey(result)
-    click.echo(str(plots.save(fig, out)))
+    with stage(f"drawing {out}"):
+        saved = plots.save(fig, out)
+    click.echo(str(saved))
 
 
 @main.command()
@@ -373,6 +446,7 @@ def plot(file: str, kind: str, node: str | None, window_s: float, phases: tuple[
 @click.option("--seed", type=int, default=1, show_default=True, help="seed of the Monte Carlo runs")
 @click.option("--uncertain/--nominal", "uncertain", default=None,
               help="override the files' uncertain: switch for the Monte Carlo runs")
+@progress_option
 @guarded
 def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, ...],
            samples: int | None, seed: int, uncertain: bool | None) -> None:
@@ -395,7 +469,10 @@ def report(files: tuple[str, ...], out: str, window_s: float, nodes: tuple[str, 
     runs = [(a, pg.solve(a)) for a in archs]
     mcs = ([pg.monte_carlo(a, samples=samples, seed=seed, window_s=window_s, uncertain=uncertain)
             for a in archs] if samples else None)
-    path = write_report(Path(out), runs, window_s, mcs, node_plots=list(nodes) or "auto")
+    from powergraph.progress import stage
+
+    with stage(f"writing the report {out}"):
+        path = write_report(Path(out), runs, window_s, mcs, node_plots=list(nodes) or "auto")
     click.echo(str(path))
 
 
@@ -494,6 +571,7 @@ def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print the cases as JSON records")
 @click.option("--out", type=click.Path(dir_okay=False), help="write the table: .csv or .parquet")
+@progress_option
 @guarded
 def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, as_json: bool,
           out: str | None) -> None:
@@ -625,6 +703,7 @@ def _montecarlo_table(summary: dict[str, Any], level: float) -> str:
 @click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
               help="write histogram, band and convergence figures (PNG) of the --band-node nodes "
                    "(default: the sources) into this folder")
+@progress_option
 @guarded
 def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str | None,
                sampler: str, window_s: float, level: float, as_json: bool, band_file: str | None,
@@ -672,7 +751,7 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
     mc = pg.monte_carlo(arch, samples=samples, seed=seed, workers=workers, scheduler=scheduler,
                         sampler=sampler, window_s=window_s, level=level, bands=bands,
                         chunk_size=chunk_size, checkpoint=f"{out}.parts" if out else None,
-                        resume=resume, uncertain=uncertain, progress=None)
+                        resume=resume, uncertain=uncertain, progress=_progress_flag())
     if out:
         mc.write_samples_csv(Path(out))
         shutil.rmtree(f"{out}.parts", ignore_errors=True)  # complete: the checkpoint is spent
