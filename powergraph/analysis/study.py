@@ -230,7 +230,15 @@ def sweep_records(arch: ArchitectureBase, parameters: Mapping[str, Sequence[Any]
                   origin: str | None = None) -> list[dict[str, Any]]:
     """The records of every case of a sweep (no pandas needed); problems in what the cases set
     are located at ``origin`` when given (the CLI's ``--set``)."""
-    return [run_case(arch, case, window_s, origin) for case in cases(parameters, mode)]
+    from powergraph.progress import stage
+
+    todo = list(cases(parameters, mode))
+    records = []
+    with stage(f"sweep of {len(todo)} cases"):
+        for i, case in enumerate(todo):
+            with stage(f"case {i + 1}/{len(todo)}"):
+                records.append(run_case(arch, case, window_s, origin))
+    return records
 
 
 def sweep(arch: ArchitectureBase, parameters: Mapping[str, Sequence[Any]], *,
