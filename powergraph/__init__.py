@@ -74,10 +74,10 @@ def load(path: str | _Path) -> Architecture:
         problems = _check_graph(arch)
     if problems:
         raise GraphError(problems)
-    return checked(arch)
+    return _checked(arch)
 
 
-def checked(arch: Architecture, known: list[Problem] | None = None) -> Architecture:
+def _checked(arch: Architecture, known: list[Problem] | None = None) -> Architecture:
     """``arch`` after the checks that need its signals on the grid (time-varying shares: an error)
     and the warnings (attached as ``arch.warnings``, each issued as a :class:`PowergraphWarning`
     unless it is in ``known``)."""

@@ -150,7 +150,7 @@ def variant(arch: ArchitectureBase, *, set: Mapping[str, Any] | None = None,
         raise InputError(_at_origin(exc.problems, touched, swapped, origin)) from None
     if problems:
         raise InputError(_at_origin(problems, touched, swapped, origin))
-    from powergraph import checked
+    from powergraph import _checked as checked
 
     try:  # a variant warns only about what the original did not already have
         return checked(new, known=arch.warnings)
