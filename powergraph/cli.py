@@ -118,8 +118,12 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
               help="write the time series and criteria: .csv, .parquet or .nc, by extension")
 @click.option("--everything", is_flag=True,
               help="with a .csv --out: every quantity (losses, currents...), not only each power")
+@click.option("--units", type=click.Choice(["auto", "SI", "k", "M"]), default="auto",
+              show_default=True, help="units of the text tables: a prefix per column from its "
+                                      "magnitudes, or W/J, kW/kJ, MW/MJ throughout")
 @guarded
-def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool) -> None:
+def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool,
+          units: str) -> None:
     """Nominal inverse run: per-node criteria and fuel."""
     import powergraph as pg
     from powergraph.analysis.export import export
@@ -133,7 +137,7 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
     if as_json:
         click.echo(json.dumps(summary, indent=2))
     else:
-        click.echo(criteria_table(summary, result))
+        click.echo(criteria_table(summary, result, units))
 
 
 @main.command()
@@ -142,8 +146,12 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print {\"runs\": [solve JSON, ...]}")
 @click.option("--nodes", "all_nodes", is_flag=True, help="show every node, not only the sources")
+@click.option("--units", type=click.Choice(["auto", "SI", "k", "M"]), default="auto",
+              show_default=True, help="units of the text tables: a prefix per column from its "
+                                      "magnitudes, or W/J, kW/kJ, MW/MJ throughout")
 @guarded
-def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool) -> None:
+def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool,
+            units: str) -> None:
     """Solve several architectures and show them side by side."""
     import powergraph as pg
     from powergraph.analysis.report import comparison_table
@@ -153,7 +161,7 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: b
     if as_json:
         click.echo(json.dumps({"runs": runs}, indent=2))
     else:
-        click.echo(comparison_table(runs, nodes=all_nodes))
+        click.echo(comparison_table(runs, nodes=all_nodes, units=units))
 
 
 def _need_matplotlib() -> None:

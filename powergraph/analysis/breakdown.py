@@ -3,7 +3,10 @@
 - :func:`domain_power`: the power taken off the engines (and APUs) split by the domain it serves:
   ``electrical`` (shaft power into generators), ``hydraulic`` (into engine-driven pumps),
   ``pneumatic`` (bleed air), other shaft users, and ``mechanical_losses`` (gearboxes): the
-  paper's "mechanical totals at the engines".
+  paper's "mechanical totals at the engines" (plus ``storage``, what batteries deliver). The one
+  source of truth of the power by domain: every table, JSON, plot and report takes it from here.
+- :func:`source_parts`, :func:`source_criteria`: each source's power (shaft + bleed) and its
+  parts; the sources sum to the ``total`` of :func:`domain_power`.
 - :func:`phase_criteria`: each node's criteria over each mission phase.
 - :func:`locate_maximum`: the time and value of a node's maximum between grid points — by
   re-solving the network at chosen instants (exact, for networks without states or filters: the
@@ -25,12 +28,44 @@ from powergraph.schema.checks import iter_signals
 from powergraph.solver.result import Result
 
 
-def domain_power(result: Result) -> dict[str, np.ndarray]:
-    """Power at the engines by the domain it serves, W over time; keys sum to ``total``.
+#: The parts of a source's power reported beside it (variables; 0 where a source has none).
+SOURCE_PARTS = (("shaft_W", "shaft_power_W"), ("bleed_W", "bleed_power_W"),
+                ("bleed_kg_per_s", "bleed_kg_per_s"))
 
-    A node fed with shaft power that delivers another domain (generator, engine pump) counts its
-    input for that domain; bleed counts as pneumatic; gearbox losses as ``mechanical_losses``;
-    shaft power to consumers that stay mechanical as ``mechanical``.
+
+def source_parts(result: Result) -> dict[str, dict[str, np.ndarray]]:
+    """Per source: ``power_W`` (all it delivers: :attr:`NodeResult.power_W`) and its parts
+    ``shaft_W``, ``bleed_W`` and ``bleed_kg_per_s``, over time.
+
+    For an engine or APU, power = shaft + bleed (ṁ·c_p·(T − T_amb)); a source with neither part
+    (a battery) has its whole power as ``shaft_W`` = ``bleed_W`` = 0 and is accounted as
+    ``storage`` (batteries) or its output domain by :func:`domain_power`.
+    """
+    shape = (*result.sample_shape, result.time.size)
+    zero = np.zeros(shape)
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for name, r in result.nodes.items():
+        if r.role != "source":
+            continue
+        parts = {"power_W": np.broadcast_to(r.power_W, shape)}
+        for key, variable in SOURCE_PARTS:
+            parts[key] = np.broadcast_to(r.variables[variable], shape) \
+                if variable in r.variables else zero
+        out[name] = parts
+    return out
+
+
+def domain_power(result: Result) -> dict[str, np.ndarray]:
+    """Power at the sources by the domain it serves, W over time; keys sum to ``total``.
+
+    The one account of the offtake (the CLI's tables and JSON, the comparison, the plots and the
+    report all take it from here): a node fed with shaft power that delivers another domain
+    (generator, engine pump) counts its input for that domain; bleed counts as pneumatic;
+    gearbox losses as ``mechanical_losses``; shaft power to consumers that stay mechanical as
+    ``mechanical``; what batteries deliver (net of charging) as ``storage``, what other
+    non-engine sources deliver under their output domain. ``total`` is therefore Σ of the
+    sources' :attr:`~powergraph.solver.result.NodeResult.power_W` (to round-off): at the
+    engines and APUs, plus the storage where there is one.
     """
     shape = (*result.sample_shape, result.time.size)
     out: dict[str, np.ndarray] = {}
@@ -42,6 +77,10 @@ def domain_power(result: Result) -> dict[str, np.ndarray]:
         if r.role == "source":
             if "bleed_power_W" in r.variables:
                 add("pneumatic", r.variables["bleed_power_W"])
+            others = [d for d in r.output_domains if domain_family(d) not in
+                      (MECHANICAL, "pneumatic")]
+            if others and "shaft_power_W" not in r.variables:
+                add("storage" if "soc" in r.variables else domain_family(others[0]), r.power_W)
             continue
         if r.input_domain != MECHANICAL:
             continue
@@ -60,6 +99,30 @@ def domain_criteria(result: Result, window_s: float = 1.0) -> dict[str, dict[str
     """:func:`node_criteria` of each :func:`domain_power` series."""
     return {key: {k: _scalar(v) for k, v in node_criteria(result.time, series, window_s).items()}
             for key, series in domain_power(result).items()}
+
+
+def source_criteria(result: Result, window_s: float = 1.0) -> dict[str, dict[str, Any]]:
+    """Per source, the criteria of its parts: ``shaft_W`` and ``bleed_W`` (``average_W``,
+    ``peak_W``, ``max_W``, ``min_W``, ``energy_J``) and ``bleed_kg_per_s`` (``average_kg_per_s``,
+    ``peak_kg_per_s``, ``max_kg_per_s``, ``min_kg_per_s``, ``mass_kg``).
+
+    Averages and energies add up: shaft + bleed = the source's own figures, and the sources'
+    figures = the ``total`` of :func:`domain_criteria`. Peaks (and maxima) do not add up: the
+    peak of a sum is at most the sum of the peaks, reached only where they coincide.
+    """
+    out: dict[str, dict[str, Any]] = {}
+    for name, parts in source_parts(result).items():
+        table: dict[str, Any] = {}
+        for key in ("shaft_W", "bleed_W"):
+            table[key] = {k: _scalar(v) for k, v in
+                          node_criteria(result.time, parts[key], window_s).items()}
+        flow = node_criteria(result.time, parts["bleed_kg_per_s"], window_s)
+        table["bleed_kg_per_s"] = {
+            "average_kg_per_s": _scalar(flow["average_W"]), "peak_kg_per_s": _scalar(flow["peak_W"]),
+            "max_kg_per_s": _scalar(flow["max_W"]), "min_kg_per_s": _scalar(flow["min_W"]),
+            "mass_kg": _scalar(flow["energy_J"])}
+        out[name] = table
+    return out
 
 
 def phase_criteria(result: Result, window_s: float = 1.0,

@@ -2,31 +2,87 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Iterable
 from typing import Any
 
-from powergraph.analysis.breakdown import domain_criteria, phase_criteria
+from powergraph.analysis.breakdown import domain_criteria, phase_criteria, source_criteria
 from powergraph.analysis.criteria import CRITERIA as CRITERIA_KEYS
+from powergraph.errors import ModelError
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.result import Result
 
+#: ``--units`` of the text tables: ``auto`` (a prefix per column from its magnitudes), ``SI``
+#: (W, J), ``k`` (kW, kJ) or ``M`` (MW, MJ).
+UNITS = ("auto", "SI", "k", "M")
+_PREFIXES = ((1e9, "G"), (1e6, "M"), (1e3, "k"), (1.0, ""))
+_FIXED = {"SI": (1.0, ""), "k": (1e3, "k"), "M": (1e6, "M")}
+
+
+def column_unit(values: Iterable[float | None], unit: str, units: str = "auto"
+                ) -> tuple[str, float, int]:
+    """The unit, scale and decimals of a column of powers (``unit="W"``) or energies (``"J"``).
+
+    ``auto``: the smallest prefix (none, k, M, G) that keeps the column's largest magnitude below
+    10 000 (``494.99 MJ``, not ``494,986.91 kJ``), so that a column spanning several decades
+    still shows its small entries; ``SI``, ``k``, ``M``: that prefix for every column. Any other
+    ``unit`` (kg, kg/s) keeps its scale. The decimals give three significant digits to the
+    column's median non-zero magnitude (at least one decimal, at most three).
+    """
+    if units not in UNITS:
+        raise ModelError(f"units are one of {', '.join(UNITS)}, not '{units}'", ("units",))
+    finite = sorted(abs(v) for v in values if v is not None and math.isfinite(v))
+    largest = finite[-1] if finite else 0.0
+    if unit not in ("W", "J"):
+        scale, prefix = 1.0, ""
+    elif units == "auto":
+        scale, prefix = next(((s, p) for s, p in reversed(_PREFIXES) if largest < 1e4 * s),
+                             _PREFIXES[0])
+    else:
+        scale, prefix = _FIXED[units]
+    if unit == "kg":  # fuel: to 10 g, as the published figures
+        return unit, 1.0, 2
+    nonzero = [v / scale for v in finite if v / scale >= 5e-4]
+    median = nonzero[len(nonzero) // 2] if nonzero else 0.0
+    decimals = 1 if median <= 0 else min(3, max(1, 2 - math.floor(math.log10(median))))
+    return prefix + unit, scale, decimals
+
+
+def _number(value: float | None, scale: float, decimals: int) -> str:
+    return "" if value is None else f"{value / scale:,.{decimals}f}"
+
+
+def _criteria_json(table: dict[str, Any]) -> dict[str, float]:
+    return {k: float(v) for k, v in table.items()}
+
 
 def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> dict[str, Any]:
-    """``{"architecture", "time", "window_s", "nodes", "fuel_kg", "violations"}`` of a nominal run."""
+    """``{"architecture", "time", "window_s", "nodes", "sources", "fuel_kg", "domains",
+    "violations"}`` of a nominal run, nodes in file order.
+
+    ``nodes`` has each node's power criteria (a source's power is all it delivers: shaft plus
+    bleed); ``sources`` the parts of each source (``shaft_W``, ``bleed_W`` criteria and
+    ``bleed_kg_per_s``); ``domains`` the power at the sources by the domain it serves, whose
+    ``total`` the sources' averages and energies sum to.
+    """
     criteria = result.criteria(window_s=window_s)
+    order = [n for n in arch.nodes if n in result.nodes]
+    order += [n for n in result.nodes if n not in arch.nodes]
     return {
         "architecture": arch.name,
         "time": {"start_s": arch.time.start_s, "stop_s": arch.time.stop,
                  "step_s": arch.time.step_s, "points": arch.time.points},
         "window_s": window_s,
-        "nodes": {name: {k: float(criteria[name][k]) for k in CRITERIA_KEYS}
-                  for name in result.nodes},
-        "types": {name: r.type for name, r in result.nodes.items()},
-        "roles": {name: r.role for name, r in result.nodes.items()},
+        "nodes": {name: {k: float(criteria[name][k]) for k in CRITERIA_KEYS} for name in order},
+        "types": {name: result.nodes[name].type for name in order},
+        "roles": {name: result.nodes[name].role for name in order},
+        "sources": {name: {part: _criteria_json(c) for part, c in parts.items()}
+                    for name, parts in source_criteria(result, window_s).items()},
         "fuel_kg": {k: float(v) for k, v in result.fuel_kg().items()},
         "domains": {domain: {k: float(v[k]) for k in CRITERIA_KEYS}
                     for domain, v in domain_criteria(result, window_s).items()},
-        **({"phases": {phase: {node: {k: float(c[k]) for k in CRITERIA_KEYS}
-                               for node, c in table.items()}
+        **({"phases": {phase: {node: {k: float(table[node][k]) for k in CRITERIA_KEYS}
+                               for node in order}
                        for phase, table in phase_criteria(result, window_s).items()}}
            if result.phases else {}),
         "violations": [
@@ -49,25 +105,82 @@ def _table(header: list[str], rows: list[list[str]], align: str) -> str:
     return "\n".join([line(header), rule, *(line(r) for r in rows)])
 
 
-def criteria_table(summary: dict[str, Any], result: Result) -> str:
-    """The criteria of one run as a readable text table (kW, MJ, kg)."""
+def _columns(labels: list[str], columns: list[list[float | None]], units: list[str | None],
+             choice: str) -> tuple[list[str], list[list[str]]]:
+    """Headers with their units and the formatted cells of numeric columns (``None``: blank)."""
+    headers, cells = [], []
+    for label, values, unit in zip(labels, columns, units, strict=True):
+        name, scale, decimals = column_unit(values, unit or "", choice)
+        headers.append(f"{label} {name}".rstrip())
+        cells.append([_number(v, scale, decimals) for v in values])
+    return headers, [list(row) for row in zip(*cells, strict=True)] if cells else []
+
+
+def _power_text(value_W: float, choice: str) -> str:
+    """One power in running text: three significant digits, prefix by magnitude (``auto``)."""
+    if choice == "auto":
+        scale, prefix = next(((s, p) for s, p in _PREFIXES if abs(value_W) >= s), (1.0, ""))
+    else:
+        scale, prefix = _FIXED[choice]
+    scaled = abs(value_W) / scale
+    decimals = 0 if scaled <= 0 else min(3, max(0, 2 - math.floor(math.log10(scaled))))
+    return f"{value_W / scale:,.{decimals}f} {prefix}W"
+
+
+def sources_table(summary: dict[str, Any], units: str = "auto") -> str:
+    """Each source's power and its parts: power = shaft + bleed (averages and energies), with a
+    total row equal to the total by domain."""
+    sources = summary.get("sources", {})
+    if not sources:
+        return ""
+    names = list(sources)
+    nodes = summary["nodes"]
+    columns: list[list[float | None]] = [
+        [nodes[n]["average_W"] for n in names], [sources[n]["shaft_W"]["average_W"] for n in names],
+        [sources[n]["bleed_W"]["average_W"] for n in names],
+        [sources[n]["bleed_kg_per_s"]["average_kg_per_s"] for n in names],
+        [nodes[n]["peak_W"] for n in names], [nodes[n]["energy_J"] for n in names],
+        [summary["fuel_kg"].get(n) for n in names]]
+    total = summary.get("domains", {}).get("total")
+    if total is not None:
+        names = [*names, "total"]
+        fuel_total = summary["fuel_kg"].get("total")
+        sums = [sum(col[i] or 0.0 for i in range(len(sources))) for col in columns[1:4]]
+        for col, value in zip(columns, [total["average_W"], *sums, total["peak_W"],
+                                        total["energy_J"], fuel_total], strict=True):
+            col.append(value)
+    headers, rows = _columns(
+        ["average", "shaft", "bleed", "bleed", "peak", "energy", "fuel"], columns,
+        ["W", "W", "W", "kg/s", "W", "J", "kg"], units)
+    rows = [[name, *row] for name, row in zip(names, rows, strict=True)]
+    return _table(["source", *headers], rows, "<" + ">" * len(headers))
+
+
+def criteria_table(summary: dict[str, Any], result: Result, units: str = "auto") -> str:
+    """The criteria of one run as a readable text table, nodes in file order; ``units``: see
+    :func:`column_unit`."""
     t = summary["time"]
     lines = [f"{summary['architecture']}: {t['stop_s'] - t['start_s']:g} s, {t['points']} points "
              f"(step {t['step_s']:g} s), peak window T = {summary['window_s']:g} s", ""]
-    header = ["node", "type", "average W", "peak W", "max W", "min W", "energy kJ"]
-    rows = []
-    for name, c in summary["nodes"].items():
-        rows.append([name, result.nodes[name].type,
-                     f"{c['average_W']:,.1f}", f"{c['peak_W']:,.1f}",
-                     f"{c['max_W']:,.1f}", f"{c['min_W']:,.1f}",
-                     f"{c['energy_J'] / 1e3:,.2f}"])
-    lines.append(_table(header, rows, "<<>>>>>"))
+    names = list(summary["nodes"])
+    keys = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
+    headers, cells = _columns(["average", "peak", "max", "min", "energy"],
+                              [[summary["nodes"][n][k] for n in names] for k in keys],
+                              ["W", "W", "W", "W", "J"], units)
+    rows = [[name, result.nodes[name].type, *row] for name, row in zip(names, cells, strict=True)]
+    lines.append(_table(["node", "type", *headers], rows, "<<>>>>>"))
     lines.append("")
+    if len(summary.get("sources", {})) > 1 or any(
+            c["bleed_W"]["energy_J"] for c in summary.get("sources", {}).values()):
+        lines.append("sources: power = shaft + bleed; the averages and energies add up to the "
+                     "total (by domain below), the peaks do not (they need not coincide)")
+        lines.append(sources_table(summary, units))
+        lines.append("")
     domains = {k: v for k, v in summary.get("domains", {}).items() if k != "total"}
     if domains:
-        lines.append("power taken at the engines by domain: " + ", ".join(
-            f"{k} {v['average_W']:,.0f} W average / {v['peak_W']:,.0f} W peak"
-            for k, v in domains.items()))
+        lines.append("power at the sources by domain: " + ", ".join(
+            f"{k} {_power_text(v['average_W'], units)} average / "
+            f"{_power_text(v['peak_W'], units)} peak" for k, v in domains.items()))
     fuel = summary["fuel_kg"]
     lines.append("fuel for the offtakes: " + ", ".join(
         f"{k} {v:.4g} kg" for k, v in fuel.items()))
@@ -79,24 +192,29 @@ def criteria_table(summary: dict[str, Any], result: Result) -> str:
     return "\n".join(lines)
 
 
-def comparison_table(runs: list[dict[str, Any]], nodes: bool = False) -> str:
-    """Several runs side by side: fuel, power at the engines by domain, the sources (and, with
-    ``nodes``, every node); the JSON output has every node of every run."""
+def comparison_table(runs: list[dict[str, Any]], nodes: bool = False, units: str = "auto") -> str:
+    """Several runs side by side: fuel, power at the sources by domain, each source's power with
+    its shaft and bleed parts (and, with ``nodes``, every node); units chosen per row (``units``:
+    see :func:`column_unit`); the JSON output has every node of every run."""
     names = [r["architecture"] for r in runs]
     header = ["quantity", *names]
     rows: list[list[str]] = []
 
-    def cell(value: float | None, scale: float = 1.0, fmt: str = ",.1f") -> str:
-        return "" if value is None else format(value / scale, fmt)
+    def row(label: str, values: list[float | None], unit: str) -> None:
+        if all(v is None for v in values):
+            return
+        name, scale, decimals = column_unit(values, unit, units)
+        rows.append([f"{label} {name}", *(_number(v, scale, decimals) for v in values)])
 
-    rows.append(["fuel for the offtakes kg", *(cell(r["fuel_kg"]["total"], 1, ".2f") for r in runs)])
+    row("fuel for the offtakes", [r["fuel_kg"]["total"] for r in runs], "kg")
     domains: list[str] = []
     for r in runs:
-        domains.extend(d for d in r.get("domains", {}) if d not in domains)
+        domains.extend(d for d in r.get("domains", {}) if d not in domains and d != "total")
+    domains.append("total")
     for domain in domains:
-        for key, label in (("average_W", "average kW"), ("peak_W", "peak kW")):
-            rows.append([f"at the engines: {domain} {label}",
-                         *(cell(r.get("domains", {}).get(domain, {}).get(key), 1e3) for r in runs)])
+        for key, label in (("average_W", "average"), ("peak_W", "peak")):
+            row(f"at the sources: {domain} {label}",
+                [r.get("domains", {}).get(domain, {}).get(key) for r in runs], "W")
     shown: list[str] = []
     for r in runs:
         for node in r["nodes"]:
@@ -105,25 +223,46 @@ def comparison_table(runs: list[dict[str, Any]], nodes: bool = False) -> str:
                 if nodes or r.get("roles", {}).get(node) == "source":
                     shown.append(node)
     for node in shown:
-        for key, label, scale in (("average_W", "average kW", 1e3), ("peak_W", "peak kW", 1e3),
-                                  ("energy_J", "energy MJ", 1e6)):
-            rows.append([f"{node} {label}",
-                         *(cell(r["nodes"][node][key], scale) if node in r["nodes"] else ""
-                           for r in runs)])
+        def get(r: dict[str, Any], *path: str) -> float | None:
+            value: Any = r
+            for key in path:
+                if not isinstance(value, dict) or key not in value:
+                    return None
+                value = value[key]
+            return float(value)
+
+        row(f"{node} average", [get(r, "nodes", node, "average_W") for r in runs], "W")
+        if any(node in r.get("sources", {}) for r in runs):
+            shafts = [get(r, "sources", node, "shaft_W", "average_W") for r in runs]
+            if any(shafts):
+                row(f"{node} shaft average", shafts, "W")
+            bleeds = [get(r, "sources", node, "bleed_W", "average_W") for r in runs]
+            if any(bleeds):
+                row(f"{node} bleed average", bleeds, "W")
+                row(f"{node} bleed average", [get(r, "sources", node, "bleed_kg_per_s",
+                                                  "average_kg_per_s") for r in runs], "kg/s")
+        row(f"{node} peak", [get(r, "nodes", node, "peak_W") for r in runs], "W")
+        row(f"{node} energy", [get(r, "nodes", node, "energy_J") for r in runs], "J")
+        if any(node in r["fuel_kg"] for r in runs):
+            row(f"{node} fuel", [r["fuel_kg"].get(node) for r in runs], "kg")
     rows.append(["limits exceeded", *(str(len(r.get("violations", []))) for r in runs)])
-    return _table(header, rows, "<" + ">" * len(names))
+    return (_table(header, rows, "<" + ">" * len(names))
+            + "\n(a source's power is shaft + bleed; the sources' averages and energies add up to "
+              "'at the sources: total', their peaks do not)")
 
 
-def sweep_table(records: list[dict[str, Any]], parameters: list[str]) -> str:
+def sweep_table(records: list[dict[str, Any]], parameters: list[str], units: str = "auto") -> str:
     """A sweep's cases with the sources' peak power and the fuel."""
     if not records:
         return "no cases"
     engines = [k[len("fuel_kg."):] for k in records[0] if k.startswith("fuel_kg.")
                and k != "fuel_kg.total"]
-    header = [*parameters, *(f"{e} peak W" for e in engines), "extra fuel kg", "violations"]
+    headers, cells = _columns([f"{e} peak" for e in engines],
+                              [[r.get(f"{e}.peak_W") for r in records] for e in engines],
+                              ["W"] * len(engines), units)
+    header = [*parameters, *headers, "extra fuel kg", "violations"]
     rows = []
-    for r in records:
-        rows.append([str(r[p]) for p in parameters]
-                    + [f"{r.get(f'{e}.peak_W', float('nan')):,.1f}" for e in engines]
+    for r, numbers in zip(records, cells or [[] for _ in records], strict=True):
+        rows.append([str(r[p]) for p in parameters] + list(numbers)
                     + [f"{r['fuel_kg.total']:.5g}", str(r["violations"])])
     return _table(header, rows, "<" * len(parameters) + ">" * (len(engines) + 2))

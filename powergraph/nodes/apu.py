@@ -3,7 +3,7 @@ its own fuel."""
 
 from __future__ import annotations
 
-from typing import Any, ClassVar, Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import Field, field_validator
@@ -73,14 +73,14 @@ class Apu(Node):
     Unlike the engine's extra fuel, this is the APU's whole fuel flow: the base while running
     plus the load-dependent part. Drawing power while it is shut down (running = 0) is an error
     located at ``running``: feed its consumers from another source then (time-varying shares).
-    The node's power is its shaft power, its bleed being reported apart (as for the engine).
+    The node's power is all it delivers, shaft plus bleed (as for the engine), the parts being
+    its variables ``shaft_power_W``, ``bleed_power_W`` and ``bleed_kg_per_s``.
     """
 
     type_name = "apu"
     Params = ApuParams
     role = "source"
     output_domain = (MECHANICAL, PNEUMATIC)
-    power_variable: ClassVar[str | None] = "shaft_power_W"
     params: ApuParams
 
     def _signal(self, ctx: SolveContext, key: str) -> Array:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, ClassVar, Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import Field, field_validator
@@ -55,15 +55,16 @@ class Engine(Node):
     """Shaft offtake P and bleed ṁ → extra fuel ṁ_f = sfc·P/3.6e6 + r_b·ṁ_bleed.
 
     Two output ports: the shaft (mechanical) and the bleed port (pneumatic, whose power is the
-    enthalpy flow above ambient ṁ·c_p·(T_bleed − T_ambient)). The node's power is its shaft
-    power offtake.
+    enthalpy flow above ambient ṁ·c_p·(T_bleed − T_ambient)). The node's power is all it
+    delivers, shaft plus bleed (its ``output_W``), so that the sources' figures sum to the total
+    at the engines; the parts are its variables ``shaft_power_W``, ``bleed_power_W`` and
+    ``bleed_kg_per_s`` (the last two only where bleed air is drawn).
     """
 
     type_name = "engine"
     Params = EngineParams
     role = "source"
     output_domain = (MECHANICAL, PNEUMATIC)
-    power_variable: ClassVar[str | None] = "shaft_power_W"
     params: EngineParams
 
     def _bleed(self, ctx: SolveContext) -> Effort:

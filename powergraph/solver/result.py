@@ -38,8 +38,9 @@ class NodeResult:
 
     @property
     def power_W(self) -> Array:
-        """The power of the node: drawn from its feeders; delivered, for a source (an engine:
-        its shaft power offtake)."""
+        """The power of the node: drawn from its feeders; for a source, all it delivers (an
+        engine or APU: shaft plus bleed power, the parts being its variables ``shaft_power_W``
+        and ``bleed_power_W``)."""
         if self.power_variable is not None:
             return self.variables[self.power_variable]
         return self.output_W if self.role == "source" else self.input_W
