@@ -320,7 +320,10 @@ def test_apu_runs_on_ground_only(write):
     rate = 0.02 + 0.45 * 20.0 / 3600 + 0.0195 * 1.0
     np.testing.assert_allclose(apu_fuel[ground], rate, rtol=RTOL)
     np.testing.assert_allclose(result.variable("apu", "bleed_kg_per_s")[ground], 1.0, rtol=RTOL)
-    np.testing.assert_allclose(result.power("apu")[ground], 20e3, rtol=RTOL)  # shaft power
+    np.testing.assert_allclose(result.variable("apu", "shaft_power_W")[ground], 20e3, rtol=RTOL)
+    # the APU's power is all it delivers: 20 kW of shaft plus the bleed's 1 kg/s · c_p · ΔT
+    np.testing.assert_allclose(result.power("apu")[ground], 20e3 + CP_AIR * (443 - 288.15),
+                               rtol=RTOL)
     assert np.all(apu_fuel[flight] == 0.0)
     # the engine takes over in flight: 20 kW shaft and 0.5 kg/s of bleed
     eng = result.fuel_flow_kg_per_s("eng")
