@@ -4,8 +4,9 @@
 format: powergraph/1
 name: A320 conventional
 description: >
-  A320-family (CFM56-5B, 180 seats): 2 x 90 kVA IDGs at 115 VAC 400 Hz and the 90 kVA APU
-  generator on the ground (time-varying bus shares), two TRs to 28 VDC; two bleed-air packs and
+  A320-family (CFM56-5B, 180 seats): 2 x 90 kVA IDGs at 115 VAC 400 Hz, taking priority over
+  the 90 kVA APU generator once their engine runs (the APU feeds the buses through the bus ties
+  before engine start; time-varying bus shares), two TRs to 28 VDC; two bleed-air packs and
   hot-air wing anti-ice (on in climb and descent, icing demonstration); green (EDP 1), yellow
   (EDP 2, electric pump and PTU from green on standby) and blue (electric pump) 3000 psi systems
   with servo-controlled ailerons, elevators, rudder and spoilers, slat/flap PCUs, landing gear
@@ -14,19 +15,31 @@ extends: common/short_haul.yaml
 time: {step_s: 0.1}
 nodes:
   # ============================================================== electrical generation (115 VAC)
+  # Operating logic (A320 electrical system description; REFERENCES.md "Community data for the
+  # A320"; docs/architectures.md "Operating logic"): the APU generator feeds both AC buses through
+  # the bus tie contactors at off-block, before engine start; engine 2 is started first (online at
+  # 90 s), engine 1 at 150 s; each IDG, once running, takes its own bus with priority over the APU
+  # generator (bus tie open); the APU is shut down 60 s after the second engine start and
+  # restarted 3 min before in-block (common/short_haul.yaml). The other side's IDG through the
+  # bus tie (share 0) carries a bus only after a generator loss (a reconfiguration by shares).
   gen_1: {system: engine_generator, inputs: {engine: engine_1}}
   gen_2: {system: engine_generator, inputs: {engine: engine_2}}
   apu_gen: {type: apu_generator_90kva, from: apu}
   apu_feeder: {type: ac_feeder_cable_awg0, from: apu_gen, length_m: 25}
   ac_bus_1:
     type: bus
-    description: AC BUS 1; the IDG in flight, the APU generator on the ground (bus tie closed)
+    description: AC BUS 1; the APU generator through the bus tie until IDG 1 is online (150 s), then IDG 1
     from:
-      gen_1.feeder: &in_flight {phase: {taxi_out: 0, taxi_in: 0}, default: 1}
-      apu_feeder: &on_ground {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+      gen_1.feeder: {table: {time_s: [0, 150], value: [0, 1]}, interpolation: hold, extrapolation: hold}
+      apu_feeder: {table: {time_s: [0, 150], value: [1, 0]}, interpolation: hold, extrapolation: hold}
+      gen_2.feeder: 0
   ac_bus_2:
     type: bus
-    from: {gen_2.feeder: *in_flight, apu_feeder: *on_ground}
+    description: AC BUS 2; the APU generator through the bus tie until IDG 2 is online (90 s), then IDG 2
+    from:
+      gen_2.feeder: {table: {time_s: [0, 90], value: [0, 1]}, interpolation: hold, extrapolation: hold}
+      apu_feeder: {table: {time_s: [0, 90], value: [1, 0]}, interpolation: hold, extrapolation: hold}
+      gen_1.feeder: 0
   # ============================================================== 115 VAC consumers
   galley_fwd:
     type: galley
@@ -111,7 +124,14 @@ nodes:
   pack_1:
     type: a320_ecs_pack
     from: bleed_1.duct
-    mass_flow_kg_per_s: &pack_flow {phase: {taxi_out: 0.6, taxi_in: 0.6}, default: 0.55, transition_s: 30}
+    description: >
+      pack 1 on engine bleed; both pack valves closed during the engine starts (until 150 s), then
+      0.6 kg/s on the ground and 0.55 kg/s in flight, ramped over 30 s around take-off and landing
+    mass_flow_kg_per_s: &pack_flow
+      table:
+        time_s: [0, 150, 180, 585, 615, 7605, 7635, 7920]
+        value: [0, 0, 0.6, 0.6, 0.55, 0.55, 0.6, 0.6]
+      interpolation: linear
   pack_2: {type: a320_ecs_pack, from: bleed_2.duct, mass_flow_kg_per_s: *pack_flow}
   wing_anti_ice_left:
     type: a320_wing_anti_ice

@@ -32,8 +32,14 @@ nodes:
     bleed_temperature_K: null
   apu:
     type: a320e_apu
-    description: APS3200-class APU without load compressor, running in the taxi-out and the taxi-in
-    running: {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+    description: >
+      APS3200-class APU without load compressor: its generators feed the HVDC buses at off-block
+      for the engine starts, until each engine's starter-generators are online (left 90 s, right
+      150 s); shut down at 210 s, restarted 3 min before in-block (as common/short_haul.yaml)
+    running:
+      table: {time_s: [0, 210, 7740], value: [1, 0, 1]}
+      interpolation: hold
+      extrapolation: hold
   battery: {type: li_ion_hvdc}
   # ============================================================== +/-270 VDC generation (540 V pole to pole)
   gen_left:
@@ -48,15 +54,27 @@ nodes:
   apu_gen_2: {type: hvdc_apu_generator, from: apu}
   apu_feeder_1: {type: hvdc_feeder_cable, from: apu_gen_1, length_m: 50}
   apu_feeder_2: {type: hvdc_feeder_cable, from: apu_gen_2, length_m: 50}
+  # Operating logic (as the A320's, REFERENCES.md "Community data for the A320"; docs/
+  # architectures.md): the APU generators feed the buses at off-block, before engine start; each
+  # engine's generators take their buses with priority once the engine runs (left 90 s, right
+  # 150 s); the APU stops at 210 s and restarts 3 min before in-block (see apu).
   hvdc_1:
     type: dc_bus
-    description: HVDC bus 1; starter-generator L1 in flight, APU generator 1 on the ground
+    description: HVDC bus 1; starter-generator L1 in flight; APU generator 1 until the left engine's generators are online (90 s)
     from:
-      gen_left.feeder_1: &in_flight {phase: {taxi_out: 0, taxi_in: 0}, default: 1}
-      apu_feeder_1: &on_ground {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
-  hvdc_2: {type: dc_bus, from: {gen_left.feeder_2: *in_flight, apu_feeder_1: *on_ground}}
-  hvdc_3: {type: dc_bus, from: {gen_right.feeder_1: *in_flight, apu_feeder_2: *on_ground}}
-  hvdc_4: {type: dc_bus, from: {gen_right.feeder_2: *in_flight, apu_feeder_2: *on_ground}}
+      gen_left.feeder_1: &left_online {table: {time_s: [0, 90], value: [0, 1]}, interpolation: hold,
+                                        extrapolation: hold}
+      apu_feeder_1: &left_starting {table: {time_s: [0, 90], value: [1, 0]}, interpolation: hold,
+                                     extrapolation: hold}
+  hvdc_2: {type: dc_bus, from: {gen_left.feeder_2: *left_online, apu_feeder_1: *left_starting}}
+  hvdc_3:
+    type: dc_bus
+    from:
+      gen_right.feeder_1: &right_online {table: {time_s: [0, 150], value: [0, 1]}, interpolation: hold,
+                                          extrapolation: hold}
+      apu_feeder_2: &right_starting {table: {time_s: [0, 150], value: [1, 0]},
+                                      interpolation: hold, extrapolation: hold}
+  hvdc_4: {type: dc_bus, from: {gen_right.feeder_2: *right_online, apu_feeder_2: *right_starting}}
   # ============================================================== actuation buses and actuators
   act_a:
     type: dc_bus

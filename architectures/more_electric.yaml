@@ -37,8 +37,14 @@ nodes:
   engine_2: *genx
   apu:
     type: b787_apu
-    description: APS5000-class APU (no bleed), running in the taxi-out and the taxi-in
-    running: {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+    description: >
+      APS5000-class APU (no bleed): its two starter-generators feed the buses at off-block for
+      the engine starts, until each engine's VFSGs are online (left 90 s, right 150 s); shut down
+      at 210 s, restarted 3 min before in-block (the operating logic of common/short_haul.yaml)
+    running:
+      table: {time_s: [0, 210, 7740], value: [1, 0, 1]}
+      interpolation: hold
+      extrapolation: hold
   # ============================================================== 235 VAC variable-frequency generation
   gen_left:
     system: generator_pair
@@ -57,15 +63,27 @@ nodes:
   apu_gen_2: {type: b787_apu_starter_generator, from: apu}
   apu_feeder_1: {type: b787_feeder_cable, from: apu_gen_1, length_m: 20}
   apu_feeder_2: {type: b787_feeder_cable, from: apu_gen_2, length_m: 20}
+  # Operating logic (as the A320's, REFERENCES.md "Community data for the A320"; docs/
+  # architectures.md): the APU generators feed the buses at off-block, before engine start; each
+  # engine's generators take their buses with priority once the engine runs (left 90 s, right
+  # 150 s); the APU stops at 210 s and restarts 3 min before in-block (see apu).
   ac_l1:
     type: bus
-    description: 235 VAC bus L1; VFSG L1 in flight, APU generator 1 on the ground
+    description: 235 VAC bus L1; VFSG L1 in flight; APU generator 1 until the left engine's generators are online (90 s)
     from:
-      gen_left.feeder_1: &in_flight {phase: {taxi_out: 0, taxi_in: 0}, default: 1}
-      apu_feeder_1: &on_ground {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
-  ac_l2: {type: bus, from: {gen_left.feeder_2: *in_flight, apu_feeder_1: *on_ground}}
-  ac_r1: {type: bus, from: {gen_right.feeder_1: *in_flight, apu_feeder_2: *on_ground}}
-  ac_r2: {type: bus, from: {gen_right.feeder_2: *in_flight, apu_feeder_2: *on_ground}}
+      gen_left.feeder_1: &left_online {table: {time_s: [0, 90], value: [0, 1]}, interpolation: hold,
+                                        extrapolation: hold}
+      apu_feeder_1: &left_starting {table: {time_s: [0, 90], value: [1, 0]}, interpolation: hold,
+                                     extrapolation: hold}
+  ac_l2: {type: bus, from: {gen_left.feeder_2: *left_online, apu_feeder_1: *left_starting}}
+  ac_r1:
+    type: bus
+    from:
+      gen_right.feeder_1: &right_online {table: {time_s: [0, 150], value: [0, 1]}, interpolation: hold,
+                                          extrapolation: hold}
+      apu_feeder_2: &right_starting {table: {time_s: [0, 150], value: [1, 0]},
+                                      interpolation: hold, extrapolation: hold}
+  ac_r2: {type: bus, from: {gen_right.feeder_2: *right_online, apu_feeder_2: *right_starting}}
   # ============================================================== +/-270 VDC (540 V pole to pole)
   atru_l1: {type: atru_787, from: ac_l1}
   atru_l2: {type: atru_787, from: ac_l2}

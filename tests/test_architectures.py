@@ -113,18 +113,48 @@ def test_nominal_flight_exceeds_no_rating(solved, key):
             assert node.variables["pressure_margin_Pa"].min() > 0, name
 
 
+ENGINE_STARTS_S = (90.0, 150.0)  # second (A320: engine 2; others: left) and first engine online
+APU_SHUT_DOWN_S, APU_RESTART_S = 210.0, 7740.0
+
+
 @pytest.mark.parametrize("key", list(FILES))
-def test_apu_on_the_ground_engine_generators_in_flight(solved, key):
+def test_engine_generators_take_priority_over_the_apu(solved, key):
+    """The operating logic (docs/architectures.md): the APU generators feed the buses before
+    engine start, each engine's generators take over once it runs, the APU then stops and is
+    restarted before in-block, unloaded; the engine generators carry the taxi loads."""
     arch, result = solved[key]
-    ground = phase_mask(arch, result, "taxi_out") | phase_mask(arch, result, "taxi_in")
+    t = result.time
     apu_generators = [n for n in generators(arch) if arch.nodes[n].feeders == "apu"]
     engine_generators = [n for n in generators(arch) if n not in apu_generators]
     assert apu_generators and engine_generators
     apu = sum(result.nodes[n].output_W for n in apu_generators)
     engines = sum(result.nodes[n].output_W for n in engine_generators)
-    assert np.all(engines[ground] == 0) and np.all(apu[ground] > 0)
-    assert np.all(apu[~ground] == 0) and np.all(engines[~ground] > 0)
-    assert np.all(result.power("apu")[~ground] == 0)
+    before, running = t < ENGINE_STARTS_S[0], t >= ENGINE_STARTS_S[1]
+    assert np.all(engines[before] == 0) and np.all(apu[before] > 0)
+    assert np.all(apu[running] == 0) and np.all(engines[running] > 0)
+    starting = ~before & ~running  # one engine running: it feeds its side, the APU the other
+    assert np.all(engines[starting] > 0) and np.all(apu[starting] > 0)
+    on = result.variable("apu", "running")
+    np.testing.assert_array_equal(on, ((t < APU_SHUT_DOWN_S) | (t >= APU_RESTART_S)) * 1.0)
+    assert np.all(result.power("apu")[t >= ENGINE_STARTS_S[1]] == 0)
+    taxi = phase_mask(arch, result, "taxi_out") & running | phase_mask(arch, result, "taxi_in")
+    assert np.all(engines[taxi] > 0)
+    fuel = result.variable("apu", "fuel_kg_per_s")
+    assert np.all(fuel[(t >= APU_SHUT_DOWN_S) & (t < APU_RESTART_S)] == 0)
+
+
+def test_a320_bus_ties_carry_the_other_side_after_a_generator_loss(solved):
+    """IDG 1 lost in flight: AC BUS 1 is fed by IDG 2 through the bus tie (the share-0 feeder)."""
+    arch, _ = solved["conventional"]
+    assert arch.nodes["ac_bus_1"].feeders["gen_2.feeder"] == 0
+    lost = pg.variant(arch, set={"nodes.ac_bus_1.from": {"gen_2.feeder": 1}, "time.stop_s": 2400},
+                      name="IDG 1 lost")
+    result = pg.solve(lost)
+    assert np.all(result.nodes["gen_1.generator"].output_W == 0)
+    flight = result.time >= 660
+    gen_2 = result.nodes["gen_2.generator"].output_W[flight]
+    assert gen_2.max() < 90e3  # one IDG carries the aircraft (REFERENCES.md)
+    assert np.abs(result.energy_balance_W()).max() < 1e-6
 
 
 # ------------------------------------------------------------------------------------ A320

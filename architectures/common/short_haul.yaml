@@ -6,7 +6,7 @@ name: short-haul base
 description: >
   The short-haul mission (missions/short_haul.yaml: 2 h 12 min, FL350 cruise at M 0.78), a 0.1 s
   grid, two CFM56-class engines with phase-dependent offtake sensitivities and bleed ports, and an
-  APS3200-class APU running on the ground (taxi-out and taxi-in) only.
+  APS3200-class APU running for the engine starts and before in-block.
 time: {start_s: 0, step_s: 0.1}
 mission: ../missions/short_haul.yaml
 nodes:
@@ -51,5 +51,18 @@ nodes:
   engine_2: *cfm56
   apu:
     type: aps3200_class
-    description: APS3200-class APU, running in the taxi-out and the taxi-in (hot day at the gate)
-    running: {phase: {taxi_out: 1, taxi_in: 1}, default: 0}
+    description: >
+      APS3200-class APU: running at off-block for the engine starts (its generator feeds the
+      buses until the engine generators are online at 90 and 150 s), shut down 60 s after the
+      second start (210 s), restarted 3 min before in-block (7 740 s) to take the buses when the
+      engines stop at the gate (after the simulated interval)
+    running: &apu_running
+      table: {time_s: [0, 210, 7740], value: [1, 0, 1]}
+      interpolation: hold
+      extrapolation: hold
+    references:
+      running: >
+        A320 electrical system description (REFERENCES.md, "Community data for the A320"): the
+        APU generator feeds the buses on the ground before engine start, the engine generators
+        take priority once running; start and shut-down times are engineering estimates of a
+        typical operation (APU off after engine start, started before arrival)
