@@ -27,7 +27,6 @@ from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.checks import iter_signals
 from powergraph.solver.result import Result
 
-
 #: The parts of a source's power reported beside it (variables; 0 where a source has none).
 SOURCE_PARTS = (("shaft_W", "shaft_power_W"), ("bleed_W", "bleed_power_W"),
                 ("bleed_kg_per_s", "bleed_kg_per_s"))

@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from powergraph.analysis.report import solve_summary
+from powergraph.analysis.report import column_unit, solve_summary
 from powergraph.errors import ModelError
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.result import Result
@@ -86,26 +86,39 @@ def _e(text: Any) -> str:
     return html.escape(str(text), quote=True)
 
 
-def _watts(value: float) -> str:
-    return f"{value:,.1f}"
-
-
-def _kilojoules(value_J: float) -> str:
-    return f"{value_J / 1e3:,.2f}"
-
-
 def _kg(value: float) -> str:
     return f"{value:.4g}"
 
 
-def _delta(value: float, reference: float) -> str:
-    if reference == 0 or value == reference:
+def _delta(value: float, reference: float, better: str | None = None) -> str:
+    """The change against the reference architecture, coloured only where lower is better by
+    definition (``better="lower"``: fuel, limits exceeded); neutral otherwise (a larger power is
+    not worse in itself: bleed and shaft power cost different fuel). A quantity absent from one
+    side reads "none" or "new", not ±100 %."""
+    if value == reference:
         return ""
+    if reference == 0:
+        return '<span class="delta">new</span>'
+    if value == 0:
+        return '<span class="delta">none</span>'
     change = (value - reference) / abs(reference)
     if abs(change) < 5e-4:
         return ""
-    cls = "up" if change > 0 else "down"
-    return f'<span class="delta {cls}">{change:+.1%}</span>'
+    cls = ""
+    if better == "lower":
+        cls = " down" if change < 0 else " up"
+    return f'<span class="delta{cls}">{change:+.1%}</span>'
+
+
+def _unit(values: Sequence[float | None], unit: str) -> tuple[str, Any]:
+    """The automatic unit of a column (:func:`powergraph.analysis.report.column_unit`) and its
+    formatter."""
+    name, scale, decimals = column_unit(values, unit)
+
+    def fmt(value: float | None) -> str:
+        return "—" if value is None else f"{value / scale:,.{decimals}f}"
+
+    return name, fmt
 
 
 def _png(fig: Figure, dpi: int = 100) -> bytes:
@@ -147,14 +160,39 @@ def _anchor(prefix: str, index: int) -> str:
 
 
 def _criteria_table(summary: dict[str, Any], result: Result) -> str:
-    header = [("node", False), ("type", False), ("role", False), ("average W", True),
-              ("peak W", True), ("max W", True), ("min W", True), ("energy kJ", True)]
+    names = list(summary["nodes"])
+    keys = ("average_W", "peak_W", "max_W", "min_W", "energy_J")
+    units = [_unit([summary["nodes"][n][k] for n in names], k[-1]) for k in keys]
+    header = [("node", False), ("type", False), ("role", False)] + [
+        (f"{k.split('_')[0]} {u}", True) for k, (u, _) in zip(keys, units, strict=True)]
     rows = []
-    for name, c in summary["nodes"].items():
-        node = result.nodes[name]
+    for name in names:
+        node, c = result.nodes[name], summary["nodes"][name]
         rows.append([f"<b>{_e(name)}</b>", _e(node.type), _e(node.role),
-                     _watts(c["average_W"]), _watts(c["peak_W"]), _watts(c["max_W"]),
-                     _watts(c["min_W"]), _kilojoules(c["energy_J"])])
+                     *(fmt(c[k]) for k, (_, fmt) in zip(keys, units, strict=True))])
+    return _table(header, rows, "criteria")
+
+
+def _sources_table(summary: dict[str, Any]) -> str:
+    """Each source's power = shaft + bleed (averages), its bleed mass flow and fuel; the total
+    row is the total by domain (the sources sum to it)."""
+    sources, nodes, fuel = summary["sources"], summary["nodes"], summary["fuel_kg"]
+    total = summary["domains"]["total"]
+    rows_data = [(n, nodes[n]["average_W"], sources[n]["shaft_W"]["average_W"],
+                  sources[n]["bleed_W"]["average_W"],
+                  sources[n]["bleed_kg_per_s"]["average_kg_per_s"], nodes[n]["energy_J"],
+                  fuel.get(n)) for n in sources]
+    rows_data.append(("total", total["average_W"], sum(r[2] for r in rows_data),
+                      sum(r[3] for r in rows_data), sum(r[4] for r in rows_data),
+                      total["energy_J"], fuel["total"]))
+    power = _unit([r[1] for r in rows_data], "W")
+    energy = _unit([r[5] for r in rows_data], "J")
+    header = [("source", False), (f"average {power[0]}", True), (f"shaft {power[0]}", True),
+              (f"bleed {power[0]}", True), ("bleed kg/s", True), (f"energy {energy[0]}", True),
+              ("fuel kg", True)]
+    rows = [[f"<b>{_e(n)}</b>" if n != "total" else "<b>total</b>", power[1](a), power[1](sh),
+             power[1](b), f"{m:.3f}", energy[1](e), "—" if f is None else _kg(f)]
+            for n, a, sh, b, m, e, f in rows_data]
     return _table(header, rows, "criteria")
 
 
@@ -196,8 +234,10 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
     cards = [(f"{_kg(fuel['total'])} kg", "extra fuel for the offtakes")]
     for n in sources:
         c = summary["nodes"][n]
-        cards.append((f"{_watts(c['peak_W'])} W", f"{n}: peak power (T = {window_s:g} s)"))
-        cards.append((f"{_watts(c['average_W'])} W", f"{n}: average power"))
+        unit, fmt = _unit([c["peak_W"]], "W")
+        cards.append((f"{fmt(c['peak_W'])} {unit}", f"{n}: peak power (T = {window_s:g} s)"))
+        unit, fmt = _unit([c["average_W"]], "W")
+        cards.append((f"{fmt(c['average_W'])} {unit}", f"{n}: average power (shaft + bleed)"))
     cards.append((str(len(summary["violations"])), "limits exceeded"))
     parts = [
         f'<section id="{_anchor("arch", index)}">',
@@ -215,7 +255,13 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
     parts.append("<h3>Criteria</h3>")
     parts.append(_criteria_table(summary, result))
     parts.append('<p class="note">Power of a node: what it draws from its feeders (for a source, '
-                 "what it delivers). Peak: the largest moving average over the window T.</p>")
+                 "all it delivers: an engine's or APU's shaft power plus its bleed, "
+                 "ṁ·c<sub>p</sub>·(T − T<sub>amb</sub>)). Peak: the largest moving average over "
+                 "the window T.</p>")
+    parts.append("<h3>Sources</h3>")
+    parts.append(_sources_table(summary))
+    parts.append('<p class="note">Averages and energies of the sources add up to the total at '
+                 "the sources (by domain); peaks do not add up (they need not coincide).</p>")
     parts.append("<h3>Extra fuel</h3>")
     parts.append(_table([("engine", False), ("extra fuel kg", True)],
                         [[_e(k) if k != "total" else "<b>total</b>", _kg(v)]
@@ -241,35 +287,53 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
     return "\n".join(parts), summary
 
 
-def _totals(result: Result, window_s: float) -> dict[str, float]:
-    """Architecture-level figures: the sources' total power and its criteria."""
-    import numpy as np
-
-    from powergraph.analysis.criteria import node_criteria
-
-    t = result.time
-    total = sum((np.broadcast_to(result.power(n), t.shape) for n in result.sources),
-                np.zeros(t.shape))
-    c = node_criteria(t, total, window_s)
-    return {k: float(v) for k, v in c.items()}
-
-
 def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s: float) -> str:
     names = [s["architecture"] for s in summaries]
-    totals = [_totals(r, window_s) for r in results]
 
-    def row(label: str, values: list[float], fmt: Any) -> list[str]:
-        return [label] + [fmt(v) + (_delta(v, values[0]) if i else "")
-                          for i, v in enumerate(values)]
+    def row(label: str, values: list[float | None], unit: str, better: str | None = None
+            ) -> list[str]:
+        name, fmt = _unit(values, unit) if unit in ("W", "J") else (unit, None)
+        cells = []
+        for i, v in enumerate(values):
+            text = ("—" if v is None else fmt(v) if fmt else
+                    f"{v:.2f}" if unit == "kg" else f"{v:.3f}")
+            if i and v is not None and values[0] is not None:
+                text += _delta(v, values[0], better)
+            cells.append(text)
+        return [f"{label} {name}".rstrip(), *cells]
 
+    def total(s: dict[str, Any], part: str, key: str) -> float:
+        return float(sum(c[part][key] for c in s["sources"].values()))
+
+    def domain(s: dict[str, Any], name: str, key: str) -> float | None:
+        return s["domains"].get(name, {}).get(key)
+
+    domains: list[str] = []
+    for s in summaries:
+        domains.extend(d for d in s["domains"] if d not in domains and d != "total")
     key_rows = [
-        row("<b>extra fuel total</b> kg", [s["fuel_kg"]["total"] for s in summaries], _kg),
-        row("energy delivered by the sources kJ", [t["energy_J"] for t in totals], _kilojoules),
-        row("average power of the sources W", [t["average_W"] for t in totals], _watts),
-        row(f"peak of the sources' total power W (T = {window_s:g} s)",
-            [t["peak_W"] for t in totals], _watts),
-        row("maximum of the sources' total power W", [t["max_W"] for t in totals], _watts),
-        ["limits exceeded"] + [str(len(s["violations"])) for s in summaries],
+        row("<b>offtake fuel</b>", [s["fuel_kg"]["total"] for s in summaries], "kg", "lower"),
+        *(row(f"fuel of {n}", [s["fuel_kg"].get(n) for s in summaries], "kg", "lower")
+          for n in dict.fromkeys(k for s in summaries for k in s["fuel_kg"] if k != "total")),
+        row("shaft power at the sources, average", [total(s, "shaft_W", "average_W")
+                                                    for s in summaries], "W"),
+        row("bleed mass flow, average", [total(s, "bleed_kg_per_s", "average_kg_per_s")
+                                         for s in summaries], "kg/s"),
+        row("bleed power (ṁ·c<sub>p</sub>·ΔT), average", [total(s, "bleed_W", "average_W")
+                                                           for s in summaries], "W"),
+        row("total at the sources, average", [domain(s, "total", "average_W") for s in summaries],
+            "W"),
+        row(f"total at the sources, peak (T = {window_s:g} s)",
+            [domain(s, "total", "peak_W") for s in summaries], "W"),
+        *(row(f"{d}: peak (T = {window_s:g} s)", [domain(s, d, "peak_W") for s in summaries], "W")
+          for d in domains),
+        *(row(f"{d}: average", [domain(s, d, "average_W") for s in summaries], "W")
+          for d in domains),
+        row("energy delivered by the sources", [domain(s, "total", "energy_J") for s in summaries],
+            "J"),
+        ["limits exceeded"] + [str(len(s["violations"])) + (_delta(
+            len(s["violations"]), len(summaries[0]["violations"]), "lower") if i else "")
+            for i, s in enumerate(summaries)],
     ]
     key = _table([("quantity", False)] + [(n, True) for n in names], key_rows, "comparison")
 
@@ -277,8 +341,12 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
     for role in ("source", "converter", "consumer"):
         for r in results:
             order.extend(n for n, nr in r.nodes.items() if nr.role == role and n not in order)
-    criteria = (("average_W", "average W", _watts), ("peak_W", "peak W", _watts),
-                ("energy_J", "energy kJ", _kilojoules))
+    every = [s["nodes"][n] for s in summaries for n in s["nodes"]]
+    power = _unit([c["average_W"] for c in every] + [c["peak_W"] for c in every], "W")
+    energy = _unit([c["energy_J"] for c in every], "J")
+    criteria = (("average_W", f"average {power[0]}", power[1]),
+                ("peak_W", f"peak {power[0]}", power[1]),
+                ("energy_J", f"energy {energy[0]}", energy[1]))
     group_head = "".join(f'<th class="num" colspan="{len(criteria)}">{_e(n)}</th>' for n in names)
     sub_head = "".join(f'<th class="num">{_e(label)}</th>' for _ in names for _, label, _ in criteria)
     body = []
@@ -295,7 +363,9 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
              "</tbody></table></div>")
     return ('<section id="comparison"><h2>Comparison</h2>'
             f'<p class="note">Relative differences are against the first architecture, '
-            f"{_e(names[0])}.</p>" + key
+            f"{_e(names[0])}; green and red only where lower is better (fuel, limits): the "
+            "fuel is the fair comparison of bleed and shaft offtakes, whose powers cost "
+            "different fuel. A source's power is its shaft power plus its bleed.</p>" + key
             + "<h3>Nodes</h3>"
             + '<p class="note">Nodes of the same name side by side; — where an architecture has '
             "no such node.</p>" + nodes + "</section>")
@@ -442,8 +512,8 @@ def render_report(
         page.append(_comparison(summaries, [r for _, r in runs], window_s))
     page.extend(sections)
     page.extend(_montecarlo_section(i, mc, figures) for i, mc in enumerate(mcs))
-    page.append(f"<footer>powergraph {_e(__version__)} · virtual iron bird · units SI: "
-                "W, kJ, kg</footer>")
+    page.append(f"<footer>powergraph {_e(__version__)} · virtual iron bird · units SI, their "
+                "prefix chosen per column (W, kW, MW; J, kJ, MJ, GJ), fuel in kg</footer>")
     page.append("</main></body></html>")
     return "\n".join(page) + "\n"
 

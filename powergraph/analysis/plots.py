@@ -338,7 +338,10 @@ def power_by_domain(
     consumers = sorted((g for g in series if g not in losses),
                        key=lambda g: -float(np.trapezoid(series[g], t)))
     order = consumers + [g for g in losses if np.any(series[g] != 0)]
-    sources = sum((_series(result, result.power(n)) for n in result.sources), np.zeros(t.shape))
+    from powergraph.analysis.breakdown import domain_power
+
+    # the one account of the offtake: Σ of the sources' power (shaft + bleed) = total by domain
+    sources = _series(result, domain_power(result)["total"])
     unserved = sum((_series(result, u) for u in result.unserved_W.values()), np.zeros(t.shape))
 
     stack = np.cumsum(np.array([series[g] for g in order]), axis=0) if order else np.zeros((0, t.size))
@@ -834,6 +837,10 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
 
     unit, scale = energy_unit(max(value.values(), default=0.0))
     fuel = result.fuel_kg()
+    from powergraph.analysis.breakdown import domain_criteria, source_criteria
+
+    parts = {n: {"shaft_J": float(c["shaft_W"]["energy_J"]), "bleed_J": float(c["bleed_W"]["energy_J"])}
+             for n, c in source_criteria(result).items()}
     last = columns - 1
     for n in layout.layer_of:
         if n.startswith("~"):
@@ -846,6 +853,9 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
             label = f"losses {n[1:]}\n{_fmt(value[n] / scale, unit)}"
         else:
             label = f"$\\bf{{{_tex(n)}}}$\n{_fmt(value[n] / scale, unit)}"
+            if n in parts and parts[n]["bleed_J"] > 0:
+                label += (f"\nshaft {_fmt(parts[n]['shaft_J'] / scale, unit)}"
+                          f" + bleed {_fmt(parts[n]['bleed_J'] / scale, unit)}")
             if n in result.engines:
                 label += f"\nfuel +{_fuel(float(fuel[n]))}"
         right = layout.layer_of[n] == last or not layout.succ[n]
@@ -859,7 +869,8 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
     ax.set_xlim(-0.15, last + 0.85)
     ax.set_ylim(max(bottom, height) + 0.03, -0.03)
     ax.set_axis_off()
-    total = sum(value[n] for n in layout.layer_of if roles.get(n) == "source")
+    # the one account of the offtake (breakdown.domain_power): the sources' energies sum to it
+    total = float(domain_criteria(result)["total"]["energy_J"])
     ax.set_title(f"Energy flow over the flight — {result.architecture}\n"
                  f"sources deliver {_fmt(total / scale, unit)}, extra fuel {_fuel(float(fuel['total']))}"
                  f" · band width ∝ energy", fontsize=10.5)

@@ -13,6 +13,7 @@ pytest.importorskip("matplotlib")
 
 import powergraph as pg
 from powergraph.analysis.html_report import render_report, write_report
+from powergraph.analysis.report import column_unit
 
 ROOT = Path(__file__).resolve().parents[2]
 EMA_DEMO = ROOT / "architectures" / "ema_demo.yaml"
@@ -110,11 +111,13 @@ def test_tables_hold_every_node_and_criterion(page, runs):
     for arch, result in runs:
         assert arch.name in text
         criteria = result.criteria(window_s=1.0)
-        for name, c in criteria.items():
-            assert name in text
-            for key in ("average_W", "peak_W", "max_W", "min_W"):
-                assert f"{c[key]:,.1f}" in text, (name, key)
-            assert f"{c['energy_J'] / 1e3:,.2f}" in text
+        # each column in its automatic unit (report.column_unit), named in its header
+        for key in ("average_W", "peak_W", "max_W", "min_W", "energy_J"):
+            unit, scale, decimals = column_unit([c[key] for c in criteria.values()], key[-1])
+            assert f"{key.split('_')[0]} {unit}" in text, key
+            for name, c in criteria.items():
+                assert name in text
+                assert f"{c[key] / scale:,.{decimals}f}" in text, (name, key)
         for engine, kg in result.fuel_kg().items():
             assert f"{kg:.4g}" in text, engine
 
