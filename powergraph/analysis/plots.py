@@ -687,14 +687,14 @@ def architecture_graph(result_or_arch: Result | ArchitectureBase,
                           "alpha": 0.85})
 
     real = [n for n in layout.layer_of if n in types]
-    eunit, escale = energy_unit(e_max)
     for n in real:
         ax.scatter([x[n]], [centre[n]], s=area(n), color=colours[types[n]], zorder=2,
                    edgecolors="white", linewidths=1.5, gid=f"node:{n}")
         radius_pt = np.sqrt(area(n)) / 2
         detail = types[n]
-        if energy is not None and n in energy:
-            detail += f" · {_fmt(float(energy[n]) / escale, eunit)}"
+        if energy is not None and n in energy:  # each node in its own unit: no "0.000 GJ"
+            nunit, nscale = energy_unit(abs(float(energy[n])))
+            detail += f" · {_fmt(float(energy[n]) / nscale, nunit)}"
         ax.annotate(f"$\\bf{{{_tex(n)}}}$\n{detail}", (x[n], centre[n]),
                     xytext=(0, -radius_pt - 3), textcoords="offset points", ha="center",
                     va="top", fontsize=8.5, color="#222222", zorder=4, linespacing=1.15,
@@ -849,13 +849,14 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
         colour = LOSS_COLOUR if is_loss else colours[types[n]]
         ax.add_patch(Rectangle((x[n], y[n]), bar, size[n], facecolor=colour, edgecolor="none",
                                zorder=2, gid=f"node:{n}"))
+        nunit, nscale = energy_unit(abs(value[n]))  # each bar in its own unit
         if is_loss:
-            label = f"losses {n[1:]}\n{_fmt(value[n] / scale, unit)}"
+            label = f"losses {n[1:]}\n{_fmt(value[n] / nscale, nunit)}"
         else:
-            label = f"$\\bf{{{_tex(n)}}}$\n{_fmt(value[n] / scale, unit)}"
+            label = f"$\\bf{{{_tex(n)}}}$\n{_fmt(value[n] / nscale, nunit)}"
             if n in parts and parts[n]["bleed_J"] > 0:
-                label += (f"\nshaft {_fmt(parts[n]['shaft_J'] / scale, unit)}"
-                          f" + bleed {_fmt(parts[n]['bleed_J'] / scale, unit)}")
+                label += (f"\nshaft {_fmt(parts[n]['shaft_J'] / nscale, nunit)}"
+                          f" + bleed {_fmt(parts[n]['bleed_J'] / nscale, nunit)}")
             if n in result.engines:
                 label += f"\nfuel +{_fuel(float(fuel[n]))}"
         right = layout.layer_of[n] == last or not layout.succ[n]
