@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+import sys
 from pathlib import Path
 
 import powergraph as pg
@@ -29,3 +30,36 @@ def test_readme_trade_study_lines_run():
     fewer = pg.variant(base, replace={"nodes.window_heat": None})
     assert better.nodes["gen_1.generator"].rating_W == 120000
     assert "window_heat" not in fewer.nodes and "tr_1" in base.nodes
+
+
+def _generator():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("docs_generate", ROOT / "docs" / "generate.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_readme_and_docs_figures_match_a_fresh_solve():
+    """The README's quick-start table and "Three aircraft" block and docs/architectures.md's
+    comparison and key figures are docs/generate.py's output for the code as it is: run
+    ``python docs/generate.py`` after a change that moves them."""
+    generate = _generator()
+    demo, runs = generate.solve_all()
+    fresh = generate.blocks(demo, runs)
+    seen = set()
+    for path in generate.FILES:
+        stored = generate.generated_blocks(path.read_text())
+        for name, body in stored.items():
+            assert body == fresh[name], f"{path.name}: block '{name}' is stale: run docs/generate.py"
+        seen.update(stored)
+    assert seen == set(fresh)  # every block has its place
+    # the block is the command's own output (the CLI prints the same table)
+    from click.testing import CliRunner
+
+    from powergraph.cli import main
+
+    out = CliRunner().invoke(main, ["solve", str(ROOT / "architectures" / "ema_demo.yaml")])
+    assert out.stdout.strip() in fresh["ema-demo"]

@@ -23,11 +23,12 @@ def column_unit(values: Iterable[float | None], unit: str, units: str = "auto"
                 ) -> tuple[str, float, int]:
     """The unit, scale and decimals of a column of powers (``unit="W"``) or energies (``"J"``).
 
-    ``auto``: the smallest prefix (none, k, M, G) that keeps the column's largest magnitude below
-    10 000 (``494.99 MJ``, not ``494,986.91 kJ``), so that a column spanning several decades
-    still shows its small entries; ``SI``, ``k``, ``M``: that prefix for every column. Any other
-    ``unit`` (kg, kg/s) keeps its scale. The decimals give three significant digits to the
-    column's median non-zero magnitude (at least one decimal, at most three).
+    ``auto``: the prefix (none, k, M, G) that puts the column's largest magnitude in [1, 1000)
+    (``494.99 MJ``, not ``494,986.91 kJ``), one lower where the column's median or smallest
+    entry would read below 0.01 and the largest stays below 10 000, so that a column spanning
+    several decades still shows its small entries; ``SI``, ``k``, ``M``: that prefix for every
+    column. Any other ``unit`` (kg, kg/s) keeps its scale. The decimals give three significant
+    digits to the column's median non-zero magnitude (at least one decimal, at most three).
     """
     if units not in UNITS:
         raise ModelError(f"units are one of {', '.join(UNITS)}, not '{units}'", ("units",))
@@ -36,8 +37,14 @@ def column_unit(values: Iterable[float | None], unit: str, units: str = "auto"
     if unit not in ("W", "J"):
         scale, prefix = 1.0, ""
     elif units == "auto":
-        scale, prefix = next(((s, p) for s, p in reversed(_PREFIXES) if largest < 1e4 * s),
-                             _PREFIXES[0])
+        i = next((i for i, (s, _) in enumerate(_PREFIXES) if largest >= s), len(_PREFIXES) - 1)
+        positive = [v for v in finite if v > 0]
+        typical = positive[len(positive) // 2] if positive else 0.0
+        smallest = positive[0] if positive else 0.0
+        if (i + 1 < len(_PREFIXES) and largest < 1e4 * _PREFIXES[i + 1][0]
+                and min(typical, smallest) < 0.01 * _PREFIXES[i][0]):
+            i += 1  # entries would read 0.00x: one prefix down (the largest stays < 10 000)
+        scale, prefix = _PREFIXES[i]
     else:
         scale, prefix = _FIXED[units]
     if unit == "kg":  # fuel: to 10 g, as the published figures
