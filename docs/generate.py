@@ -158,7 +158,45 @@ def figures_table(runs: list[Run]) -> str:
         cruise = _phase(run, "cruise")
         return float(engines(run, "fuel_kg_per_s")[cruise].mean() * 3600)
 
+    def installed(run: Run, _: int) -> str:
+        engines, apu = _generators(run)
+        rating = [sum(run.arch.nodes[n].rating_W or 0.0 for n in group) for group in (engines, apu)]
+        return f"{rating[0] / 1e3:,.0f} + {rating[1] / 1e3:,.0f} kVA".replace(",", " ")
+
+    def consumers(run: Run, types: tuple[str, ...], phase: str, flow: bool = False) -> str:
+        names = [n for n, r in run.result.nodes.items() if r.type in types]
+        if not names:
+            return "—"
+        mask = _phase(run, phase)
+        if flow:
+            total = sum(run.result.variable(n, "mass_flow_kg_per_s") for n in names)
+            return f"{float(np.mean(total[mask])):.2f} kg/s of bleed ({len(names)} packs)"
+        total = sum(run.result.nodes[n].input_W for n in names)
+        return f"{float(np.mean(total[mask])) / 1e3:.1f} kW ({len(names)} units)"
+
+    def ecs(run: Run, _: int) -> str:
+        if any(r.type == "ecs_pack" for r in run.result.nodes.values()):
+            return consumers(run, ("ecs_pack",), "cruise", flow=True)
+        return consumers(run, ("ecs_compressor",), "cruise")
+
+    def ice(run: Run, _: int) -> str:
+        if any(r.type == "wing_anti_ice" for r in run.result.nodes.values()):
+            names = [n for n, r in run.result.nodes.items() if r.type == "wing_anti_ice"]
+            total = sum(run.result.variable(n, "mass_flow_kg_per_s") for n in names)
+            return f"{float(np.mean(total[_phase(run, 'climb')])):.2f} kg/s of hot air in climb"
+        return consumers(run, ("ice_protection",), "climb") + " in climb"
+
+    def pumps(run: Run, _: int) -> str:
+        cells = []
+        for n, r in run.result.nodes.items():
+            if r.type in ("engine_pump", "motor_pump") and r.output_W.max() > 0:
+                rating = run.arch.nodes[n].rating_W
+                cells.append(f"{n} {float(r.output_W.max()) / 1e3:.1f}"
+                             + (f" / {rating / 1e3:.1f} kW" if rating else " kW"))
+        return "; ".join(cells) or "—"
+
     rows = [
+        ("installed generation (engines + APU)", installed),
         ("offtake fuel (engines' extra fuel + the APU's)", total),
         ("engines' extra fuel: bleed / shaft", fuel_parts),
         ("APU fuel", apu),
@@ -168,6 +206,9 @@ def figures_table(runs: list[Run]) -> str:
         ("engine generators' losses in cruise", losses),
         ("shaft power at the engines (both)", shaft),
         ("bleed: cruise / climb (anti-ice on)", bleed),
+        ("ECS in cruise", ecs),
+        ("wing ice protection", ice),
+        ("largest pump output / rating", pumps),
         ("offtake fuel flow in cruise", lambda r, i: f"{flow(r, i):.1f} kg/h"),
         ("as a share of the cruise fuel flow without offtakes",
          lambda r, i: f"{100 * flow(r, i) / REFERENCE_CRUISE_FUEL_KG_PER_H[i]:.2f} % of "
