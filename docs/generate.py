@@ -17,7 +17,8 @@ Blocks:
 - ``figures`` (docs/architectures.md): the table of key figures from the runs.
 
 Figures: ``docs/images/compare_architectures.png`` (power at the sources by domain and offtake
-fuel), ``docs/images/a320_power_by_domain.png`` and ``docs/images/a320_sankey.png``.
+fuel) and ``docs/images/a320_power_by_domain.png`` (the A320's power at the sources by consumer
+group, under the line of the sources' total).
 """
 
 from __future__ import annotations
@@ -293,7 +294,6 @@ def write_figures(runs: list[Run]) -> list[Path]:
     a320 = runs[0]
     out.append(plots.save(plots.power_by_domain(a320.result, phases=a320.arch.phases()),
                           images / "a320_power_by_domain.png"))
-    out.append(plots.save(plots.sankey(a320.result), images / "a320_sankey.png"))
     return out
 
 
