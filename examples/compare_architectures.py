@@ -2,8 +2,8 @@
 
 For each architecture: the power taken off the engines by domain (electrical, hydraulic,
 pneumatic bleed), its average and peak, and the fuel the offtakes cost; then a small sweep on the
-more-electric aircraft (the efficiency of its generators). Writes a figure to
-``docs/images/compare_architectures.png``.
+more-electric aircraft (the efficiency of its generators). The README's figure of the same
+comparison is drawn by ``docs/generate.py``.
 
     python examples/compare_architectures.py
 """
@@ -16,13 +16,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import numpy as np  # noqa: E402
-
 import powergraph as pg  # noqa: E402
 from powergraph.analysis.breakdown import domain_criteria  # noqa: E402
 
 FILES = ("a320_conventional.yaml", "more_electric.yaml", "all_electric.yaml")
-DOMAINS = ("electrical", "hydraulic", "pneumatic", "mechanical_losses")
+DOMAINS = ("electrical", "hydraulic", "pneumatic", "mechanical_losses", "storage")
 
 
 def main() -> None:
@@ -49,32 +47,8 @@ def main() -> None:
         print("\nsweep on", generators[0], "efficiency:")
         print(sweep[["case", "fuel_kg.total"]].to_string(index=False))
 
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        from matplotlib.figure import Figure
-    except ImportError:
-        return
-    fig = Figure(figsize=(9, 4.5), layout="constrained")
-    ax = fig.add_subplot(1, 2, 1)
-    x = np.arange(len(rows))
-    bottom = np.zeros(len(rows))
-    for domain in DOMAINS:
-        values = np.array([r[1].get(domain, {}).get("average_W", 0.0) / 1e3 for r in rows])
-        ax.bar(x, values, bottom=bottom, label=domain.replace("_", " "))
-        bottom += values
-    ax.set_xticks(x, [r[0] for r in rows], rotation=12, ha="right", fontsize=8)
-    ax.set_ylabel("average power taken at the engines [kW]")
-    ax.legend(fontsize=8)
-    ax2 = fig.add_subplot(1, 2, 2)
-    ax2.bar(x, [r[2]["total"] for r in rows], color="tab:gray")
-    ax2.set_xticks(x, [r[0] for r in rows], rotation=12, ha="right", fontsize=8)
-    ax2.set_ylabel("fuel for the offtakes over the mission [kg]")
-    fig.suptitle("Non-propulsive power and its fuel cost, same mission")
-    out = ROOT / "docs" / "images" / "compare_architectures.png"
-    fig.savefig(out, dpi=100)
-    print(f"\nwrote {out}")
-
+    print("\nthe figure of the README (docs/images/compare_architectures.png) is drawn by "
+          "docs/generate.py from the same runs")
 
 if __name__ == "__main__":
     main()
