@@ -202,8 +202,8 @@ class Node:
     input_domain: ClassVar[str | tuple[str, ...] | None] = None
     output_domain: ClassVar[str | tuple[str, ...] | None] = None
     dynamic: ClassVar[bool] = False
-    # The variable that is "the power of the node" when it is not the power drawn (sources:
-    # delivered); e.g. an engine's shaft power offtake, its bleed being reported apart.
+    # The variable that is "the power of the node" when it is neither the power drawn nor, for a
+    # source, all it delivers (engines and APUs use none: their power is shaft + bleed).
     power_variable: ClassVar[str | None] = None
 
     def __init__(self, name: str, params: NodeParams):
