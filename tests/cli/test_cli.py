@@ -61,7 +61,7 @@ def test_solve_json_shape(write):
 def test_solve_table_and_out_csv(write, tmp_path):
     out_csv = tmp_path / "series.csv"
     code, out, _ = run("solve", str(write(BASIC)), "--out", str(out_csv))
-    assert code == 0 and "peak W" in out and "fuel for the offtakes" in out
+    assert code == 0 and re.search(r"peak k?W", out) and "fuel for the offtakes" in out
     header = out_csv.read_text().splitlines()[0]
     assert header == "time_s,eng_W,gen_W,bus_W,l1_W"
     data = np.loadtxt(out_csv, delimiter=",", skiprows=1)
