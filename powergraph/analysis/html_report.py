@@ -197,13 +197,11 @@ def _sources_table(summary: dict[str, Any]) -> str:
 
 
 def _violations(summary: dict[str, Any]) -> str:
-    items = summary["violations"]
+    items = summary.get("violation_summary", summary["violations"])
     if not items:
-        return '<p class="ok">No limit exceeded: every rating and state-of-charge limit held.</p>'
+        return '<p class="ok">No limit exceeded: every limit the nodes know held.</p>'
     lines = "".join(
-        f"<li><b>{_e(v['node'])}</b> ({_e(v['kind'])}): {_e(v['message'])} "
-        f"<span class=\"muted\">{v['start_s']:g}–{v['stop_s']:g} s, worst {v['worst']:.4g}"
-        "</span></li>" for v in items)
+        f"<li><b>{_e(v['node'])}</b> ({_e(v['kind'])}): {_e(v['message'])}</li>" for v in items)
     return f'<ul class="violations">{lines}</ul>'
 
 
@@ -238,7 +236,8 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
         cards.append((f"{fmt(c['peak_W'])} {unit}", f"{n}: peak power (T = {window_s:g} s)"))
         unit, fmt = _unit([c["average_W"]], "W")
         cards.append((f"{fmt(c['average_W'])} {unit}", f"{n}: average power (shaft + bleed)"))
-    cards.append((str(len(summary["violations"])), "limits exceeded"))
+    cards.append((str(len(summary.get("violation_summary", summary["violations"]))),
+                  "limits exceeded"))
     parts = [
         f'<section id="{_anchor("arch", index)}">',
         f"<h2>{_e(arch.name)}</h2>",
@@ -308,6 +307,9 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
     def domain(s: dict[str, Any], name: str, key: str) -> float | None:
         return s["domains"].get(name, {}).get(key)
 
+    def limits(s: dict[str, Any]) -> int:  # per node and kind
+        return len(s.get("violation_summary", s["violations"]))
+
     domains: list[str] = []
     for s in summaries:
         domains.extend(d for d in s["domains"] if d not in domains and d != "total")
@@ -331,9 +333,9 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
           for d in domains),
         row("energy delivered by the sources", [domain(s, "total", "energy_J") for s in summaries],
             "J"),
-        ["limits exceeded"] + [str(len(s["violations"])) + (_delta(
-            len(s["violations"]), len(summaries[0]["violations"]), "lower") if i else "")
-            for i, s in enumerate(summaries)],
+        ["limits exceeded"] + [str(limits(s)) + (_delta(limits(s), limits(summaries[0]), "lower")
+                                                 if i else "")
+                               for i, s in enumerate(summaries)],
     ]
     key = _table([("quantity", False)] + [(n, True) for n in names], key_rows, "comparison")
 

@@ -65,7 +65,9 @@ def _criteria_json(table: dict[str, Any]) -> dict[str, float]:
 
 def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> dict[str, Any]:
     """``{"architecture", "time", "window_s", "nodes", "sources", "fuel_kg", "domains",
-    "violations"}`` of a nominal run, nodes in file order.
+    "violations", "violation_summary"}`` (and more) of a nominal run, nodes in file order:
+    ``violations`` lists every interval a limit is exceeded, ``violation_summary`` the same
+    grouped per node and kind.
 
     ``nodes`` has each node's power criteria (a source's power is all it delivers: shaft plus
     bleed); ``sources`` the parts of each source (``shaft_W``, ``bleed_W`` criteria and
@@ -92,11 +94,8 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
                                for node in order}
                        for phase, table in phase_criteria(result, window_s).items()}}
            if result.phases else {}),
-        "violations": [
-            {"node": v.node, "kind": v.kind, "message": v.message, "start_s": v.start_s,
-             "stop_s": v.stop_s, "worst": v.worst}
-            for v in result.violations
-        ],
+        "violations": [v.as_dict() for v in result.violations],
+        "violation_summary": [s.as_dict() for s in result.violation_summary()],
     }
 
 
@@ -163,9 +162,11 @@ def sources_table(summary: dict[str, Any], units: str = "auto") -> str:
     return _table(["source", *headers], rows, "<" + ">" * len(headers))
 
 
-def criteria_table(summary: dict[str, Any], result: Result, units: str = "auto") -> str:
-    """The criteria of one run as a readable text table, nodes in file order; ``units``: see
-    :func:`column_unit`."""
+def criteria_table(summary: dict[str, Any], result: Result, violations: str = "summary",
+                   units: str = "auto") -> str:
+    """The criteria of one run as a readable text table, nodes in file order (``units``: see
+    :func:`column_unit`); the limits exceeded per node and kind (``violations="summary"``) or
+    every interval (``"all"``)."""
     t = summary["time"]
     lines = [f"{summary['architecture']}: {t['stop_s'] - t['start_s']:g} s, {t['points']} points "
              f"(step {t['step_s']:g} s), peak window T = {summary['window_s']:g} s", ""]
@@ -191,12 +192,33 @@ def criteria_table(summary: dict[str, Any], result: Result, units: str = "auto")
     fuel = summary["fuel_kg"]
     lines.append("fuel for the offtakes: " + ", ".join(
         f"{k} {v:.4g} kg" for k, v in fuel.items()))
-    if summary["violations"]:
-        lines.append("")
-        lines.append("limits exceeded:")
-        for v in summary["violations"]:
-            lines.append(f"  {v['node']}: {v['message']} ({v['start_s']:g}–{v['stop_s']:g} s)")
+    lines.extend(violation_lines(summary, result, violations))
     return "\n".join(lines)
+
+
+def violation_lines(summary: dict[str, Any], result: Result, violations: str = "summary",
+                    ) -> list[str]:
+    """The "limits exceeded" block of the text output: one line per node and kind
+    ("summary"), or one per interval ("all"); nothing when every limit holds."""
+    if not summary["violations"]:
+        return []
+
+    def who(node: str) -> str:
+        kind = result.nodes[node].type if node in result.nodes else ""
+        return f"{kind} {node}" if kind else node
+
+    grouped = summary.get("violation_summary", [])
+    lines = ["", f"limits exceeded ({len(grouped)} by node and kind, "
+             f"{len(summary['violations'])} intervals):"]
+    if violations == "all":
+        for v in summary["violations"]:
+            span = (f"t = {v['start_s']:g} s" if v["start_s"] == v["stop_s"]
+                    else f"{v['start_s']:g}–{v['stop_s']:g} s")
+            lines.append(f"  {who(v['node'])}: {v['message']} ({span})")
+    else:
+        lines.extend(f"  {who(s['node'])}: {s['message']}" for s in grouped)
+        lines.append("  (every interval: powergraph solve --violations all)")
+    return lines
 
 
 def comparison_table(runs: list[dict[str, Any]], nodes: bool = False, units: str = "auto") -> str:
@@ -252,7 +274,8 @@ def comparison_table(runs: list[dict[str, Any]], nodes: bool = False, units: str
         row(f"{node} energy", [get(r, "nodes", node, "energy_J") for r in runs], "J")
         if any(node in r["fuel_kg"] for r in runs):
             row(f"{node} fuel", [r["fuel_kg"].get(node) for r in runs], "kg")
-    rows.append(["limits exceeded", *(str(len(r.get("violations", []))) for r in runs)])
+    rows.append(["limits exceeded", *(str(len(r.get("violation_summary", r.get("violations", []))))
+                                      for r in runs)])
     return (_table(header, rows, "<" + ">" * len(names))
             + "\n(a source's power is shaft + bleed; the sources' averages and energies add up to "
               "'at the sources: total', their peaks do not)")
