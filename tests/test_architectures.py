@@ -424,10 +424,11 @@ def test_ptu_takes_over_after_an_edp_failure(write, solved):
 
 
 @pytest.mark.parametrize(("key", "generator", "seconds"), [
-    ("more_electric", "gen_left.generator_2", 420), ("all_electric", "gen_right.generator_2", 829)])
+    ("more_electric", "gen_left.generator_2", 431), ("all_electric", "gen_right.generator_2", 829)])
 def test_generators_below_ten_percent_load_are_on_their_maps(solved, key, generator, seconds):
     # docs/architectures.md: these generators run at 8-10 % load for a while (the reason their
-    # maps start at 5 %); on the 0.1 s grid every such point counts one step
+    # maps start at 5 %); on the 0.1 s grid every such point counts one step (the 787's 431 s
+    # include the taxi-out after engine start, where the VFSGs carry the ground loads)
     arch, result = solved[key]
     node = arch.nodes[generator]
     fraction = result.nodes[generator].output_W / node.rating_W

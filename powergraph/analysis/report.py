@@ -224,7 +224,9 @@ def violation_lines(summary: dict[str, Any], result: Result, violations: str = "
 def comparison_table(runs: list[dict[str, Any]], nodes: bool = False, units: str = "auto") -> str:
     """Several runs side by side: fuel, power at the sources by domain, each source's power with
     its shaft and bleed parts (and, with ``nodes``, every node); units chosen per row (``units``:
-    see :func:`column_unit`); the JSON output has every node of every run."""
+    see :func:`column_unit`); the JSON output has every node of every run. A source's power is
+    shaft + bleed: the sources' averages and energies add up to "at the sources: total", their
+    peaks do not."""
     names = [r["architecture"] for r in runs]
     header = ["quantity", *names]
     rows: list[list[str]] = []
@@ -276,9 +278,7 @@ def comparison_table(runs: list[dict[str, Any]], nodes: bool = False, units: str
             row(f"{node} fuel", [r["fuel_kg"].get(node) for r in runs], "kg")
     rows.append(["limits exceeded", *(str(len(r.get("violation_summary", r.get("violations", []))))
                                       for r in runs)])
-    return (_table(header, rows, "<" + ">" * len(names))
-            + "\n(a source's power is shaft + bleed; the sources' averages and energies add up to "
-              "'at the sources: total', their peaks do not)")
+    return _table(header, rows, "<" + ">" * len(names))
 
 
 def sweep_table(records: list[dict[str, Any]], parameters: list[str], units: str = "auto") -> str:
