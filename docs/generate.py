@@ -16,8 +16,8 @@ Blocks:
 - ``compare`` (docs/architectures.md): the whole ``powergraph compare`` table.
 - ``figures`` (docs/architectures.md): the table of key figures from the runs.
 
-Figures: ``docs/images/compare_architectures.png`` (power at the sources by domain and offtake
-fuel) and ``docs/images/a320_power_by_domain.png`` (the A320's power at the sources by consumer
+Figures: ``docs/images/compare_architectures.png`` (power at the sources by domain and the
+extra fuel by cause) and ``docs/images/a320_power_by_domain.png`` (the A320's power at the sources by consumer
 group, under the line of the sources' total).
 """
 
@@ -283,12 +283,20 @@ def write_figures(runs: list[Run]) -> list[Path]:
     ax.set_ylabel("average power at the sources (shaft + bleed) [kW]")
     ax.legend(fontsize=8)
     ax2 = fig.add_subplot(1, 2, 2)
-    ax2.bar(x, [r.summary["fuel_kg"]["total"] for r in runs], color="tab:gray")
+    bottom = np.zeros(len(runs))
+    causes = [c for c in ("shaft", "bleed", "drag", "mass", "apu")
+              if any(c in r.summary.get("fuel_penalty_kg", {}) for r in runs)]
+    for cause in causes:
+        values = np.array([r.summary["fuel_penalty_kg"].get(cause, 0.0) for r in runs])
+        ax2.bar(x, values, bottom=bottom, label=cause)
+        bottom += values
     for i, r in enumerate(runs):
         ax2.text(i, r.summary["fuel_kg"]["total"], f"{r.summary['fuel_kg']['total']:.1f} kg",
                  ha="center", va="bottom", fontsize=8)
     ax2.set_xticks(x, names, rotation=12, ha="right", fontsize=8)
-    ax2.set_ylabel("fuel for the offtakes over the mission [kg]")
+    ax2.set_ylabel("extra fuel over the mission by cause [kg]")
+    if causes:
+        ax2.legend(fontsize=8)
     fig.suptitle("Non-propulsive power and its fuel cost, same mission (docs/generate.py)")
     out = [plots.save(fig, images / "compare_architectures.png")]
     a320 = runs[0]

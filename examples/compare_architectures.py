@@ -1,7 +1,8 @@
 """Trade study: the conventional, more-electric and all-electric aircraft on the same mission.
 
 For each architecture: the power taken off the engines by domain (electrical, hydraulic,
-pneumatic bleed), its average and peak, and the fuel the offtakes cost; then a small sweep on the
+pneumatic bleed), its average and peak, and the extra fuel by cause (shaft, bleed, ram drag,
+system mass, APU); then a small sweep on the
 more-electric aircraft (the efficiency of its generators). The README's figure of the same
 comparison is drawn by ``docs/generate.py``.
 
@@ -29,16 +30,18 @@ def main() -> None:
         arch = pg.load(ROOT / "architectures" / name)
         result = pg.solve(arch)
         domains = domain_criteria(result, window_s=1.0)
-        fuel = result.fuel_kg()
+        fuel = result.fuel_penalty_kg()
         rows.append((arch.name, domains, fuel, len(result.violations)))
     print(f"{'architecture':<34}" + "".join(f"{d + ' avg kW':>20}" for d in DOMAINS)
-          + f"{'total peak kW':>16}{'offtake fuel kg':>17}")
+          + f"{'total peak kW':>16}{'extra fuel kg':>17}")
     for name, domains, fuel, _ in rows:
         cells = "".join(f"{domains.get(d, {}).get('average_W', 0.0) / 1e3:>20.1f}" for d in DOMAINS)
         print(f"{name:<34}{cells}{domains['total']['peak_W'] / 1e3:>16.1f}{fuel['total']:>17.1f}")
     base = rows[0][2]["total"]
     for name, _, fuel, _ in rows[1:]:
-        print(f"{name}: offtake fuel {100 * (fuel['total'] - base) / base:+.1f} % vs {rows[0][0]}")
+        print(f"{name}: extra fuel {100 * (fuel['total'] - base) / base:+.1f} % vs {rows[0][0]} ("
+              + ", ".join(f"{c} {fuel[c]:.1f} kg" for c in ("shaft", "bleed", "drag", "mass", "apu"))
+              + ")")
 
     more = pg.load(ROOT / "architectures" / "more_electric.yaml")
     generators = [n for n, p in more.nodes.items() if p.type == "generator"]
@@ -47,8 +50,8 @@ def main() -> None:
         print("\nsweep on", generators[0], "efficiency:")
         print(sweep[["case", "fuel_kg.total"]].to_string(index=False))
 
-    print("\nthe figure of the README (docs/images/compare_architectures.png) is drawn by "
-          "docs/generate.py from the same runs")
+    print("\nthe figure of the README (docs/images/compare_architectures.png: power at the sources "
+          "by domain, extra fuel by cause) is drawn by docs/generate.py from the same runs")
 
 if __name__ == "__main__":
     main()

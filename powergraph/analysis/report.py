@@ -10,6 +10,7 @@ from powergraph.analysis.breakdown import domain_criteria, phase_criteria, sourc
 from powergraph.analysis.criteria import CRITERIA as CRITERIA_KEYS
 from powergraph.errors import ModelError
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.penalties import CAUSES as PENALTY_CAUSES
 from powergraph.solver.result import Result
 
 #: ``--units`` of the text tables: ``auto`` (a prefix per column from its magnitudes), ``SI``
@@ -88,6 +89,7 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
         "sources": {name: {part: _criteria_json(c) for part, c in parts.items()}
                     for name, parts in source_criteria(result, window_s).items()},
         "fuel_kg": {k: float(v) for k, v in result.fuel_kg().items()},
+        **fuel_penalty_summary(result),
         "domains": {domain: {k: float(v[k]) for k in CRITERIA_KEYS}
                     for domain, v in domain_criteria(result, window_s).items()},
         **({"phases": {phase: {node: {k: float(table[node][k]) for k in CRITERIA_KEYS}
@@ -97,6 +99,44 @@ def solve_summary(arch: ArchitectureBase, result: Result, window_s: float) -> di
         "violations": [v.as_dict() for v in result.violations],
         "violation_summary": [s.as_dict() for s in result.violation_summary()],
     }
+
+
+def fuel_penalty_summary(result: Result) -> dict[str, Any]:
+    """``fuel_penalty_kg`` (by cause, summing to ``fuel_kg.total``), per engine, per phase, the
+    system mass and the notes (what drag and mass pricing lacks)."""
+    def floats(table: dict[str, Any]) -> dict[str, float]:
+        return {k: float(v) for k, v in table.items()}
+
+    out: dict[str, Any] = {
+        "fuel_penalty_kg": floats(result.fuel_penalty_kg()),
+        "fuel_penalty_by_engine": {e: floats(t) for e, t in result.fuel_penalty_by_engine().items()},
+        "system_mass_kg": float(result.system_mass_kg),
+        "notes": list(result.notes),
+    }
+    if result.phases:
+        out["fuel_penalty_by_phase"] = {p: floats(t)
+                                        for p, t in result.fuel_penalty_by_phase().items()}
+    return out
+
+
+def fuel_penalty_lines(summary: dict[str, Any]) -> list[str]:
+    """The fuel by cause as text: one line of causes, one per phase, the notes."""
+    penalty = summary.get("fuel_penalty_kg")
+    if not penalty:
+        return []
+    total = penalty["total"]
+
+    def causes(table: dict[str, float]) -> str:
+        return ", ".join(f"{c} {table[c]:.4g} kg" + (f" ({100 * table[c] / total:.0f} %)"
+                                                     if total and table is penalty else "")
+                         for c in PENALTY_CAUSES)
+
+    lines = [f"fuel by cause: {causes(penalty)}; total {total:.4g} kg "
+             f"(system mass {summary.get('system_mass_kg', 0.0):,.0f} kg)"]
+    for phase, table in summary.get("fuel_penalty_by_phase", {}).items():
+        lines.append(f"  {phase}: {causes(table)}")
+    lines.extend(f"note: {n}" for n in summary.get("notes", []))
+    return lines
 
 
 def _table(header: list[str], rows: list[list[str]], align: str) -> str:
@@ -190,8 +230,8 @@ def criteria_table(summary: dict[str, Any], result: Result, violations: str = "s
             f"{k} {_power_text(v['average_W'], units)} average / "
             f"{_power_text(v['peak_W'], units)} peak" for k, v in domains.items()))
     fuel = summary["fuel_kg"]
-    lines.append("fuel for the offtakes: " + ", ".join(
-        f"{k} {v:.4g} kg" for k, v in fuel.items()))
+    lines.append("extra fuel: " + ", ".join(f"{k} {v:.4g} kg" for k, v in fuel.items()))
+    lines.extend(fuel_penalty_lines(summary))
     lines.extend(violation_lines(summary, result, violations))
     return "\n".join(lines)
 
@@ -231,13 +271,18 @@ def comparison_table(runs: list[dict[str, Any]], nodes: bool = False, units: str
     header = ["quantity", *names]
     rows: list[list[str]] = []
 
-    def row(label: str, values: list[float | None], unit: str) -> None:
-        if all(v is None for v in values):
+    def row(label: str, values: list[float | None], unit: str, keep: bool = False) -> None:
+        if all(v is None for v in values) and not keep:
             return
         name, scale, decimals = column_unit(values, unit, units)
         rows.append([f"{label} {name}", *(_number(v, scale, decimals) for v in values)])
 
-    row("fuel for the offtakes", [r["fuel_kg"]["total"] for r in runs], "kg")
+    row("extra fuel", [r["fuel_kg"]["total"] for r in runs], "kg", keep=True)
+    for cause in PENALTY_CAUSES:
+        row(f"  of which {cause}", [r.get("fuel_penalty_kg", {}).get(cause) for r in runs], "kg",
+            keep=True)
+    rows.append(["system mass kg", *("" if r.get("system_mass_kg") is None
+                                     else f"{r['system_mass_kg']:,.0f}" for r in runs)])
     domains: list[str] = []
     for r in runs:
         domains.extend(d for d in r.get("domains", {}) if d not in domains and d != "total")
@@ -287,12 +332,15 @@ def sweep_table(records: list[dict[str, Any]], parameters: list[str], units: str
         return "no cases"
     engines = [k[len("fuel_kg."):] for k in records[0] if k.startswith("fuel_kg.")
                and k != "fuel_kg.total"]
+    causes = [c for c in PENALTY_CAUSES if f"fuel_penalty_kg.{c}" in records[0]]
     headers, cells = _columns([f"{e} peak" for e in engines],
                               [[r.get(f"{e}.peak_W") for r in records] for e in engines],
                               ["W"] * len(engines), units)
-    header = [*parameters, *headers, "extra fuel kg", "violations"]
+    header = [*parameters, *headers, "extra fuel kg", *(f"{c} kg" for c in causes), "violations"]
     rows = []
     for r, numbers in zip(records, cells or [[] for _ in records], strict=True):
         rows.append([str(r[p]) for p in parameters] + list(numbers)
-                    + [f"{r['fuel_kg.total']:.5g}", str(r["violations"])])
-    return _table(header, rows, "<" * len(parameters) + ">" * (len(engines) + 2))
+                    + [f"{r['fuel_kg.total']:.5g}"]
+                    + [f"{r[f'fuel_penalty_kg.{c}']:.4g}" for c in causes]
+                    + [str(r["violations"])])
+    return _table(header, rows, "<" * len(parameters) + ">" * (len(engines) + len(causes) + 2))

@@ -19,6 +19,7 @@ from powergraph.nodes.limits import LimitCheck
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
+from powergraph.solver.penalties import apply_fuel_penalties
 from powergraph.solver.result import NodeResult, Result, Violation
 from powergraph.solver.violations import check_violations
 
@@ -244,6 +245,7 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
             return _violations(network, ctx, final, limits)
 
     result.defer_violations(find)  # the limit checks run when the violations are first read
+    apply_fuel_penalties(network, ctx, result)
     return result
 
 
