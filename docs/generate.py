@@ -143,6 +143,9 @@ def figures_table(runs: list[Run]) -> str:
         return f"{d['average_W'] / 1e3:.1f} / {d['peak_W'] / 1e3:.1f} kW"
 
     def fuel_parts(run: Run, _: int) -> str:
+        causes = run.summary.get("fuel_penalty_kg")
+        if causes:  # the engine's own account by cause (powergraph.solver.penalties)
+            return " / ".join(f"{causes.get(c, 0.0):.1f}" for c in ("bleed", "shaft", "drag", "mass")) + " kg"
         b, s = _engine_fuel_parts(run)
         return f"{b:.1f} / {s:.1f} kg"
 
@@ -156,8 +159,13 @@ def figures_table(runs: list[Run]) -> str:
         return f"{run.summary['fuel_kg']['total']:.2f} kg"
 
     def flow(run: Run, _: int) -> float:
+        """The engines' fuel flow for shaft and bleed offtakes in cruise, kg/h."""
         cruise = _phase(run, "cruise")
-        return float(engines(run, "fuel_kg_per_s")[cruise].mean() * 3600)
+        if any("shaft_fuel_kg_per_s" in r.variables for r in run.result.nodes.values()):
+            offtake = engines(run, "shaft_fuel_kg_per_s") + engines(run, "bleed_fuel_kg_per_s")
+        else:
+            offtake = engines(run, "fuel_kg_per_s")
+        return float(offtake[cruise].mean() * 3600)
 
     def installed(run: Run, _: int) -> str:
         engines, apu = _generators(run)
@@ -184,8 +192,9 @@ def figures_table(runs: list[Run]) -> str:
         if any(r.type == "wing_anti_ice" for r in run.result.nodes.values()):
             names = [n for n, r in run.result.nodes.items() if r.type == "wing_anti_ice"]
             total = sum(run.result.variable(n, "mass_flow_kg_per_s") for n in names)
-            return f"{float(np.mean(total[_phase(run, 'climb')])):.2f} kg/s of hot air in climb"
-        return consumers(run, ("ice_protection",), "climb") + " in climb"
+            return (f"{float(np.mean(total[_phase(run, 'climb')])):.2f} kg/s of hot air, climb "
+                    "average (on in the icing layer)")
+        return consumers(run, ("ice_protection",), "climb") + ", climb average"
 
     def pumps(run: Run, _: int) -> str:
         cells = []
@@ -198,19 +207,19 @@ def figures_table(runs: list[Run]) -> str:
 
     rows = [
         ("installed generation (engines + APU)", installed),
-        ("offtake fuel (engines' extra fuel + the APU's)", total),
-        ("engines' extra fuel: bleed / shaft", fuel_parts),
+        ("extra fuel (engines' offtakes, drag and mass + the APU's)", total),
+        ("engines' extra fuel: bleed / shaft / drag / mass", fuel_parts),
         ("APU fuel", apu),
         ("power at the sources (shaft + bleed): average / 1 s peak", at_sources),
         ("electrical load: before engine start / taxi-out after it / climb / cruise / max",
          electrical),
         ("engine generators' losses in cruise", losses),
         ("shaft power at the engines (both)", shaft),
-        ("bleed: cruise / climb (anti-ice on)", bleed),
+        ("bleed: cruise / climb", bleed),
         ("ECS in cruise", ecs),
         ("wing ice protection", ice),
         ("largest pump output / rating", pumps),
-        ("offtake fuel flow in cruise", lambda r, i: f"{flow(r, i):.1f} kg/h"),
+        ("offtake fuel flow in cruise (shaft and bleed)", lambda r, i: f"{flow(r, i):.1f} kg/h"),
         ("as a share of the cruise fuel flow without offtakes",
          lambda r, i: f"{100 * flow(r, i) / REFERENCE_CRUISE_FUEL_KG_PER_H[i]:.2f} % of "
                       f"{REFERENCE_CRUISE_FUEL_KG_PER_H[i]:,.0f} kg/h".replace(",", " ")),

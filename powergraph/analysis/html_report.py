@@ -330,7 +330,12 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
     for s in summaries:
         domains.extend(d for d in s["domains"] if d not in domains and d != "total")
     key_rows = [
-        row("<b>offtake fuel</b>", [s["fuel_kg"]["total"] for s in summaries], "kg", "lower"),
+        row("<b>extra fuel</b> (offtakes, drag, mass, APU)", [s["fuel_kg"]["total"] for s in summaries],
+            "kg", "lower"),
+        *(row(f"&nbsp;&nbsp;of which {c}", [s.get("fuel_penalty_kg", {}).get(c) for s in summaries],
+              "kg", "lower")
+          for c in ("shaft", "bleed", "drag", "mass", "apu")
+          if any(c in s.get("fuel_penalty_kg", {}) for s in summaries)),
         *(row(f"fuel of {n}", [s["fuel_kg"].get(n) for s in summaries], "kg", "lower")
           for n in dict.fromkeys(k for s in summaries for k in s["fuel_kg"] if k != "total")),
         row("shaft power at the sources, average", [total(s, "shaft_W", "average_W")

@@ -234,7 +234,8 @@ def test_html_report_sources_and_comparison(solved):
             assert abs(shaft + bleed - average) <= 3 * half * 1.0001
     # honest signs and colours: fuel lower is better (green), a missing bleed is "none"
     comparison = page[page.index('id="comparison"'):page.index("<h3>Nodes</h3>")]
-    fuel_row = comparison[comparison.index("offtake fuel"):]
+    assert comparison.count("of which bleed") == 1
+    fuel_row = comparison[comparison.index("extra fuel"):]
     fuel_row = fuel_row[:fuel_row.index("</tr>")]
     assert fuel_row.count('class="delta down"') == 2 and 'delta up' not in fuel_row
     bleed_row = comparison[comparison.index("bleed mass flow"):]

@@ -157,9 +157,12 @@ def test_sizing_case_one_generator_out(write):
         extends: {ROOT / "architectures" / "a320_conventional.yaml"}
         nodes:
           ac_bus_2:
-            from:
-              gen_1.feeder: {{phase: {{taxi_out: 0, taxi_in: 0}}, default: 1}}
-              apu_feeder: {{phase: {{taxi_out: 1, taxi_in: 1}}, default: 0}}
+            from:  # the bus tie: IDG 1 once engine 1 runs (150 s), the APU generator before
+              gen_1.feeder: {{table: {{time_s: [0, 150], value: [0, 1]}}, interpolation: hold,
+                              extrapolation: hold}}
+              apu_feeder: {{table: {{time_s: [0, 150], value: [1, 0]}}, interpolation: hold,
+                            extrapolation: hold}}
+              gen_2.feeder: 0
         """))
     nominal = {n.node: n for n in pg.size(arch, margin=0.0).nodes}
     sized = {n.node: n for n in pg.size(arch, margin=0.0, cases=[case]).nodes}
