@@ -63,3 +63,20 @@ def test_readme_and_docs_figures_match_a_fresh_solve():
 
     out = CliRunner().invoke(main, ["solve", str(ROOT / "architectures" / "ema_demo.yaml")])
     assert out.stdout.strip() in fresh["ema-demo"]
+
+
+def test_readme_node_table_is_current():
+    """The node-type table is generated from the node types (docs/update_node_table.py)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("update_node_table",
+                                                  ROOT / "docs" / "update_node_table.py")
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert module.current(text) == text, "run: PYTHONPATH=. python3 docs/update_node_table.py"
+    from powergraph.nodes import NODE_TYPES
+
+    for name in NODE_TYPES:
+        assert f"| `{name}` |" in text
