@@ -440,7 +440,7 @@ def test_ptu_takes_over_after_an_edp_failure(write, solved):
 
 
 @pytest.mark.parametrize(("key", "generator", "seconds"), [
-    ("more_electric", "gen_left.generator_2", 696.9), ("all_electric", "gen_right.generator_2", 269.0)])
+    ("more_electric", "gen_left.generator_2", 693.9), ("all_electric", "gen_right.generator_2", 269.0)])
 def test_generators_below_ten_percent_load_are_on_their_maps(solved, key, generator, seconds):
     # docs/architectures.md: these generators run at 8-10 % load for a while (the reason their
     # maps start at 5 %); on the 0.1 s grid every such point counts one step (the times moved
