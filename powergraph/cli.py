@@ -315,10 +315,13 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
 @click.option("--violations", "violations", type=click.Choice(["summary", "all"]),
               default="summary", show_default=True,
               help="limits exceeded: one line per node and kind, or every interval")
+@click.option("--units", type=click.Choice(["auto", "SI", "k", "M"]), default="auto",
+              show_default=True, help="units of the text tables: a prefix per column from its "
+                                      "magnitudes, or W/J, kW/kJ, MW/MJ throughout")
 @progress_option
 @guarded
 def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool,
-          violations: str) -> None:
+          violations: str, units: str) -> None:
     """Nominal inverse run: per-node criteria and fuel."""
     import powergraph as pg
     from powergraph.analysis.export import export
@@ -336,7 +339,7 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
     if as_json:
         click.echo(json.dumps(summary, indent=2))
     else:
-        click.echo(criteria_table(summary, result, violations))
+        click.echo(criteria_table(summary, result, violations, units))
 
 
 @main.command()
@@ -345,9 +348,13 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print {\"runs\": [solve JSON, ...]}")
 @click.option("--nodes", "all_nodes", is_flag=True, help="show every node, not only the sources")
+@click.option("--units", type=click.Choice(["auto", "SI", "k", "M"]), default="auto",
+              show_default=True, help="units of the text tables: a prefix per column from its "
+                                      "magnitudes, or W/J, kW/kJ, MW/MJ throughout")
 @progress_option
 @guarded
-def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool) -> None:
+def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool,
+            units: str) -> None:
     """Solve several architectures and show them side by side."""
     import powergraph as pg
     from powergraph.analysis.report import comparison_table
@@ -359,7 +366,7 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: b
     if as_json:
         click.echo(json.dumps({"runs": runs}, indent=2))
     else:
-        click.echo(comparison_table(runs, nodes=all_nodes))
+        click.echo(comparison_table(runs, nodes=all_nodes, units=units))
 
 
 def _need_matplotlib() -> None:
