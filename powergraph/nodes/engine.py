@@ -5,9 +5,9 @@ from __future__ import annotations
 from typing import Any, ClassVar, Literal
 
 import numpy as np
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
-from powergraph.errors import ModelError
+from powergraph.errors import ModelError, SchemaError
 from powergraph.nodes.base import (
     MECHANICAL,
     PNEUMATIC,
@@ -22,6 +22,8 @@ from powergraph.nodes.base import (
 )
 from powergraph.nodes.laws.atmosphere import CP_AIR
 from powergraph.nodes.laws.engine import fuel_flow_kg_per_s
+from powergraph.nodes.laws.engine_deck import deck_interpolate
+from powergraph.schema.engine_deck import load_engine_deck
 from powergraph.schema.nodes import NodeParams
 from powergraph.schema.signals import Signal
 
@@ -31,8 +33,9 @@ FUEL_OVERFLOW = ("the fuel flow is not finite (an overflow): check the fuel sens
 
 class EngineParams(NodeParams):
     type: Literal["engine"]
-    shaft_sfc_kg_per_kWh: Signal = Field(
-        description="extra fuel per shaft energy taken off, kg/kWh (a signal: e.g. by phase)")
+    shaft_sfc_kg_per_kWh: Signal | None = Field(
+        None, description="extra fuel per shaft energy taken off, kg/kWh (a signal: e.g. by "
+        "phase); required unless offtake_deck is given")
     bleed_fuel_ratio: Signal = Field(
         0.0, description="extra fuel mass flow per bleed mass flow, (kg/s)/(kg/s)")
     speed_rad_per_s: Signal | None = Field(
@@ -42,12 +45,43 @@ class EngineParams(NodeParams):
     bleed_temperature_K: Signal | None = Field(
         None, description="bleed port temperature, K; needed when bleed air is drawn")
 
+    offtake_deck: str | None = Field(
+        None, description="engine deck of offtake sensitivities by operating point: a shipped "
+        "deck's name (library/engine_decks/NAME.yaml) or a deck file (relative to the YAML "
+        "file); replaces shaft_sfc_kg_per_kWh (and bleed_fuel_ratio if it has a bleed table); "
+        "see docs/engine_decks.md")
+    thrust_N: Signal | None = Field(
+        None, description="net thrust per engine, N (a signal: e.g. by phase); the operating "
+        "point in the deck, with the mission's altitude and Mach; needed by a deck with a "
+        "thrust axis")
+
     @field_validator("shaft_sfc_kg_per_kWh", "bleed_fuel_ratio")
     @classmethod
     def _non_negative(cls, value: Any) -> Any:
         if isinstance(value, (int, float)) and value < 0:
             raise ValueError(f"a fuel sensitivity must be >= 0, not {value}")
         return value
+
+    @field_validator("offtake_deck")
+    @classmethod
+    def _deck(cls, value: str | None) -> str | None:
+        if value is not None:
+            try:
+                load_engine_deck(value)
+            except SchemaError as exc:
+                raise ValueError("; ".join(pr.format() for pr in exc.problems)) from None
+        return value
+
+    @model_validator(mode="after")
+    def _deck_inputs(self) -> EngineParams:
+        if self.offtake_deck is None:
+            if self.shaft_sfc_kg_per_kWh is None:
+                raise ValueError("give shaft_sfc_kg_per_kWh (kg/kWh) or an offtake_deck")
+        elif "thrust_N" in load_engine_deck(self.offtake_deck).axis_names() and \
+                self.thrust_N is None:
+            raise ValueError(f"the offtake_deck '{self.offtake_deck}' is tabulated by thrust: "
+                             "give thrust_N, the net thrust per engine in N (e.g. by phase)")
+        return self
 
 
 @register
@@ -105,8 +139,7 @@ class Engine(Node):
             bleed_flow = bleed_power / bleed["specific_work_J_per_kg"]
             variables["bleed_power_W"] = as_array(ctx, bleed_power)
             variables["bleed_kg_per_s"] = as_array(ctx, bleed_flow)
-        sfc = ctx.signal((*self.loc, "shaft_sfc_kg_per_kWh"), p.shaft_sfc_kg_per_kWh).value
-        ratio = ctx.signal((*self.loc, "bleed_fuel_ratio"), p.bleed_fuel_ratio).value
+        sfc, ratio = self._sensitivities(ctx, variables)
         if np.any(np.asarray(sfc) < 0) or np.any(np.asarray(ratio) < 0):
             raise ModelError("fuel sensitivities must be >= 0", self.loc)
         fuel = fuel_flow_kg_per_s(shaft, sfc, bleed_flow, ratio)
@@ -118,3 +151,34 @@ class Engine(Node):
             with np.errstate(divide="ignore", invalid="ignore"):
                 variables["torque_Nm"] = as_array(ctx, np.where(speed != 0, shaft / speed, 0.0))
         return Flow(input_W=total_W, variables=variables)
+
+    def _sensitivities(self, ctx: SolveContext, variables: dict[str, Array]
+                       ) -> tuple[Array, Array]:
+        """shaft_sfc_kg_per_kWh and bleed_fuel_ratio: the signals, or the deck interpolated at
+        the operating point (then reported, with ``offtake_deck_out_of_range``: 1 where the
+        point lies outside the deck's axes or data, held at its edge)."""
+        p = self.params
+        ratio = ctx.signal((*self.loc, "bleed_fuel_ratio"), p.bleed_fuel_ratio).value
+        if p.offtake_deck is None:
+            assert p.shaft_sfc_kg_per_kWh is not None  # checked by the params
+            return ctx.signal((*self.loc, "shaft_sfc_kg_per_kWh"),
+                              p.shaft_sfc_kg_per_kWh).value, ratio
+        deck = load_engine_deck(p.offtake_deck)
+        axes, tables = deck.arrays()
+        ambient = ctx.ambient()
+        coordinate = {"altitude_m": ambient.altitude_m, "mach": ambient.mach}
+        if p.thrust_N is not None:
+            coordinate["thrust_N"] = ctx.signal((*self.loc, "thrust_N"), p.thrust_N).value
+        point = [coordinate[n] for n in deck.axis_names()]
+        sfc, outside = deck_interpolate(axes, tables["shaft_sfc_kg_per_kWh"], point)
+        if "bleed_fuel_ratio" in tables:
+            ratio, outside_bleed = deck_interpolate(axes, tables["bleed_fuel_ratio"], point)
+            outside = outside | outside_bleed
+        if not (all_finite(sfc) and all_finite(ratio)):
+            raise ModelError(f"the operating point leaves the data of the offtake_deck "
+                             f"'{p.offtake_deck}' entirely (no valid table corner)",
+                             (*self.loc, "offtake_deck"))
+        variables["shaft_sfc_kg_per_kWh"] = as_array(ctx, sfc)
+        variables["bleed_fuel_ratio"] = as_array(ctx, np.broadcast_to(ratio, np.shape(sfc)))
+        variables["offtake_deck_out_of_range"] = as_array(ctx, outside.astype(float))
+        return sfc, ratio

@@ -25,6 +25,7 @@ from powergraph.errors import Problem, SchemaError
 from powergraph.schema.yamlload import SourceMap, read_yaml
 
 LIBRARY_FORMAT = "powergraph-library/1"
+ENGINE_DECK_FORMAT = "powergraph-engine-deck/1"  # powergraph.schema.engine_deck
 
 
 @dataclass(frozen=True)
@@ -84,6 +85,8 @@ def _read_library_file(path: str, mtime: float) -> tuple[tuple[tuple[str, Preset
         pos = smap.locate(loc) or (path, 1, 1)
         problems.append(Problem(message, loc, *pos))
 
+    if isinstance(data, dict) and data.get("format") == ENGINE_DECK_FORMAT:
+        return (), ()  # an engine deck (library/engine_decks/), read by the engines that name it
     if not isinstance(data, dict) or data.get("format") != LIBRARY_FORMAT:
         bad(f"a library file starts with 'format: {LIBRARY_FORMAT}'", ("format",))
         raise SchemaError(problems)

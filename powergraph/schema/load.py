@@ -68,6 +68,9 @@ def _resolve_paths(data: Any, base_dir: Path) -> None:
     if isinstance(data, dict):
         if isinstance(data.get("csv"), str):
             data["csv"] = str(_resolved(base_dir / data["csv"]))
+        deck = data.get("offtake_deck")
+        if isinstance(deck, str) and ("/" in deck or deck.endswith((".yaml", ".yml"))):
+            data["offtake_deck"] = str(_resolved(base_dir / deck))  # a file, not a shipped name
         for value in data.values():
             _resolve_paths(value, base_dir)
     elif isinstance(data, list):

@@ -1,0 +1,128 @@
+"""Engine deck law: offtake sensitivities interpolated in a table by operating point.
+
+An engine deck tabulates, on a regular grid of the engine's operating point (altitude, flight
+Mach number, net thrust per engine: any of these axes), the extra fuel flow per shaft power
+offtake (``shaft_sfc_kg_per_kWh``, kg/h per kW) and per customer bleed flow
+(``bleed_fuel_ratio``, (kg/s)/(kg/s)). At solve time the deck is only interpolated; the table
+comes from a cycle model run offline (``tools/make_engine_deck.py``, pyCycle) or from a
+manufacturer's data (docs/engine_decks.md).
+
+All functions are vectorised: the query coordinates broadcast against each other (time on the
+last axis, any leading sample axes pass through).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["deck_interpolate"]
+
+FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
+
+
+def deck_interpolate(
+    axes: Sequence[ArrayLike],
+    table: ArrayLike,
+    points: Sequence[ArrayLike],
+) -> tuple[FloatArray, BoolArray]:
+    """Multilinear interpolation in a gridded table, clamped at its edges, masked where empty.
+
+    For D axes with grid values a_d[0] < … < a_d[n_d − 1] and a query x = (x_1 … x_D), each
+    coordinate is clamped to its axis, x̂_d = min(max(x_d, a_d[0]), a_d[n_d − 1]), and located in
+    its cell a_d[i_d] ≤ x̂_d ≤ a_d[i_d + 1] with the fraction t_d = (x̂_d − a_d[i_d]) /
+    (a_d[i_d + 1] − a_d[i_d]). The 2^D corners c of the cell carry the weights
+    w_c = ∏_d (t_d if c_d = 1 else 1 − t_d), which sum to 1, and
+
+    .. math::
+
+        f(x) = \\frac{\\sum_{c\\,\\mathrm{valid}} w_c\\,f_c}{\\sum_{c\\,\\mathrm{valid}} w_c}
+
+    where a corner is *valid* if the table holds a number there (NaN marks a point the table
+    has no data for: outside the engine's envelope, or a point the cycle model did not converge
+    at). With every corner valid this is ordinary multilinear interpolation: exact at the grid
+    points, linear along each axis between them. The units are the table's.
+
+    A query is *out of range* where any coordinate was clamped (outside the table: the value
+    is then held at the edge, constant extrapolation) or where a corner of positive weight is
+    NaN (inside the table's box but outside its data: the value is taken from the valid
+    corners alone). Where every corner of positive weight is NaN the value is NaN.
+
+    Parameters
+    ----------
+    axes : sequence of array_like, 1-D
+        The D axes' grid values, each strictly increasing (an axis of a single value is
+        allowed: the table is constant along it and any query is clamped to it).
+    table : array_like
+        f, the tabulated values [table units], shape (n_1, …, n_D); NaN where there is no data.
+    points : sequence of array_like
+        x_1 … x_D, the query coordinates [axis units], broadcastable against each other.
+
+    Returns
+    -------
+    values : ndarray
+        f(x) [table units], of the broadcast shape of ``points``.
+    out_of_range : ndarray of bool
+        True where the query lies outside the table's axes or its data (see above).
+
+    Raises
+    ------
+    ValueError
+        If the numbers of axes, table dimensions and coordinates differ, an axis is not strictly
+        increasing or not finite, or the table's shape does not match the axes.
+    """
+    grids = [np.asarray(a, dtype=float) for a in axes]
+    f = np.asarray(table, dtype=float)
+    if len(grids) != f.ndim or len(points) != f.ndim:
+        raise ValueError(f"{len(grids)} axes and {len(points)} coordinates for a table of "
+                         f"{f.ndim} dimensions")
+    for d, a in enumerate(grids):
+        if a.ndim != 1 or a.size < 1 or not np.all(np.isfinite(a)):
+            raise ValueError(f"axis {d} must be a non-empty 1-D array of finite numbers")
+        if np.any(np.diff(a) <= 0):
+            raise ValueError(f"axis {d} must be strictly increasing")
+        if f.shape[d] != a.size:
+            raise ValueError(f"the table has {f.shape[d]} values along axis {d}, its axis "
+                             f"{a.size}")
+    xs = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in points])
+    shape = xs[0].shape if xs else ()
+    outside = np.zeros(shape, dtype=bool)
+    lower: list[NDArray[np.intp]] = []
+    frac: list[FloatArray] = []
+    for a, x in zip(grids, xs, strict=True):
+        outside |= (x < a[0]) | (x > a[-1]) | np.isnan(x)
+        clamped = np.clip(x, a[0], a[-1])
+        if a.size == 1:
+            lower.append(np.zeros(shape, dtype=np.intp))
+            frac.append(np.zeros(shape))
+            continue
+        i = np.clip(np.searchsorted(a, clamped, side="right") - 1, 0, a.size - 2)
+        lower.append(i)
+        frac.append((clamped - a[i]) / (a[i + 1] - a[i]))
+    total = np.zeros(shape)
+    weight_sum = np.zeros(shape)
+    missing = np.zeros(shape, dtype=bool)
+    for corner in range(2 ** f.ndim):
+        weight = np.ones(shape)
+        index = []
+        for d in range(f.ndim):
+            upper = (corner >> d) & 1
+            if upper and grids[d].size == 1:
+                weight = np.zeros(shape)  # a single-value axis has one corner
+                index.append(lower[d])
+                continue
+            weight = weight * (frac[d] if upper else 1.0 - frac[d])
+            index.append(lower[d] + upper)
+        value = f[tuple(index)]
+        valid = ~np.isnan(value)
+        used = weight > 0
+        total += np.where(valid & used, weight * np.where(valid, value, 0.0), 0.0)
+        weight_sum += np.where(valid & used, weight, 0.0)
+        missing |= used & ~valid
+    with np.errstate(invalid="ignore", divide="ignore"):
+        values = np.where(weight_sum > 0, total / np.where(weight_sum > 0, weight_sum, 1.0),
+                          np.nan)
+    return np.asarray(values, dtype=float), np.asarray(outside | missing, dtype=bool)
