@@ -31,3 +31,16 @@ presets:
       bleed_fuel_ratio: >
         pyCycle high_bypass_turbofan, same point: 62-69 kg/h per kg/s of bleed; 65 kg/h per
         kg/s = 0.0181 (kg/s)/(kg/s) (derived; shared/REFERENCES.md).
+  cfm56_deck:
+    type: engine
+    description: >
+      CFM56-class high-bypass turbofan whose offtake sensitivities come from the pyCycle engine
+      deck library/engine_decks/cfm56_pycycle.yaml (by altitude, Mach and net thrust per engine,
+      see docs/engine_decks.md). The architecture gives thrust_N, the net thrust per engine (a
+      signal, e.g. by phase), and the bleed port's pressure and temperature if bleed is drawn.
+    offtake_deck: cfm56_pycycle
+    references:
+      offtake_deck: >
+        pyCycle (om-pycycle 4.4) high_bypass_turbofan example, off-design at fixed net thrust;
+        tools/make_engine_deck.py, provenance in the deck file; checked against
+        shared/REFERENCES.md ("Engine offtake sensitivities by operating point")
