@@ -62,6 +62,7 @@ GRIDS = {
 # thrust beyond the engine's envelope at altitude (T4 limit): not attempted
 MAX_THRUST_LBF = {0.0: 1e9, 20000.0: 12000.0, 35000.0: 6500.0}
 MACH_ZERO = 0.001
+OD_MAXITER = 20
 
 # the nominal offtakes about which the sensitivities are taken (the example's values)
 HPX_HP = 250.0
@@ -156,6 +157,9 @@ def build_problem(hbtf):
     for c in ("fan", "lpc", "hpc"):
         prob[f"OD.{c}.map.RlineMap"] = 2.0
     prob.set_solver_print(level=-1)
+    # a warm-started off-design point converges in well under 20 Newton iterations; one that
+    # needs more is beyond the engine's envelope or the continuation step: fail it fast
+    prob.model.OD.nonlinear_solver.options["maxiter"] = OD_MAXITER
     return prob
 
 
@@ -263,6 +267,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="CSV of the raw pyCycle points (default: OUTPUT with .csv)")
     parser.add_argument("--grid", choices=sorted(GRIDS), default="full")
     parser.add_argument("--name", default="cfm56_pycycle")
+    parser.add_argument("--resume", action="store_true",
+                        help="keep the points already in the CSV (a run cut short) and run the "
+                             "others; the first point is rerun as the continuation's start")
     parser.add_argument("--no-secant-check", dest="secant_check", action="store_false",
                         help="skip the finite-difference check of the derivatives at cruise")
     args = parser.parse_args(argv)
@@ -282,6 +289,14 @@ def main(argv: list[str] | None = None) -> int:
         write_deck(args, (alts, machs, thrusts), points, check, complete, versions, command,
                    time.time() - started)
 
+    csv_path = args.points_csv or args.output.with_suffix(".csv")
+    if args.resume and csv_path.is_file():
+        with csv_path.open() as handle:
+            for row in csv.DictReader(handle):
+                key = (alts.index(float(row["altitude_ft"])), machs.index(float(row["mach"])),
+                       thrusts.index(float(row["thrust_lbf"])))
+                points[key] = {k: float(v) for k, v in row.items()}
+        print(f"resuming: {len(points)} points kept from {csv_path}", flush=True)
     prob = build_problem(load_hbtf(args.example))
     previous = None  # the state of the previous line's first converged point
     for ia, im, up, down in sweep_order(alts, machs, thrusts):
@@ -294,6 +309,8 @@ def main(argv: list[str] | None = None) -> int:
                 alt, mach, thrust = alts[ia], machs[im], thrusts[it]
                 if thrust > MAX_THRUST_LBF.get(alt, 1e9):
                     continue
+                if (ia, im, it) in points and (first is not None or previous is not None):
+                    continue  # resumed: kept from the CSV
                 t0 = time.time()
                 print(f"alt {alt:7.0f} ft  M {mach:4.2f}  Fn {thrust:7.0f} lbf", flush=True)
                 point = solve_point(prob, alt, mach, thrust)

@@ -175,8 +175,8 @@ class Engine(Node):
             ratio, outside_bleed = deck_interpolate(axes, tables["bleed_fuel_ratio"], point)
             outside = outside | outside_bleed
         if not (all_finite(sfc) and all_finite(ratio)):
-            raise ModelError(f"the operating point leaves the data of the offtake_deck "
-                             f"'{p.offtake_deck}' entirely (no valid table corner)",
+            raise ModelError(f"the offtake_deck '{p.offtake_deck}' cannot be interpolated: "
+                             "the operating point (altitude, Mach, thrust_N) is not finite",
                              (*self.loc, "offtake_deck"))
         variables["shaft_sfc_kg_per_kWh"] = as_array(ctx, sfc)
         variables["bleed_fuel_ratio"] = as_array(ctx, np.broadcast_to(ratio, np.shape(sfc)))

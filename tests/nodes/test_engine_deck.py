@@ -95,12 +95,12 @@ def test_missing_deck_is_located(write) -> None:
 def test_shipped_deck_by_name_is_found() -> None:
     deck = load_engine_deck("cfm56_pycycle")
     assert deck.axis_names() == ("altitude_m", "mach", "thrust_N")
-    with pytest.raises(SchemaError, match="shipped decks: .*cfm56_pycycle"):
+    with pytest.raises(SchemaError, match=r"shipped decks: .*cfm56_pycycle"):
         load_engine_deck("no_such_deck")
 
 
 def test_engine_needs_sfc_or_deck(write) -> None:
-    with pytest.raises(SchemaError, match="shaft_sfc_kg_per_kWh .* or an offtake_deck"):
+    with pytest.raises(SchemaError, match=r"shaft_sfc_kg_per_kWh .* or an offtake_deck"):
         pg.load(write(ARCH.replace("offtake_deck: deck.yaml", "speed_rad_per_s: 1000")))
 
 

@@ -49,7 +49,9 @@ def deck_interpolate(
     A query is *out of range* where any coordinate was clamped (outside the table: the value
     is then held at the edge, constant extrapolation) or where a corner of positive weight is
     NaN (inside the table's box but outside its data: the value is taken from the valid
-    corners alone). Where every corner of positive weight is NaN the value is NaN.
+    corners alone). Where every corner of positive weight is NaN, the value is that of the
+    nearest grid point with data (distance in axis coordinates scaled by each axis's span).
+    A NaN coordinate gives NaN.
 
     Parameters
     ----------
@@ -125,4 +127,18 @@ def deck_interpolate(
     with np.errstate(invalid="ignore", divide="ignore"):
         values = np.where(weight_sum > 0, total / np.where(weight_sum > 0, weight_sum, 1.0),
                           np.nan)
+    empty = (weight_sum <= 0) & np.all([~np.isnan(x) for x in xs], axis=0)
+    if np.any(empty):  # no corner with data: the nearest point of the table that has data
+        values = np.array(values, dtype=float)
+        scale = [float(a[-1] - a[0]) or 1.0 for a in grids]
+        data = np.argwhere(~np.isnan(f))
+        if data.size:
+            where = np.nonzero(empty)
+            query = np.stack([(np.clip(x[where], a[0], a[-1]) - a[0]) / sc
+                              for a, x, sc in zip(grids, xs, scale, strict=True)], axis=-1)
+            nodes = np.stack([(a[data[:, d]] - a[0]) / sc
+                              for d, (a, sc) in enumerate(zip(grids, scale, strict=True))],
+                             axis=-1)
+            nearest = np.argmin(((query[:, None, :] - nodes[None, :, :]) ** 2).sum(-1), axis=1)
+            values[where] = f[tuple(data[nearest].T)]
     return np.asarray(values, dtype=float), np.asarray(outside | missing, dtype=bool)

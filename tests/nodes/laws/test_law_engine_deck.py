@@ -69,11 +69,16 @@ def test_missing_corner_uses_the_valid_ones_and_is_flagged() -> None:
     assert outside
 
 
-def test_all_corners_missing_gives_nan() -> None:
-    table = np.full((2, 2), np.nan)
-    table[0, 0] = 1.0
-    value, outside = deck_interpolate([[0.0, 1.0], [0.0, 1.0]], table, [1.0, 1.0])
-    assert np.isnan(value) and outside
+def test_all_corners_missing_takes_the_nearest_data() -> None:
+    table = np.full((3, 3), np.nan)
+    table[0, 0], table[2, 0] = 1.0, 2.0
+    axes = [[0.0, 1.0, 2.0], [0.0, 10.0, 20.0]]
+    # (2, 20): the cell's corners (1..2, 10..20) are all empty; nearest data (2, 0) in scaled
+    # coordinates (distance 1) rather than (0, 0) (distance sqrt 2)
+    value, outside = deck_interpolate(axes, table, [np.array([2.0, 0.4, np.nan]),
+                                                    np.array([20.0, 18.0, 5.0])])
+    assert value[0] == 2.0 and value[1] == 1.0 and np.isnan(value[2])
+    assert outside.all()
 
 
 def test_single_value_axis_is_constant_along_it() -> None:
