@@ -26,8 +26,9 @@ with (builtin_deck_dir() / "cfm56_pycycle.csv").open() as _f:
 
 
 def at(alt_ft: float, mach: float, thrust_lbf: float, table: str) -> tuple[float, bool]:
-    value, outside = deck_interpolate(AXES, TABLES[table],
-                                      [alt_ft * FT_M, mach, thrust_lbf * LB_N])
+    # in SI units rounded as the deck's axes are (1e-3 m, 1e-3 N)
+    value, outside = deck_interpolate(AXES, TABLES[table], [round(alt_ft * FT_M, 3), mach,
+                                                           round(thrust_lbf * LB_N, 3)])
     return float(value), bool(outside)
 
 
@@ -58,7 +59,10 @@ def test_derivatives_match_finite_differences() -> None:
 @pytest.mark.parametrize("row", POINTS, ids=lambda r: f"{r['altitude_ft']:.0f}ft-M{r['mach']}-"
                          f"{r['thrust_lbf']:.0f}lbf")
 def test_reproduces_its_pycycle_points_at_the_grid_points(row) -> None:
-    point = [row["altitude_m"], row["mach"], row["thrust_N"]]
+    # the deck's axes hold the grid in SI units rounded to 1e-3 (m, N): query at those values
+    point = [float(axis[np.argmin(np.abs(axis - value))]) for axis, value in
+             zip(AXES, (row["altitude_m"], row["mach"], row["thrust_N"]), strict=True)]
+    assert np.allclose(point, [row["altitude_m"], row["mach"], row["thrust_N"]], atol=1e-3)
     sfc, outside = deck_interpolate(AXES, TABLES["shaft_sfc_kg_per_kWh"], point)
     ratio, outside_bleed = deck_interpolate(AXES, TABLES["bleed_fuel_ratio"], point)
     assert not outside and not outside_bleed
@@ -88,6 +92,9 @@ REFERENCES = [
     ("approach SL M 0.25", 0.0, 0.25, 3000.0, 0.207, (37.0, 61.0)),
     ("ground idle SL static", 0.0, 0.0, 2000.0, 0.229, (34.0, 38.0)),
 ]
+NOT_COVERED = {"ground idle SL static"}
+"""Points the shipped deck has no pyCycle data around: its Mach 0 line was not run (the run was
+cut short, docs/engine_decks.md); there the deck takes the M 0.25 line and flags the point."""
 SHAFT_BAND = 0.12
 """The deck's shaft sensitivity agrees with the REFERENCES figure within ±12 %: the figures there
 are secants over 0–250 hp at the same engine; the deck's are derivatives at 250 hp."""
@@ -102,7 +109,7 @@ range spans the ports and bleed levels."""
 def test_agrees_with_the_references_table(name, alt, mach, thrust, shaft, bleed) -> None:
     sfc, outside = at(alt, mach, thrust, "shaft_sfc_kg_per_kWh")
     ratio, _ = at(alt, mach, thrust, "bleed_fuel_ratio")
-    assert not outside, f"{name} lies outside the deck"
+    assert outside == (name in NOT_COVERED), f"{name}: out of range {outside}"
     assert sfc == pytest.approx(shaft, rel=SHAFT_BAND), name
     low, high = bleed
     assert (1 - BLEED_BAND) * low <= ratio * 3600 <= (1 + BLEED_BAND) * high, name
@@ -111,7 +118,8 @@ def test_agrees_with_the_references_table(name, alt, mach, thrust, shaft, bleed)
 def test_penalty_per_kw_rises_as_thrust_falls() -> None:
     """The table's physics (REFERENCES.md): more fuel per kW at low thrust than in cruise."""
     cruise, _ = at(35000.0, 0.8, 5500.0, "shaft_sfc_kg_per_kWh")
-    idle, _ = at(0.0, 0.0, 2000.0, "shaft_sfc_kg_per_kWh")
+    descent, _ = at(20000.0, 0.6, 1500.0, "shaft_sfc_kg_per_kWh")
     approach, _ = at(0.0, 0.25, 3000.0, "shaft_sfc_kg_per_kWh")
-    assert idle > approach > cruise
-    assert 1.15 <= idle / cruise <= 1.8
+    low, _ = at(0.0, 0.25, 1500.0, "shaft_sfc_kg_per_kWh")
+    assert low > approach > descent > cruise
+    assert 1.15 <= descent / cruise <= 1.35 and 1.35 <= approach / cruise <= 1.6

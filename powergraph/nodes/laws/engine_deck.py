@@ -129,16 +129,17 @@ def deck_interpolate(
                           np.nan)
     empty = (weight_sum <= 0) & np.all([~np.isnan(x) for x in xs], axis=0)
     if np.any(empty):  # no corner with data: the nearest point of the table that has data
-        values = np.array(values, dtype=float)
+        flat = np.array(values, dtype=float).reshape(-1)
         scale = [float(a[-1] - a[0]) or 1.0 for a in grids]
         data = np.argwhere(~np.isnan(f))
         if data.size:
-            where = np.nonzero(empty)
-            query = np.stack([(np.clip(x[where], a[0], a[-1]) - a[0]) / sc
+            where = np.flatnonzero(empty)
+            query = np.stack([(np.clip(x.reshape(-1)[where], a[0], a[-1]) - a[0]) / sc
                               for a, x, sc in zip(grids, xs, scale, strict=True)], axis=-1)
             nodes = np.stack([(a[data[:, d]] - a[0]) / sc
                               for d, (a, sc) in enumerate(zip(grids, scale, strict=True))],
                              axis=-1)
             nearest = np.argmin(((query[:, None, :] - nodes[None, :, :]) ** 2).sum(-1), axis=1)
-            values[where] = f[tuple(data[nearest].T)]
+            flat[where] = f[tuple(data[nearest].T)]
+        values = flat.reshape(shape)
     return np.asarray(values, dtype=float), np.asarray(outside | missing, dtype=bool)

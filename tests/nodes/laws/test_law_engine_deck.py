@@ -79,6 +79,8 @@ def test_all_corners_missing_takes_the_nearest_data() -> None:
                                                     np.array([20.0, 18.0, 5.0])])
     assert value[0] == 2.0 and value[1] == 1.0 and np.isnan(value[2])
     assert outside.all()
+    scalar, flagged = deck_interpolate(axes, table, [2.0, 20.0])  # a 0-d query too
+    assert scalar.shape == () and scalar == 2.0 and flagged
 
 
 def test_single_value_axis_is_constant_along_it() -> None:
