@@ -15,7 +15,7 @@ nodes:
       # idle 1 500 lbf, approach and landing 3 000 lbf
       phase: {taxi_out: 8896, takeoff: 88964, climb: 40034, cruise: 20017, descent: 6672,
               approach: 13345, landing: 13345, taxi_in: 8896}
-      transition_s: 120
+      transition_s: 30   # shorter than the 60 s take-off and landing phases
     references:
       thrust_N: >
         shared/REFERENCES.md, "Engine offtake sensitivities by operating point": the thrust per

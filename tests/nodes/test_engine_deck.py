@@ -125,3 +125,14 @@ def test_deck_files_are_not_read_as_library_files(write) -> None:
     path = write(ARCH.replace("offtake_deck: deck.yaml", "offtake_deck: lib/deck.yaml")
                  + "library: [lib]\n")
     assert pg.load(path).nodes["eng"].offtake_deck.endswith("deck.yaml")
+
+
+def test_shipped_example_uses_the_deck() -> None:
+    """examples/a320_engine_deck.yaml (docs/engine_decks.md): both engines on the shipped deck."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    arch = pg.load(root / "examples" / "a320_engine_deck.yaml")
+    for name in ("engine_1", "engine_2"):
+        assert arch.nodes[name].offtake_deck == "cfm56_pycycle"
+        assert arch.nodes[name].thrust_N is not None
