@@ -25,7 +25,10 @@ from powergraph.errors import Problem, SchemaError
 from powergraph.schema.yamlload import SourceMap, read_yaml
 
 LIBRARY_FORMAT = "powergraph-library/1"
-OTHER_LIBRARY_FORMATS = ("powergraph-mass-models/1",)  # data files beside the presets (sizing)
+OTHER_LIBRARY_FORMATS = (
+    "powergraph-mass-models/1",  # data files beside the presets (sizing)
+    "powergraph-engine-deck/1",  # engine decks (library/engine_decks/, schema.engine_deck)
+)
 
 
 @dataclass(frozen=True)
@@ -86,7 +89,7 @@ def _read_library_file(path: str, mtime: float) -> tuple[tuple[tuple[str, Preset
         problems.append(Problem(message, loc, *pos))
 
     if isinstance(data, dict) and data.get("format") in OTHER_LIBRARY_FORMATS:
-        return (), ()  # not presets: read by their own stage (powergraph.analysis.sizing)
+        return (), ()  # not presets: read by their own stage (sizing; the engines that name a deck)
     if not isinstance(data, dict) or data.get("format") != LIBRARY_FORMAT:
         bad(f"a library file starts with 'format: {LIBRARY_FORMAT}'", ("format",))
         raise SchemaError(problems)

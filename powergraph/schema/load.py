@@ -70,6 +70,9 @@ def _resolve_paths(data: Any, base_dir: Path) -> None:
     if isinstance(data, dict):
         if isinstance(data.get("csv"), str):
             data["csv"] = str(_resolved(base_dir / data["csv"]))
+        deck = data.get("offtake_deck")
+        if isinstance(deck, str) and ("/" in deck or deck.endswith((".yaml", ".yml"))):
+            data["offtake_deck"] = str(_resolved(base_dir / deck))  # a file, not a shipped name
         if isinstance(data.get("fmu"), str):  # an FMU node's file (not its start values)
             data["fmu"] = str(_resolved(base_dir / data["fmu"]))
         for key, value in data.items():
