@@ -85,6 +85,30 @@ class LazyVariables(Mapping[str, "Array"]):
         return name in self._names
 
 
+class WithVariables(Mapping[str, "Array"]):
+    """A node's variables with a few more (the solver's ``voltage_V``), without forming lazy
+    ones: the node's own take precedence."""
+
+    def __init__(self, variables: Mapping[str, Array], extra: Mapping[str, Array]):
+        self._variables = variables
+        self._extra = {k: v for k, v in extra.items() if k not in variables}
+
+    def __getitem__(self, name: str) -> Array:
+        if name in self._variables:
+            return self._variables[name]
+        return self._extra[name]
+
+    def __iter__(self) -> Iterator[str]:
+        yield from self._variables
+        yield from self._extra
+
+    def __len__(self) -> int:
+        return len(self._variables) + len(self._extra)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._variables or name in self._extra
+
+
 @dataclass
 class Flow:
     """What the backward pass gives for one node.
@@ -205,6 +229,9 @@ class Node:
     # The variable that is "the power of the node" when it is not the power drawn (sources:
     # delivered); e.g. an engine's shaft power offtake, its bleed being reported apart.
     power_variable: ClassVar[str | None] = None
+    # Whether the effort it imposes depends on its own flow (a cable's voltage drop): the
+    # network's voltages are then solved (powergraph.solver.voltages), with the two methods below.
+    drops_voltage: ClassVar[bool] = False
 
     def __init__(self, name: str, params: NodeParams):
         self.name = name
@@ -248,6 +275,15 @@ class Node:
                          upstream: Effort) -> Flow:
         """As :meth:`backward`, with the draws split by output domain (engines: shaft, bleed)."""
         return self.backward(ctx, total_W, upstream)
+
+    def load_voltage(self, upstream: Effort, flow: Flow) -> Array:
+        """For ``drops_voltage`` nodes: the output voltage given the feeder's effort and the
+        node's last flow."""
+        raise NotImplementedError
+
+    def check_solution(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> None:
+        """For ``drops_voltage`` nodes: raise a located error where the solved point is not
+        physical (a voltage collapse)."""
 
     def rating_W(self) -> float | None:
         """Rated output power, if the node has one."""

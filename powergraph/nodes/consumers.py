@@ -7,6 +7,7 @@ from typing import Any, ClassVar, Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
+from powergraph.errors import ModelError
 from powergraph.nodes.base import (
     ELECTRICAL,
     Effort,
@@ -28,15 +29,22 @@ from powergraph.schema.signals import Signal
 
 
 class LoadProfile(Strict):
-    """Exactly one of ``power_W`` and ``current_A`` (current at the feeding voltage)."""
+    """Exactly one of ``power_W`` (constant power, I = P/V), ``current_A`` (constant current,
+    P = V·I at the voltage the load sees) and ``resistance_ohm`` (constant impedance,
+    P = V²/R)."""
 
-    power_W: Signal | None = None
-    current_A: Signal | None = None
+    power_W: Signal | None = Field(None, description="constant power, W (I = P/V)")
+    current_A: Signal | None = Field(
+        None, description="constant current, A (P = V·I at the solved supply voltage)")
+    resistance_ohm: Signal | None = Field(
+        None, description="constant impedance, Ω (P = V²/R at the solved supply voltage; for "
+                          "AC the resistance per phase, line-to-neutral)")
 
     @model_validator(mode="after")
     def _one(self) -> LoadProfile:
-        if (self.power_W is None) == (self.current_A is None):
-            raise ValueError("give exactly one of 'power_W' and 'current_A'")
+        given = [v is not None for v in (self.power_W, self.current_A, self.resistance_ohm)]
+        if sum(given) != 1:
+            raise ValueError("give exactly one of 'power_W', 'current_A' and 'resistance_ohm'")
         return self
 
 
@@ -59,7 +67,8 @@ class ElectricalConsumer(ElectricalInput, Node):
 
 @register
 class Load(ElectricalConsumer):
-    """P = profile power, or V_feed·I for a current profile. Uncertainty acts on the current."""
+    """P = profile power; V·I for a current profile; V²/R for a resistance profile (V the
+    solved supply voltage). Uncertainty acts on the current."""
 
     type_name = "load"
     Params = LoadParams
@@ -75,6 +84,14 @@ class Load(ElectricalConsumer):
             voltage = voltage_of(self, upstream)
             current = ctx.uncertain_flow(
                 self.name, ctx.signal((*loc, "current_A"), profile.current_A).value)
+            power = product(voltage, current)
+        elif profile.resistance_ohm is not None:
+            voltage = voltage_of(self, upstream)
+            resistance = ctx.signal((*loc, "resistance_ohm"), profile.resistance_ohm).value
+            if np.any(np.asarray(resistance) <= 0):
+                raise ModelError("the resistance must be > 0 at every time",
+                                 (*loc, "resistance_ohm"))
+            current = ctx.uncertain_flow(self.name, np.asarray(voltage) / resistance)
             power = product(voltage, current)
         else:
             power = ctx.signal((*loc, "power_W"), profile.power_W).value

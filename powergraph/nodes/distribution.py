@@ -30,6 +30,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
+from powergraph.errors import ModelError
 from powergraph.nodes.base import (
     ELECTRICAL,
     ELECTRICAL_AC,
@@ -87,11 +88,12 @@ class ContactorParams(FedParams):
 class Cable(Node):
     """Resistive feeder: P_out = m·(V·I − R·I²) solved for I; loss m·R·I², drop R·I.
 
-    V is the source-end voltage (the feeder's effort), which also passes on unchanged to the
-    consumers: the forward pass runs before currents are known, so the drop is reported, not fed
-    forward. Variables: ``current_A`` (line current), ``voltage_drop_V``, ``load_voltage_V``,
-    ``drop_fraction`` and ``drop_exceeded`` (1 where the drop exceeds ``max_drop_fraction`` of
-    V). ``phases: 3`` accepts AC feeders only. A demand above m·V²/(4R) is refused.
+    V is the source-end voltage (the feeder's effort); the consumers behind the cable see the
+    load-end voltage V − R·I, found by the network's voltage solve
+    (:mod:`powergraph.solver.voltages`). Variables: ``current_A`` (line current),
+    ``voltage_drop_V``, ``load_voltage_V``, ``drop_fraction`` and ``drop_exceeded`` (1 where
+    the drop exceeds ``max_drop_fraction`` of V). ``phases: 3`` accepts AC feeders only. A
+    demand above m·V²/(4R) at the solution is a voltage collapse: a located error with its time.
     """
 
     type_name = "cable"
@@ -104,10 +106,33 @@ class Cable(Node):
     def input_domains(self) -> tuple[str, ...]:
         return (ELECTRICAL_AC,) if self.params.phases == 3 else ELECTRICAL
 
+    drops_voltage = True
+
+    def load_voltage(self, upstream: Effort, flow: Flow) -> np.ndarray:
+        """V − R·I: the voltage the consumers behind the cable see, given its last flow."""
+        return np.asarray(voltage_of(self, upstream) - flow.variables["voltage_drop_V"])
+
+    def check_solution(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> None:
+        """A located error where the solved demand exceeds what the cable can carry."""
+        p = self.params
+        voltage = np.asarray(voltage_of(self, upstream), dtype=float)
+        r = p.total_resistance_ohm
+        most = p.phases * voltage * voltage / (4.0 * r) if r > 0 else np.inf
+        over = np.broadcast_to(np.asarray(output_W) > most, ctx.shape)
+        if np.any(over):
+            k = np.unravel_index(int(np.argmax(over)), over.shape)
+            demand = float(np.broadcast_to(output_W, ctx.shape)[k])
+            limit = float(np.broadcast_to(most, ctx.shape)[k])
+            raise ModelError(
+                f"voltage collapse at t = {ctx.time_s[k[-1]]:g} s: the cable cannot deliver "
+                f"{demand:.6g} W at its load end: at most m·V²/(4R) = {limit:.6g} W (half the "
+                "voltage dropped in the cable); use a thicker or shorter cable, or less load",
+                self.loc)
+
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params
         voltage = voltage_of(self, upstream)
-        flow = cable_flow(output_W, voltage, p.total_resistance_ohm, p.phases)
+        flow = cable_flow(output_W, voltage, p.total_resistance_ohm, p.phases, limit=True)
         exceeded = np.abs(flow.drop_fraction) > p.max_drop_fraction
         variables = {
             "current_A": as_array(ctx, flow.current_A),

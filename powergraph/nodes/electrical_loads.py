@@ -84,7 +84,9 @@ class EcsCompressor(ElectricalConsumer):
                                  p.drive_efficiency)
         voltage = voltage_of(self, upstream)
         current = ctx.uncertain_flow(self.name, state.electrical_power_W / voltage)
-        power = as_array(ctx, voltage * current)
+        # constant power: exactly the demand at whatever voltage the network solves for
+        power = as_array(ctx, voltage * current if ctx.has_flow_uncertainty(self.name)
+                         else state.electrical_power_W)
         variables = {
             "current_A": as_array(ctx, current),
             "mass_flow_kg_per_s": as_array(ctx, mdot),
@@ -167,4 +169,5 @@ class IceProtection(ElectricalConsumer):
             "active_zone": as_array(ctx, state.active_zone),
             "heater_power_W": as_array(ctx, state.power_W),
         }
-        return Flow(as_array(ctx, voltage * current), variables=variables)
+        power = voltage * current if ctx.has_flow_uncertainty(self.name) else state.power_W
+        return Flow(as_array(ctx, power), variables=variables)

@@ -14,11 +14,21 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from powergraph.errors import ModelError
-from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite, as_array
+from powergraph.nodes.base import (
+    Effort,
+    Flow,
+    Node,
+    SolveContext,
+    WithVariables,
+    all_finite,
+    as_array,
+)
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.result import NodeResult, Result, Violation
+from powergraph.solver.voltages import plan as plan_voltages
+from powergraph.solver.voltages import solve_voltages
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -44,6 +54,9 @@ class Network:
                             for n in self.order}
         self.edge_domain = {e: self.graph.edges[e].get("domain", "") for e in self.graph.edges}
         self.shares: dict[str, dict[str, Any]] = {}
+        self.imposed: dict[str, Effort] = {}  # the efforts of the last forward pass
+        self.voltage_plan = plan_voltages(self)
+        self.voltage_sweeps = 0  # sweeps of the last solve's voltage solve
 
     def _consumers_first(self) -> list[str]:
         """Every node after all its consumers, siblings one after another: the post-order of a
@@ -106,14 +119,27 @@ class Network:
             upstream = imposed[feeders[0]] if feeders else {}
             received[name] = upstream
             imposed[name] = self.nodes[name].output_effort(ctx, upstream)
+        self.imposed = imposed
         return received
 
     def backward(self, ctx: SolveContext, received: dict[str, Effort],
-                 limits: dict[str, Array], first_pass: bool) -> _Pass:
+                 limits: dict[str, Array], first_pass: bool, previous: _Pass | None = None,
+                 only: set[str] | None = None, same_inputs: bool = False) -> _Pass:
+        """The backward pass; with ``previous`` and ``only``, the nodes not in ``only`` keep
+        their flows of ``previous`` (their inputs did not change), and with ``same_inputs``
+        so do those of ``only`` whose consumers draw exactly what they drew in ``previous``
+        (their received efforts being those of ``previous``)."""
         out = _Pass()
         for name in self.backward_order:
             node = self.nodes[name]
+            if only is not None and name not in only:
+                self._keep(name, previous, only, out)
+                continue
             outputs = out.draws.pop(name, {})
+            if same_inputs and _same(outputs, previous.domain_outputs[name]):  # type: ignore[union-attr]
+                self._keep(name, previous, only, out)
+                continue
+            out.domain_outputs[name] = outputs
             output = _total(list(outputs.values()), ctx.zero)
             try:
                 if node.dynamic:
@@ -136,6 +162,23 @@ class Network:
             for feeder in self.feeders[name]:  # into the feeders' running sums, while hot
                 out.draw(feeder, self.edge_domain[(feeder, name)], out.edges[(feeder, name)])
         return out
+
+    def _keep(self, name: str, previous: _Pass | None, only: set[str] | None,
+              out: _Pass) -> None:
+        """Node ``name`` keeps its flow of ``previous``; its edges go into the sums of the
+        feeders evaluated again."""
+        assert previous is not None and only is not None
+        out.draws.pop(name, None)
+        out.flows[name] = previous.flows[name]
+        out.outputs[name] = previous.outputs[name]
+        out.domain_outputs[name] = previous.domain_outputs[name]
+        if name in previous.unserved:
+            out.unserved[name] = previous.unserved[name]
+        for feeder in self.feeders[name]:
+            edge = previous.edges[(feeder, name)]
+            out.edges[(feeder, name)] = edge
+            if feeder in only:
+                out.draw(feeder, self.edge_domain[(feeder, name)], edge)
 
     def _split(self, name: str, input_W: Array, limits: dict[str, Array], out: _Pass) -> None:
         shares = self.shares[name]
@@ -168,6 +211,7 @@ class _Pass:
     def __init__(self) -> None:
         self.flows: dict[str, Flow] = {}
         self.outputs: dict[str, Array] = {}
+        self.domain_outputs: dict[str, dict[str, Array]] = {}  # the draws by output domain
         self.edges: dict[tuple[str, str], Array] = {}
         self.unserved: dict[str, Array] = {}
         # per feeder and output domain: the running sum of its consumers' draws so far
@@ -185,6 +229,11 @@ class _Pass:
         else:
             sums[domain] = np.add(total, power)
             self._owned.add((feeder, domain))
+
+
+def _same(a: dict[str, Array], b: dict[str, Array]) -> bool:
+    """Whether two nodes' draws by domain are the same values."""
+    return a.keys() == b.keys() and all(a[k] is b[k] or np.array_equal(a[k], b[k]) for k in a)
 
 
 def _total(arrays: list[Array], zero: Array) -> Array:
@@ -205,25 +254,48 @@ def solve_network(network: Network, ctx: SolveContext) -> Result:
         network.evaluate_shares(ctx)
         received = network.efforts(ctx)
         first = network.backward(ctx, received, {}, first_pass=True)
+        if network.voltage_plan is not None:
+            first, network.voltage_sweeps = solve_voltages(
+                network, ctx, network.voltage_plan, received, network.imposed, first)
         limits = {name: flow.supply_ratio for name, flow in first.flows.items()
                   if flow.supply_ratio is not None and network.nodes[name].role == "source"
                   and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
         final = network.backward(ctx, received, limits, first_pass=False) if limits else first
-    return _result(network, ctx, final, first, limits)
+    return _result(network, ctx, final, first, limits, received)
+
+
+def _voltage(network: Network, ctx: SolveContext, name: str,
+             received: dict[str, Effort]) -> Array | None:
+    """The voltage an electrical node sees at its input; a node fed otherwise (a generator, a
+    battery): the voltage at its output."""
+    info = network.graph.nodes[name]
+    domain = info.get("input_domain")
+    if domain is not None and domain.startswith("electrical"):
+        effort = received.get(name, {})
+    elif any(d.startswith("electrical") for d in info.get("output_domains", ())):
+        effort = network.imposed.get(name, {})
+    else:
+        return None
+    voltage = effort.get("voltage_V")
+    return None if voltage is None else as_array(ctx, voltage)
 
 
 def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
-            limits: dict[str, Array]) -> Result:
+            limits: dict[str, Array], received: dict[str, Effort] | None = None) -> Result:
     nodes: dict[str, NodeResult] = {}
     for name in network.order:
         node, flow = network.nodes[name], final.flows[name]
+        variables = flow.variables
+        voltage = None if received is None else _voltage(network, ctx, name, received)
+        if voltage is not None and "voltage_V" not in variables:
+            variables = WithVariables(variables, {"voltage_V": voltage})
         nodes[name] = NodeResult(
             type=node.type_name, role=node.role,
             input_W=as_array(ctx, flow.input_W),
             output_W=as_array(ctx, final.outputs[name]),
             loss_W=as_array(ctx, flow.loss_W),
             dissipated_W=as_array(ctx, flow.dissipated_W),
-            variables=flow.variables,
+            variables=variables,
             power_variable=node.power_variable,
             input_domain=network.graph.nodes[name].get("input_domain"),
             output_domains=tuple(network.graph.nodes[name].get("output_domains", ())),

@@ -43,7 +43,8 @@ def test_dc_cable_in_a_network_by_hand(write):
     assert i[-1] == pytest.approx(55.87, abs=0.01) and r * i[-1] ** 2 == pytest.approx(64.30, abs=0.01)
     np.testing.assert_array_equal(result.variable("cab", "drop_exceeded"), (r * i / 28 > 0.02) * 1.0)
     assert result.variable("cab", "drop_exceeded")[0] == 0 and result.variable("cab", "drop_exceeded")[-1] == 1
-    # the consumers see the source-end voltage (the drop is reported, not fed forward)
+    # a constant-power load behind one cable: the quadratic is exact, the load sees V − R·I
+    np.testing.assert_allclose(result.variable("ld", "voltage_V"), 28 - r * i, rtol=RTOL)
     assert np.abs(result.energy_balance_W()).max() <= 1e-9 * 1700
 
 
@@ -105,24 +106,28 @@ nodes:
 
 def test_28vdc_tru_chain_by_hand(write):
     result = pg.solve(pg.load(write(TRU_CHAIN)))
-    # DC bus: 60 A × 28 V + 2000 W = 3680 W
-    p_dc = 60 * 28 + 2000.0
-    np.testing.assert_allclose(result.power("dc_bus"), p_dc, rtol=RTOL)
-    # cable 5 mΩ: I = (28 − sqrt(784 − 4·0.005·3680))/(2·0.005) = (28 − 26.653330)/0.01 = 134.667 A
-    i = (28 - math.sqrt(784 - 4 * 0.005 * p_dc)) / 0.01
-    assert i == pytest.approx(134.667, abs=1e-3)
-    loss = 0.005 * i**2  # 90.68 W
-    assert loss == pytest.approx(90.68, abs=0.01)
-    np.testing.assert_allclose(result.power("tru_cable"), p_dc + loss, rtol=RTOL)
-    # TRU: P_in = P_out + 150 W + 0.08·P_out = 1.08·3770.68 + 150 = 4222.33 W
+    # the DC bus sits at the cable's load end V_L = 28 − R·I with I = 60 A + 2000 W / V_L:
+    # V_L² − (28 − 60·R)·V_L + 2000·R = 0, V_L = (27.7 + sqrt(27.7² − 40))/2 = 27.3342 V
+    r = 0.005
+    v_load = (28 - 60 * r + math.sqrt((28 - 60 * r) ** 2 - 4 * 2000 * r)) / 2
+    assert v_load == pytest.approx(27.3342, abs=1e-4)
+    i = 60 + 2000 / v_load  # 133.169 A
+    p_dc = 60 * v_load + 2000.0  # the avionics draw 60 A at the solved voltage
+    np.testing.assert_allclose(result.power("dc_bus"), p_dc, rtol=1e-10)
+    np.testing.assert_allclose(result.variable("dc_bus", "voltage_V"), v_load, rtol=1e-10)
+    np.testing.assert_allclose(result.variable("tru_cable", "current_A"), i, rtol=1e-10)
+    loss = r * i**2  # 88.67 W
+    assert loss == pytest.approx(88.67, abs=0.01)
+    np.testing.assert_allclose(result.power("tru_cable"), p_dc + loss, rtol=1e-10)
+    # TRU: P_in = P_out + 150 W + 0.08·P_out = 1.08·3728.72 + 150 = 4177.02 W
     tru_in = 1.08 * (p_dc + loss) + 150
-    assert tru_in == pytest.approx(4222.33, abs=0.01)
-    np.testing.assert_allclose(result.power("tru"), tru_in, rtol=RTOL)
-    np.testing.assert_allclose(result.variable("tru", "current_A"), (p_dc + loss) / 28, rtol=RTOL)
-    # IDG at 4.7 % load: below the map's first point (0.1), clamped η = 0.55 → 7676.97 W shaft
-    np.testing.assert_allclose(result.power("idg"), tru_in / 0.55, rtol=RTOL)
-    assert result.power("eng")[0] == pytest.approx(7676.97, abs=0.01)
-    assert result.fuel_kg()["eng"] == pytest.approx(0.14 * tru_in / 0.55 / 3.6e6 * 10, rel=1e-12)
+    assert tru_in == pytest.approx(4177.02, abs=0.01)
+    np.testing.assert_allclose(result.power("tru"), tru_in, rtol=1e-10)
+    np.testing.assert_allclose(result.variable("tru", "current_A"), (p_dc + loss) / 28, rtol=1e-10)
+    # IDG at 4.6 % load: below the map's first point (0.1), clamped η = 0.55 → 7594.57 W shaft
+    np.testing.assert_allclose(result.power("idg"), tru_in / 0.55, rtol=1e-10)
+    assert result.power("eng")[0] == pytest.approx(7594.57, abs=0.01)
+    assert result.fuel_kg()["eng"] == pytest.approx(0.14 * tru_in / 0.55 / 3.6e6 * 10, rel=1e-10)
     assert result.violations == []
     assert np.abs(result.energy_balance_W()).max() <= 1e-9 * 8000
 

@@ -100,6 +100,8 @@ def cable_flow(
     voltage_V: ArrayLike,
     resistance_ohm: ArrayLike,
     phases: int = 1,
+    *,
+    limit: bool = False,
 ) -> CableFlow:
     """Current, loss and voltage drop of a cable delivering ``output_W`` at its load end.
 
@@ -119,6 +121,11 @@ def cable_flow(
         R ≥ 0: loop resistance (m = 1) or one phase conductor's resistance (m = 3) [Ω].
     phases : {1, 3}
         m: 1 for DC and single-phase AC, 3 for a balanced three-phase feeder.
+    limit : bool
+        Where the demand exceeds m·V²/(4R): refuse it (False), or (True, an iterate of the
+        network's voltage solve) carry the current of the maximum power point, I = V/(2R),
+        so that the drop fraction is exactly 1/2 there; the energy balance then does not close
+        and the caller must not accept such a point as a solution.
 
     Returns
     -------
@@ -142,7 +149,13 @@ def cable_flow(
         raise ValueError("the cable resistance must be >= 0")
     p = p_out / phases
     disc = v * v - 4.0 * r * p
-    if np.any(disc < 0):
+    if limit:
+        over = disc < 0
+        if np.any(over):
+            current = np.where(over, v / np.where(r > 0, 2.0 * r, np.inf),
+                               2.0 * p / (v + np.sqrt(np.maximum(disc, 0.0))))
+            return _flow(p_out, v, r, current, phases)
+    elif np.any(disc < 0):
         bad = np.broadcast_to(disc < 0, np.broadcast_shapes(disc.shape, p.shape))
         k = np.unravel_index(int(np.argmax(bad)), bad.shape)
         p_max = np.broadcast_to(phases * v * v / np.where(r > 0, 4.0 * r, np.inf), bad.shape)[k]
@@ -150,7 +163,11 @@ def cable_flow(
             f"the cable cannot deliver {np.broadcast_to(p_out, bad.shape)[k]:.6g} W: at most "
             f"m·V²/(4R) = {p_max:.6g} W (half the voltage dropped in the cable); "
             "use a thicker or shorter cable")
-    current = 2.0 * p / (v + np.sqrt(disc))
+    return _flow(p_out, v, r, 2.0 * p / (v + np.sqrt(disc)), phases)
+
+
+def _flow(p_out: FloatArray, v: FloatArray, r: FloatArray, current: FloatArray,
+          phases: int) -> CableFlow:
     drop = r * current
     loss = phases * r * current * current
     return CableFlow(
