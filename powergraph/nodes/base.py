@@ -91,22 +91,25 @@ class WithVariables(Mapping[str, "Array"]):
 
     def __init__(self, variables: Mapping[str, Array], extra: Mapping[str, Array]):
         self._variables = variables
-        self._extra = {k: v for k, v in extra.items() if k not in variables}
+        self._extra = extra
+        self._names = [k for k in extra if k not in variables]
 
     def __getitem__(self, name: str) -> Array:
         if name in self._variables:
             return self._variables[name]
+        if name not in self._names:
+            raise KeyError(name)
         return self._extra[name]
 
     def __iter__(self) -> Iterator[str]:
         yield from self._variables
-        yield from self._extra
+        yield from self._names
 
     def __len__(self) -> int:
-        return len(self._variables) + len(self._extra)
+        return len(self._variables) + len(self._names)
 
     def __contains__(self, name: object) -> bool:
-        return name in self._variables or name in self._extra
+        return name in self._variables or name in self._names
 
 
 @dataclass
@@ -127,6 +130,21 @@ class Flow:
     # demand the node cannot pass upstream (an open contactor): input = output + loss +
     # dissipated − unserved; reported as an "unserved" violation
     unserved_W: Array | float = 0.0
+    # AC: the reactive power drawn from the feeders [var] (lagging > 0); None: the node's own
+    # (from a ``power_factor`` parameter) plus what its consumers draw (buses pass it on)
+    reactive_var: Array | float | None = None
+
+
+def reactive_power(power_W: Array | float, power_factor: float | None,
+                   kind: str = "lagging") -> Array | float:
+    r"""Q = P·tan(acos(pf)), negative when leading [var]; 0.0 at unity power factor.
+
+    .. math:: Q = \pm P\,\frac{\sqrt{1 - \mathrm{pf}^2}}{\mathrm{pf}}
+    """
+    if power_factor is None or power_factor == 1.0:
+        return 0.0
+    tan_phi = math.sqrt(1.0 - power_factor * power_factor) / power_factor
+    return (tan_phi if kind == "lagging" else -tan_phi) * np.asarray(power_W)
 
 
 class Ambient(NamedTuple):
@@ -281,9 +299,32 @@ class Node:
         node's last flow."""
         raise NotImplementedError
 
-    def check_solution(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> None:
+    def check_solution(self, ctx: SolveContext, output_W: Array, output_var: Array | float,
+                       upstream: Effort) -> None:
         """For ``drops_voltage`` nodes: raise a located error where the solved point is not
         physical (a voltage collapse)."""
+
+    # Whether its backward pass needs the reactive power its consumers draw (AC cables,
+    # contactors): the solver then calls backward_ac instead of backward.
+    uses_reactive: ClassVar[bool] = False
+
+    def backward_ac(self, ctx: SolveContext, output_W: Array, output_var: Array | float,
+                    upstream: Effort) -> Flow:
+        """As :meth:`backward`, knowing the reactive power the consumers draw [var]."""
+        raise NotImplementedError
+
+    def reactive_input(self, flow: Flow, output_var: Array | float) -> Array | float:
+        """Reactive power drawn from the feeders [var] (AC-fed nodes): the flow's, or the
+        node's own at its ``power_factor`` plus what its consumers draw."""
+        if flow.reactive_var is not None:
+            return flow.reactive_var
+        own = reactive_power(flow.input_W, getattr(self.params, "power_factor", None),
+                             getattr(self.params, "power_factor_type", "lagging"))
+        if isinstance(own, float) and own == 0.0:
+            return output_var
+        if isinstance(output_var, float) and output_var == 0.0:
+            return own
+        return own + output_var
 
     def rating_W(self) -> float | None:
         """Rated output power, if the node has one."""

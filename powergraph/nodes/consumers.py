@@ -67,8 +67,9 @@ class ElectricalConsumer(ElectricalInput, Node):
 
 @register
 class Load(ElectricalConsumer):
-    """P = profile power; V·I for a current profile; V²/R for a resistance profile (V the
-    solved supply voltage). Uncertainty acts on the current."""
+    """P = profile power; V·I·pf for a current profile; V²/R for a resistance profile (V the
+    solved supply voltage, pf the power factor on AC). On AC it also draws Q = P·tan(acos(pf))
+    (lagging unless ``power_factor_type: leading``). Uncertainty acts on the current."""
 
     type_name = "load"
     Params = LoadParams
@@ -79,12 +80,17 @@ class Load(ElectricalConsumer):
         loc = (*self.loc, "profile")
         voltage = upstream.get("voltage_V")
         uncertain = ctx.has_flow_uncertainty(self.name)
+        # on AC the current is the apparent one: P = V·I·pf
+        pf = self.params.power_factor if "phases" in upstream else None
+        factor = 1.0 if pf is None else pf
         current: np.ndarray | None
         if profile.current_A is not None:
             voltage = voltage_of(self, upstream)
             current = ctx.uncertain_flow(
                 self.name, ctx.signal((*loc, "current_A"), profile.current_A).value)
             power = product(voltage, current)
+            if factor != 1.0:
+                power = power * factor
         elif profile.resistance_ohm is not None:
             voltage = voltage_of(self, upstream)
             resistance = ctx.signal((*loc, "resistance_ohm"), profile.resistance_ohm).value
@@ -92,16 +98,19 @@ class Load(ElectricalConsumer):
                 raise ModelError("the resistance must be > 0 at every time",
                                  (*loc, "resistance_ohm"))
             current = ctx.uncertain_flow(self.name, np.asarray(voltage) / resistance)
-            power = product(voltage, current)
+            power = product(voltage, current)  # the resistance's power: V·I at unity
         else:
             power = ctx.signal((*loc, "power_W"), profile.power_W).value
             if voltage is None:
                 return Flow(as_array(ctx, power))
             if not uncertain:  # the current is formed only when asked for
                 return Flow(as_array(ctx, power), variables=LazyVariables(
-                    ["current_A"], lambda: {"current_A": as_array(ctx, power / voltage)}))
-            current = ctx.uncertain_flow(self.name, power / voltage)
+                    ["current_A"],
+                    lambda: {"current_A": as_array(ctx, power / (voltage * factor))}))
+            current = ctx.uncertain_flow(self.name, power / (voltage * factor))
             power = product(voltage, current)
+            if factor != 1.0:
+                power = power * factor
         variables = {"current_A": as_array(ctx, current)} if current is not None else {}
         return Flow(as_array(ctx, power), variables=variables)
 

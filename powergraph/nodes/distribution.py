@@ -25,7 +25,7 @@ Two ways to change who feeds what during a flight:
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
@@ -43,7 +43,7 @@ from powergraph.nodes.base import (
     register,
     voltage_of,
 )
-from powergraph.nodes.laws.distribution import cable_flow, cable_resistance
+from powergraph.nodes.laws.distribution import ac_cable_flow, cable_flow, cable_resistance
 from powergraph.schema.nodes import FedParams
 from powergraph.schema.signals import Signal
 
@@ -66,11 +66,28 @@ class CableParams(FedParams):
         0.05, gt=0, lt=1, description="voltage drop / source voltage above which the cable is "
                                       "flagged (variable drop_exceeded)")
     rating_W: PositiveFloat | None = Field(None, description="rated output power, W")
+    reactance_ohm: NonNegativeFloat | None = Field(
+        None, description="AC series reactance X = 2πfL, Ω (per phase conductor for phases: 3, "
+                          "the loop for single phase); ignored on DC")
+    reactance_ohm_per_m: NonNegativeFloat | None = Field(
+        None, description="AC reactance per metre of conductor path, Ω/m (with length_m)")
 
     @model_validator(mode="after")
     def _resistance(self) -> CableParams:
         cable_resistance(self.resistance_ohm, self.length_m, self.resistance_ohm_per_m)
+        if self.reactance_ohm is not None and self.reactance_ohm_per_m is not None:
+            raise ValueError("give either reactance_ohm or reactance_ohm_per_m with length_m")
+        if self.reactance_ohm_per_m is not None and self.length_m is None:
+            raise ValueError("reactance_ohm_per_m needs length_m")
         return self
+
+    @property
+    def total_reactance_ohm(self) -> float:
+        if self.reactance_ohm is not None:
+            return float(self.reactance_ohm)
+        if self.reactance_ohm_per_m is not None and self.length_m is not None:
+            return float(self.reactance_ohm_per_m * self.length_m)
+        return 0.0
 
     @property
     def total_resistance_ohm(self) -> float:
@@ -107,32 +124,69 @@ class Cable(Node):
         return (ELECTRICAL_AC,) if self.params.phases == 3 else ELECTRICAL
 
     drops_voltage = True
+    uses_reactive = True
 
     def load_voltage(self, upstream: Effort, flow: Flow) -> np.ndarray:
         """V − R·I: the voltage the consumers behind the cable see, given its last flow."""
         return np.asarray(voltage_of(self, upstream) - flow.variables["voltage_drop_V"])
 
-    def check_solution(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> None:
+    def check_solution(self, ctx: SolveContext, output_W: np.ndarray, output_var: Any,
+                       upstream: Effort) -> None:
         """A located error where the solved demand exceeds what the cable can carry."""
         p = self.params
         voltage = np.asarray(voltage_of(self, upstream), dtype=float)
-        r = p.total_resistance_ohm
-        most = p.phases * voltage * voltage / (4.0 * r) if r > 0 else np.inf
-        over = np.broadcast_to(np.asarray(output_W) > most, ctx.shape)
-        if np.any(over):
-            k = np.unravel_index(int(np.argmax(over)), over.shape)
-            demand = float(np.broadcast_to(output_W, ctx.shape)[k])
+        r, x = p.total_resistance_ohm, self._reactance(upstream)
+        if self._uses_ac_law(output_var, upstream):
+            m = p.phases
+            a = (r * np.asarray(output_W) + x * np.asarray(output_var)) / m
+            b = (x * np.asarray(output_W) - r * np.asarray(output_var)) / m
+            half = voltage * voltage - 2 * a
+            over = np.broadcast_to(half * half - 4 * (a * a + b * b) < 0, ctx.shape)
+            most = None
+        else:
+            most = p.phases * voltage * voltage / (4.0 * r) if r > 0 else np.inf
+            over = np.broadcast_to(np.asarray(output_W) > most, ctx.shape)
+        if not np.any(over):
+            return
+        k = np.unravel_index(int(np.argmax(over)), over.shape)
+        demand = float(np.broadcast_to(output_W, ctx.shape)[k])
+        at = f"voltage collapse at t = {ctx.time_s[k[-1]]:g} s: the cable cannot deliver "
+        if most is None:
+            reactive = float(np.broadcast_to(output_var, ctx.shape)[k])
+            message = (f"{at}{demand:.6g} W and {reactive:.6g} var at its load end: no load-end "
+                       "voltage carries them")
+        else:
             limit = float(np.broadcast_to(most, ctx.shape)[k])
-            raise ModelError(
-                f"voltage collapse at t = {ctx.time_s[k[-1]]:g} s: the cable cannot deliver "
-                f"{demand:.6g} W at its load end: at most m·V²/(4R) = {limit:.6g} W (half the "
-                "voltage dropped in the cable); use a thicker or shorter cable, or less load",
-                self.loc)
+            message = (f"{at}{demand:.6g} W at its load end: at most m·V²/(4R) = {limit:.6g} W "
+                       "(half the voltage dropped in the cable)")
+        raise ModelError(f"{message}; use a thicker or shorter cable, or less load", self.loc)
+
+    def _reactance(self, upstream: Effort) -> float:
+        return self.params.total_reactance_ohm if "phases" in upstream else 0.0
+
+    def _uses_ac_law(self, output_var: Any, upstream: Effort) -> bool:
+        if "phases" not in upstream:
+            return False
+        no_q = isinstance(output_var, float) and output_var == 0.0
+        return self._reactance(upstream) > 0 or not (no_q or not np.any(output_var))
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        return self.backward_ac(ctx, output_W, 0.0, upstream)
+
+    def backward_ac(self, ctx: SolveContext, output_W: np.ndarray, output_var: Any,
+                    upstream: Effort) -> Flow:
         p = self.params
         voltage = voltage_of(self, upstream)
-        flow = cable_flow(output_W, voltage, p.total_resistance_ohm, p.phases, limit=True)
+        reactive: Any = output_var
+        extra = {}
+        if self._uses_ac_law(output_var, upstream):
+            ac = ac_cable_flow(output_W, output_var, voltage, p.total_resistance_ohm,
+                               self._reactance(upstream), p.phases, limit=True)
+            flow: Any = ac
+            reactive = as_array(ctx, ac.input_var)
+            extra["reactive_loss_var"] = as_array(ctx, ac.reactive_loss_var)
+        else:
+            flow = cable_flow(output_W, voltage, p.total_resistance_ohm, p.phases, limit=True)
         exceeded = np.abs(flow.drop_fraction) > p.max_drop_fraction
         variables = {
             "current_A": as_array(ctx, flow.current_A),
@@ -140,8 +194,10 @@ class Cable(Node):
             "load_voltage_V": as_array(ctx, flow.load_voltage_V),
             "drop_fraction": as_array(ctx, flow.drop_fraction),
             "drop_exceeded": as_array(ctx, exceeded.astype(float)),
+            **extra,
         }
-        return Flow(as_array(ctx, flow.input_W), as_array(ctx, flow.loss_W), variables=variables)
+        return Flow(as_array(ctx, flow.input_W), as_array(ctx, flow.loss_W), variables=variables,
+                    reactive_var=reactive)
 
 
 @register
@@ -161,7 +217,13 @@ class Contactor(Node):
     output_domain = SAME_AS_INPUT
     params: ContactorParams
 
+    uses_reactive = True
+
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
+        return self.backward_ac(ctx, output_W, 0.0, upstream)
+
+    def backward_ac(self, ctx: SolveContext, output_W: np.ndarray, output_var: Any,
+                    upstream: Effort) -> Flow:
         closed = ctx.signal((*self.loc, "closed"), self.params.closed).value >= CLOSED_THRESHOLD
         passed = np.where(closed, output_W, 0.0)
         unserved = np.where(closed, 0.0, output_W)
@@ -169,4 +231,7 @@ class Contactor(Node):
                      "unserved_W": as_array(ctx, unserved)}
         if "voltage_V" in upstream:
             variables["current_A"] = as_array(ctx, passed / upstream["voltage_V"])
-        return Flow(as_array(ctx, passed), variables=variables, unserved_W=as_array(ctx, unserved))
+        reactive = output_var if isinstance(output_var, float) and output_var == 0.0 else \
+            as_array(ctx, np.where(closed, output_var, 0.0))
+        return Flow(as_array(ctx, passed), variables=variables, unserved_W=as_array(ctx, unserved),
+                    reactive_var=reactive)

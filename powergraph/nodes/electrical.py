@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import Field, field_validator
+from pydantic import Field, PositiveFloat, field_validator
 
 from powergraph.errors import ModelError
 from powergraph.nodes.base import (
@@ -17,6 +17,7 @@ from powergraph.nodes.base import (
     Node,
     SolveContext,
     constant_of,
+    reactive_power,
     register,
     supply_domains,
 )
@@ -37,6 +38,10 @@ class GeneratorParams(FedParams, EfficiencyParams):
     voltage_V: Signal = Field(description="output voltage, V (RMS line-to-neutral for AC)")
     kind: Literal["ac", "dc"] = Field("ac", description="alternating or direct current output")
     frequency_Hz: Signal | None = Field(None, description="AC frequency, Hz (e.g. 400, or 360-800 wild)")
+    phases: Literal[1, 3] = Field(3, description="AC: three-phase (line voltage √3·voltage_V) "
+                                                 "or single-phase")
+    rating_VA: PositiveFloat | None = Field(
+        None, description="rated apparent output power, VA (checked against √(P² + Q²))")
 
     _voltage = field_validator("voltage_V")(_positive_voltage)
 
@@ -47,6 +52,12 @@ class ConverterParams(FedParams, EfficiencyParams):
     input: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
     output: Literal["ac", "dc"] = Field("dc", description="kind of current it delivers")
     frequency_Hz: Signal | None = Field(None, description="AC output frequency, Hz")
+    phases: Literal[1, 3] = Field(3, description="AC output: three-phase or single-phase")
+    input_power_factor: float = Field(
+        1.0, gt=0, le=1, description="on an AC input: P_in / S_in (a transformer-rectifier "
+                                     "draws lagging reactive power Q_in = P_in·tan(acos(pf)))")
+    rating_VA: PositiveFloat | None = Field(
+        None, description="rated apparent output power, VA (checked against √(P² + Q²))")
 
     _voltage = field_validator("voltage_V")(_positive_voltage)
 
@@ -68,16 +79,26 @@ class _VoltageSource(Node):
         if np.any(np.asarray(voltage) <= 0):
             raise ModelError("the output voltage must be > 0 at every time", (*self.loc, "voltage_V"))
         effort = {"voltage_V": voltage}
+        if self._ac_output():
+            effort["phases"] = np.asarray(float(self.params.phases))
         if self.params.frequency_Hz is not None:
             effort["frequency_Hz"] = ctx.signal((*self.loc, "frequency_Hz"),
                                                 self.params.frequency_Hz).value
         return effort
 
+    def _ac_output(self) -> bool:
+        p = self.params
+        return (p.kind if isinstance(p, GeneratorParams) else p.output) == "ac"
+
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         flow = input_power(self.params, output_W)
         voltage = self.output_effort(ctx, upstream)["voltage_V"]
         variables = {"current_A": output_W / voltage}
-        return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables)
+        # its input (AC-fed converters) at its own power factor; its output's reactive power
+        # is supplied by the converter itself
+        reactive = reactive_power(flow.input_W, getattr(self.params, "input_power_factor", None))
+        return Flow(flow.input_W, flow.loss_W, flow.dissipated_W, variables,
+                    reactive_var=reactive)
 
 
 @register

@@ -76,6 +76,11 @@ class ElectricalInputParams(Strict):
     supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
     supply_voltage_V: PositiveFloat | None = Field(
         None, description="supply voltage it is rated for, V (checked against the feeder's)")
+    power_factor: float | None = Field(
+        None, gt=0, le=1, description="on an AC supply: P / S (default 1, unless the class "
+                                      "gives one); reactive power Q = P·tan(acos(pf))")
+    power_factor_type: Literal["lagging", "leading"] = Field(
+        "lagging", description="lagging (inductive, Q > 0) or leading (capacitive, Q < 0)")
 
 
 class ConsumerParams(FedParams):

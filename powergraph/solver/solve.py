@@ -9,14 +9,17 @@ is then run a second time with its delivery fixed.
 
 from __future__ import annotations
 
+import functools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from powergraph.errors import ModelError
 from powergraph.nodes.base import (
+    ELECTRICAL_AC,
     Effort,
     Flow,
+    LazyVariables,
     Node,
     SolveContext,
     WithVariables,
@@ -53,6 +56,9 @@ class Network:
         self.share_specs = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
                             for n in self.order}
         self.edge_domain = {e: self.graph.edges[e].get("domain", "") for e in self.graph.edges}
+        # nodes fed with AC: their reactive power is summed towards the sources
+        self.ac_fed = {n for n in self.order
+                       if self.graph.nodes[n].get("input_domain") == ELECTRICAL_AC}
         self.shares: dict[str, dict[str, Any]] = {}
         self.imposed: dict[str, Effort] = {}  # the efforts of the last forward pass
         self.voltage_plan = plan_voltages(self)
@@ -136,14 +142,18 @@ class Network:
                 self._keep(name, previous, only, out)
                 continue
             outputs = out.draws.pop(name, {})
-            if same_inputs and _same(outputs, previous.domain_outputs[name]):  # type: ignore[union-attr]
+            if same_inputs and _same_draws(previous, out, name, outputs):  # type: ignore[arg-type]
                 self._keep(name, previous, only, out)
                 continue
             out.domain_outputs[name] = outputs
             output = _total(list(outputs.values()), ctx.zero)
+            output_var = out.q_draws.pop(name, 0.0)
+            flow: Flow
             try:
-                if node.dynamic:
-                    flow: Flow = node.integrate(  # type: ignore[attr-defined]
+                if node.uses_reactive:
+                    flow = node.backward_ac(ctx, output, output_var, received[name])
+                elif node.dynamic:
+                    flow = node.integrate(  # type: ignore[attr-defined]
                         ctx, output, received[name], limit=first_pass)
                 else:
                     flow = node.backward_domains(ctx, outputs, output, received[name])
@@ -161,7 +171,20 @@ class Network:
             self._split(name, flow.input_W, limits, out)
             for feeder in self.feeders[name]:  # into the feeders' running sums, while hot
                 out.draw(feeder, self.edge_domain[(feeder, name)], out.edges[(feeder, name)])
+            out.q_out[name] = output_var
+            if name in self.ac_fed:
+                self._split_reactive(name, node.reactive_input(flow, output_var), out)
         return out
+
+    def _split_reactive(self, name: str, input_var: Array | float, out: _Pass) -> None:
+        """The reactive power a node draws, shared among its feeders as its active power."""
+        out.q_in[name] = input_var
+        if isinstance(input_var, float) and input_var == 0.0:
+            return
+        for feeder, share in self.shares[name].items():
+            edge = input_var if isinstance(share, float) and share == 1.0 else share * input_var
+            out.q_edges[(feeder, name)] = edge
+            out.q_draws[feeder] = out.q_draws.get(feeder, 0.0) + edge
 
     def _keep(self, name: str, previous: _Pass | None, only: set[str] | None,
               out: _Pass) -> None:
@@ -172,6 +195,10 @@ class Network:
         out.flows[name] = previous.flows[name]
         out.outputs[name] = previous.outputs[name]
         out.domain_outputs[name] = previous.domain_outputs[name]
+        out.q_draws.pop(name, None)
+        out.q_out[name] = previous.q_out[name]
+        if name in previous.q_in:
+            out.q_in[name] = previous.q_in[name]
         if name in previous.unserved:
             out.unserved[name] = previous.unserved[name]
         for feeder in self.feeders[name]:
@@ -179,6 +206,11 @@ class Network:
             out.edges[(feeder, name)] = edge
             if feeder in only:
                 out.draw(feeder, self.edge_domain[(feeder, name)], edge)
+            q_edge = previous.q_edges.get((feeder, name))
+            if q_edge is not None:
+                out.q_edges[(feeder, name)] = q_edge
+                if feeder in only:
+                    out.q_draws[feeder] = out.q_draws.get(feeder, 0.0) + q_edge
 
     def _split(self, name: str, input_W: Array, limits: dict[str, Array], out: _Pass) -> None:
         shares = self.shares[name]
@@ -212,6 +244,12 @@ class _Pass:
         self.flows: dict[str, Flow] = {}
         self.outputs: dict[str, Array] = {}
         self.domain_outputs: dict[str, dict[str, Array]] = {}  # the draws by output domain
+        # AC reactive power [var]: drawn from each node's feeders, by its consumers, per edge,
+        # and the running sums of the consumers' draws (0.0 where there is none)
+        self.q_in: dict[str, Array | float] = {}
+        self.q_out: dict[str, Array | float] = {}
+        self.q_edges: dict[tuple[str, str], Array | float] = {}
+        self.q_draws: dict[str, Array | float] = {}
         self.edges: dict[tuple[str, str], Array] = {}
         self.unserved: dict[str, Array] = {}
         # per feeder and output domain: the running sum of its consumers' draws so far
@@ -229,6 +267,14 @@ class _Pass:
         else:
             sums[domain] = np.add(total, power)
             self._owned.add((feeder, domain))
+
+
+def _same_draws(previous: _Pass, out: _Pass, name: str, outputs: dict[str, Array]) -> bool:
+    """Whether a node's consumers draw exactly what they drew in ``previous`` (active and
+    reactive)."""
+    q_old, q_new = previous.q_out.get(name, 0.0), out.q_draws.get(name, 0.0)
+    same_q = q_old is q_new or np.array_equal(q_old, q_new)
+    return same_q and _same(outputs, previous.domain_outputs[name])
 
 
 def _same(a: dict[str, Array], b: dict[str, Array]) -> bool:
@@ -280,6 +326,50 @@ def _voltage(network: Network, ctx: SolveContext, name: str,
     return None if voltage is None else as_array(ctx, voltage)
 
 
+SQRT3 = float(np.sqrt(3.0))
+
+
+def _same_value(value: Array) -> Array:
+    return value
+
+
+def _evaluate_all(functions: dict[str, Any]) -> dict[str, Array]:
+    return {k: f() for k, f in functions.items()}
+
+
+def _ac_variables(network: Network, ctx: SolveContext, name: str, final: _Pass,
+                  received: dict[str, Effort]) -> dict[str, Any]:
+    """AC nodes' reactive power, apparent power and power factor (at the input of an AC-fed
+    node; at the output of a generator or inverter), and the line voltage of three-phase
+    nodes (√3 × the line-to-neutral voltage)."""
+    out: dict[str, Any] = {}
+    info = network.graph.nodes[name]
+    flow = final.flows[name]
+    if name in network.ac_fed:
+        active, reactive = flow.input_W, final.q_in.get(name, 0.0)
+        effort = received.get(name, {})
+    elif ELECTRICAL_AC in info.get("output_domains", ()):  # generators, inverters
+        active, reactive = final.outputs[name], final.q_out.get(name, 0.0)
+        effort = network.imposed.get(name, {})
+    else:
+        return out
+
+    def apparent() -> Array:
+        return as_array(ctx, np.hypot(active, reactive))
+
+    def factor() -> Array:
+        s = np.hypot(active, reactive)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return as_array(ctx, np.where(s > 0, np.abs(active) / s, 1.0))
+
+    out["reactive_power_var"] = lambda: as_array(ctx, reactive)
+    out["apparent_power_VA"] = apparent
+    out["power_factor"] = factor
+    if "voltage_V" in effort and float(np.max(effort.get("phases", 1.0))) == 3.0:
+        out["line_voltage_V"] = lambda: as_array(ctx, SQRT3 * np.asarray(effort["voltage_V"]))
+    return out
+
+
 def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
             limits: dict[str, Array], received: dict[str, Effort] | None = None) -> Result:
     nodes: dict[str, NodeResult] = {}
@@ -287,8 +377,12 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         node, flow = network.nodes[name], final.flows[name]
         variables = flow.variables
         voltage = None if received is None else _voltage(network, ctx, name, received)
-        if voltage is not None and "voltage_V" not in variables:
-            variables = WithVariables(variables, {"voltage_V": voltage})
+        extra = _ac_variables(network, ctx, name, final, received or {})
+        if voltage is not None:
+            extra["voltage_V"] = functools.partial(_same_value, voltage)
+        if extra:
+            variables = WithVariables(variables, LazyVariables(
+                list(extra), functools.partial(_evaluate_all, extra)))
         nodes[name] = NodeResult(
             type=node.type_name, role=node.role,
             input_W=as_array(ctx, flow.input_W),
@@ -321,6 +415,15 @@ def _intervals(time: Array, mask: Array) -> list[tuple[float, float]]:
                                                                   strict=True)]
 
 
+def _apparent_output(network: Network, result: Result, name: str) -> Array:
+    """The apparent power a node delivers [VA]: √(P² + Q²) on an AC output, P on DC."""
+    node = result.nodes[name]
+    if ELECTRICAL_AC in node.output_domains and "apparent_power_VA" in node.variables \
+            and name not in network.ac_fed:
+        return np.asarray(node.variables["apparent_power_VA"])
+    return np.abs(node.output_W)
+
+
 def _violations(network: Network, ctx: SolveContext, result: Result,
                 limits: dict[str, Array]) -> list[Violation]:
     """Ratings exceeded, SOC limits reached, demand left unserved (any sample)."""
@@ -344,6 +447,15 @@ def _violations(network: Network, ctx: SolveContext, result: Result,
                 worst = float(np.max(power))
                 add(name, "rating", over, worst,
                     f"output {worst / 1e3:.1f} kW exceeds the rating {rating / 1e3:.1f} kW")
+        rating_va = getattr(node.params, "rating_VA", None)
+        if rating_va is not None:
+            apparent = _apparent_output(network, result, name)
+            over = any_sample(apparent > rating_va)
+            if over.any():
+                worst = float(np.max(apparent))
+                add(name, "rating", over, worst,
+                    f"output {worst / 1e3:.1f} kVA exceeds the rating {rating_va / 1e3:.1f} kVA "
+                    f"(margin {(rating_va - worst) / 1e3:.1f} kVA)")
         if name in limits:
             short = any_sample(limits[name] < 1.0 - RATIO_TOLERANCE)
             add(name, "soc_limit", short, float(np.min(limits[name])),

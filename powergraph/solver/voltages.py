@@ -149,7 +149,8 @@ def solve_voltages(network: Network, ctx: SolveContext, vplan: VoltagePlan,
         current = network.backward(ctx, received, {}, first_pass=True, previous=current,
                                    only=vplan.loop)
     for cable in cables:
-        nodes[cable].check_solution(ctx, current.outputs[cable], received[cable])
+        nodes[cable].check_solution(ctx, current.outputs[cable], current.q_out.get(cable, 0.0),
+                                   received[cable])
     final = network.backward(ctx, received, {}, first_pass=True, previous=current,
                              only=vplan.final, same_inputs=True)
     return final, sweep

@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["CableFlow", "cable_flow", "cable_resistance"]
+__all__ = ["AcCableFlow", "CableFlow", "ac_cable_flow", "cable_flow", "cable_resistance"]
 
 FloatArray = NDArray[np.float64]
 
@@ -177,4 +177,104 @@ def _flow(p_out: FloatArray, v: FloatArray, r: FloatArray, current: FloatArray,
         voltage_drop_V=np.asarray(drop, dtype=float),
         load_voltage_V=np.asarray(v - drop, dtype=float),
         drop_fraction=np.asarray(drop / v, dtype=float),
+    )
+
+
+class AcCableFlow(NamedTuple):
+    """Result of :func:`ac_cable_flow`, every field of the broadcast shape."""
+
+    current_A: FloatArray
+    """|I|, line (per-phase) current magnitude [A]."""
+    input_W: FloatArray
+    """P_in = P_out + m·R·|I|², active power drawn at the source end [W]."""
+    loss_W: FloatArray
+    """m·R·|I|², ohmic loss [W]."""
+    input_var: FloatArray
+    """Q_in = Q_out + m·X·|I|², reactive power drawn at the source end [var]."""
+    reactive_loss_var: FloatArray
+    """m·X·|I|², reactive power absorbed by the cable's reactance [var]."""
+    voltage_drop_V: FloatArray
+    """|V_S| − |V_L|, drop in voltage magnitude from the source end to the load end [V]."""
+    load_voltage_V: FloatArray
+    """|V_L|, voltage magnitude at the load end [V]."""
+    drop_fraction: FloatArray
+    """(|V_S| − |V_L|) / |V_S| [-]."""
+
+
+def ac_cable_flow(
+    output_W: ArrayLike,
+    output_var: ArrayLike,
+    voltage_V: ArrayLike,
+    resistance_ohm: float,
+    reactance_ohm: float,
+    phases: int = 3,
+    *,
+    limit: bool = False,
+) -> AcCableFlow:
+    """A balanced AC feeder with series impedance Z = R + jX per phase delivering P + jQ.
+
+    Per phase, with the load-end voltage V_L as the phase reference and p = P/m, q = Q/m
+    (Q > 0 lagging), the current is I = (p − jq)/V_L and the source end
+    V_S = V_L + Z·I = V_L + a/V_L + j·b/V_L, a = R·p + X·q, b = X·p − R·q. Its magnitude, the
+    regulated |V_S|, gives u = V_L² from
+
+    .. math:: u^2 + (2a - |V_S|^2)\\,u + a^2 + b^2 = 0,\\qquad
+              u = \\tfrac12\\Big(|V_S|^2 - 2a + \\sqrt{(|V_S|^2 - 2a)^2 - 4(a^2 + b^2)}\\Big)
+
+    (the high-voltage root), then |I| = √(p² + q²)/V_L, P_in = P + m·R·|I|² and
+    Q_in = Q + m·X·|I|². With X = 0 and Q = 0 it is the DC law of :func:`cable_flow`.
+
+    Parameters
+    ----------
+    output_W, output_var : array_like
+        P and Q delivered at the load end, all phases together [W], [var].
+    voltage_V : array_like
+        |V_S| > 0, source-end RMS voltage (line-to-neutral for three phases) [V].
+    resistance_ohm, reactance_ohm : float
+        R, X ≥ 0 per phase conductor (m = 3) or of the loop (m = 1) [Ω].
+    phases : {1, 3}
+        m.
+    limit : bool
+        Where no load-end voltage delivers P + jQ (negative discriminant): refuse (False), or
+        (True, an iterate of the voltage solve) take the discriminant as 0 and go on.
+
+    Raises
+    ------
+    ValueError
+        If the demand cannot be delivered (and ``limit`` is False).
+    """
+    if phases not in (1, 3):
+        raise ValueError(f"phases must be 1 or 3, got {phases}")
+    p = np.asarray(output_W, dtype=float) / phases
+    q = np.asarray(output_var, dtype=float) / phases
+    vs = np.asarray(voltage_V, dtype=float)
+    r, x = float(resistance_ohm), float(reactance_ohm)
+    if not np.all(vs > 0):
+        raise ValueError("the cable's feeding voltage must be > 0")
+    a = r * p + x * q
+    b = x * p - r * q
+    half = vs * vs - 2.0 * a
+    disc = half * half - 4.0 * (a * a + b * b)
+    if np.any(disc < 0) and not limit:
+        k = np.unravel_index(int(np.argmax(np.broadcast_to(disc < 0, disc.shape))), disc.shape)
+        raise ValueError(
+            f"the cable cannot deliver {np.broadcast_to(p * phases, disc.shape)[k]:.6g} W and "
+            f"{np.broadcast_to(q * phases, disc.shape)[k]:.6g} var: no load-end voltage solves "
+            "it (voltage collapse); use a thicker or shorter cable")
+    u = 0.5 * (half + np.sqrt(np.maximum(disc, 0.0)))
+    vl = np.sqrt(np.maximum(u, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        current = np.where(vl > 0, np.hypot(p, q) / vl, 0.0)
+    loss = phases * r * current * current
+    reactive = phases * x * current * current
+    drop = vs - vl
+    return AcCableFlow(
+        current_A=np.asarray(current, dtype=float),
+        input_W=np.asarray(p * phases + loss, dtype=float),
+        loss_W=np.asarray(loss, dtype=float),
+        input_var=np.asarray(q * phases + reactive, dtype=float),
+        reactive_loss_var=np.asarray(reactive, dtype=float),
+        voltage_drop_V=np.asarray(drop, dtype=float),
+        load_voltage_V=np.asarray(vl, dtype=float),
+        drop_fraction=np.asarray(drop / vs, dtype=float),
     )
