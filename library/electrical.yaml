@@ -8,11 +8,13 @@ presets:
     voltage_V: 115
     frequency_Hz: 400
     rating_W: 90000
+    rating_VA: 90000
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
     references:
+      rating_VA: "A320 family type training material: IDGs 90 kVA each (shared/REFERENCES.md)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
@@ -40,7 +42,11 @@ presets:
     voltage_V: 28
     rating_W: 5600
     losses: {fixed_W: 150, proportional: 0.08}
+    input_power_factor: 0.95
     references:
+      input_power_factor: >
+        engineering estimate: a 6- or 12-pulse transformer-rectifier draws about 0.95 lagging at
+        rated load (displacement and distortion together)
       rating_W: A320 family type training material, three TRs of 200 A (shared/REFERENCES.md); 28 V x 200 A
       losses: engineering estimate (no-load magnetising loss and rectifier conduction loss)
       voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
@@ -57,11 +63,13 @@ presets:
     voltage_V: 115
     frequency_Hz: 400
     rating_W: 90000
+    rating_VA: 90000
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
     references:
+      rating_VA: "A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
@@ -78,8 +86,10 @@ presets:
     voltage_V: 115
     frequency_Hz: 400
     rating_W: 5000
+    rating_VA: 5000
     efficiency: 0.85
     references:
+      rating_VA: "A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       rating_W: >
@@ -97,11 +107,13 @@ presets:
     voltage_V: 235
     frequency_Hz: 600
     rating_W: 250000
+    rating_VA: 250000
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
     references:
+      rating_VA: "787 two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md)"
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: >
         787 variable frequency 360-800 Hz (Sinnett 2007; shared/REFERENCES.md); 600 Hz is a
@@ -136,9 +148,13 @@ presets:
     output: ac
     voltage_V: 115
     frequency_Hz: 400
+    phases: 1
     rating_W: 1000
+    rating_VA: 1000
     efficiency: 0.85
     references:
+      phases: A320 static inverter, single-phase 115 VAC (shared/REFERENCES.md)
+      rating_VA: "A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md)"
       rating_W: >
         A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md);
         taken as 1 kW at unity power factor.

@@ -38,8 +38,12 @@ presets:
     description: One fuel boost pump (three-phase AC induction motor), 115 VAC 400 Hz
     supply: ac
     supply_voltage_V: 115
+    power_factor: 0.8
     profile: {power_W: 1000}
     references:
+      power_factor: >
+        engineering estimate: small three-phase induction motor at part to full load, 0.75-0.85
+        lagging (the range of aircraft generator rating power factors, shared/REFERENCES.md)
       supply_voltage_V: A320 family 115 VAC network (shared/REFERENCES.md)
       profile: engineering estimate (about 1 kW electrical per pump)
   cabin_lights_115vac:

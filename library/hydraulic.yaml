@@ -46,6 +46,7 @@ presets:
     type: motor_pump
     description: 767-class AC motor pump, 115 VAC three-phase, 3000 psi, 7 gpm
     supply: ac
+    power_factor: 0.8
     pressure_Pa: 20.7e6
     max_flow_m3_per_s: 4.42e-4
     rating_W: 9100
@@ -53,6 +54,8 @@ presets:
     mechanical_efficiency: 0.88
     motor_efficiency: 0.88
     references:
+      power_factor: >
+        engineering estimate: three-phase induction motor at rated load, 0.8 lagging
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       max_flow_m3_per_s: 767 AC motor pumps 7 gpm (shared/REFERENCES.md); 7 x 6.309e-5 m3/s
       rating_W: 7 gpm at 3000 psi = 9.1 kW hydraulic (derived from shared/REFERENCES.md)
