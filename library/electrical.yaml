@@ -9,11 +9,13 @@ presets:
     frequency_Hz: 400
     rating_W: 90000
     rating_VA: 90000
+    ratings: [{power_VA: 90000}, {power_VA: 135000, duration_s: 300}, {power_VA: 180000, duration_s: 5}]
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "A320 family type training material: IDGs 90 kVA each (shared/REFERENCES.md)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -64,11 +66,13 @@ presets:
     frequency_Hz: 400
     rating_W: 90000
     rating_VA: 90000
+    ratings: [{power_VA: 90000}, {power_VA: 135000, duration_s: 300}, {power_VA: 180000, duration_s: 5}]
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -87,8 +91,10 @@ presets:
     frequency_Hz: 400
     rating_W: 5000
     rating_VA: 5000
+    ratings: [{power_VA: 5000}, {power_VA: 7500, duration_s: 300}, {power_VA: 10000, duration_s: 5}]
     efficiency: 0.85
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -108,11 +114,13 @@ presets:
     frequency_Hz: 600
     rating_W: 250000
     rating_VA: 250000
+    ratings: [{power_VA: 250000}, {power_VA: 375000, duration_s: 300}, {power_VA: 500000, duration_s: 5}]
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "787 two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md)"
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: >

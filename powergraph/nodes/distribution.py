@@ -45,12 +45,13 @@ from powergraph.nodes.base import (
 )
 from powergraph.nodes.laws.distribution import ac_cable_flow, cable_flow, cable_resistance
 from powergraph.schema.nodes import FedParams
+from powergraph.schema.ratings import RatedParams
 from powergraph.schema.signals import Signal
 
 CLOSED_THRESHOLD = 0.5  # a contactor is closed where its `closed` signal is >= 0.5
 
 
-class CableParams(FedParams):
+class CableParams(FedParams, RatedParams):
     type: Literal["cable"]
     resistance_ohm: NonNegativeFloat | None = Field(
         None, description="resistance, Ω: the loop (feed + return) for DC and single-phase AC, "

@@ -24,6 +24,7 @@ from powergraph.nodes.base import (
 from powergraph.nodes.losses import input_power
 from powergraph.schema.efficiency import EfficiencyParams
 from powergraph.schema.nodes import FedParams
+from powergraph.schema.ratings import RatedParams
 from powergraph.schema.signals import Signal
 
 
@@ -33,7 +34,7 @@ def _positive_voltage(value: Any) -> Any:
     return value
 
 
-class GeneratorParams(FedParams, EfficiencyParams):
+class GeneratorParams(FedParams, EfficiencyParams, RatedParams):
     type: Literal["generator"]
     voltage_V: Signal = Field(description="output voltage, V (RMS line-to-neutral for AC)")
     kind: Literal["ac", "dc"] = Field("ac", description="alternating or direct current output")
@@ -46,7 +47,7 @@ class GeneratorParams(FedParams, EfficiencyParams):
     _voltage = field_validator("voltage_V")(_positive_voltage)
 
 
-class ConverterParams(FedParams, EfficiencyParams):
+class ConverterParams(FedParams, EfficiencyParams, RatedParams):
     type: Literal["converter"]
     voltage_V: Signal = Field(description="output voltage, V")
     input: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")

@@ -1,0 +1,103 @@
+"""Ratings by duration checked with the paper's moving-average peak (a report, not an error).
+
+A node's ``ratings`` (continuous, 5 min, 5 s, or any durations) are each compared with the
+moving average of the rated quantity over the rating's duration,
+
+.. math:: \\bar X_T(t) = \\frac{1}{T}\\int_{t-T}^{t} X\\,d\\tau,
+
+where the window is complete (:func:`powergraph.analysis.criteria.moving_average`); a
+continuous rating with the moving average over the longest duration the node names (300 s
+when it names none); a window longer than the run is the run. The rated quantity: the active
+output power (``power_W``), the apparent output power √(P² + Q²) (``power_VA``) or the node's
+``current_A`` variable (``current_A``: a cable's line current, a generator's output current).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from powergraph.schema.ratings import Rating
+    from powergraph.solver.result import Result, Violation
+    from powergraph.solver.solve import Network
+
+Array = np.ndarray
+CONTINUOUS_WINDOW_S = 300.0  # a continuous rating without a named overload duration
+UNITS = {"power_W": ("kW", 1e3), "power_VA": ("kVA", 1e3), "current_A": ("A", 1.0)}
+
+
+class RatingCheck(NamedTuple):
+    """One rating of one node against its moving-average peak."""
+
+    node: str
+    rating: Rating
+    window_s: float  # the averaging window used
+    time_s: Array  # evaluation times of the moving average
+    average: Array  # moving average of the rated quantity, shape (..., m)
+    peak: float  # its largest value over the run (and samples)
+    margin: float  # rating − peak (negative: violated), in the rating's unit
+
+    @property
+    def label(self) -> str:
+        d = self.rating.duration_s
+        if d is None:
+            return "continuous"
+        return f"{d / 60:g} min" if d >= 60 and d % 60 == 0 else f"{d:g} s"
+
+
+def rated_series(network: Network, result: Result, name: str, quantity: str) -> Array:
+    """The rated quantity of a node over time."""
+    from powergraph.solver.solve import _apparent_output
+
+    node = result.nodes[name]
+    if quantity == "power_VA":
+        return _apparent_output(network, result, name)
+    if quantity == "current_A":
+        return np.abs(np.asarray(node.variables["current_A"]))
+    return np.asarray(node.output_W)
+
+
+def check_ratings(network: Network, result: Result) -> list[RatingCheck]:
+    """Every rating of every node against its moving-average peak."""
+    from powergraph.analysis.criteria import moving_average
+
+    checks: list[RatingCheck] = []
+    t = result.time
+    span = float(t[-1] - t[0])
+    for name, node in network.nodes.items():
+        ratings = getattr(node.params, "ratings", None)
+        if not ratings or span <= 0:
+            continue
+        longest = max((r.duration_s for r in ratings if r.duration_s is not None),
+                      default=CONTINUOUS_WINDOW_S)
+        for rating in ratings:
+            window = min(rating.duration_s if rating.duration_s is not None else longest, span)
+            series = rated_series(network, result, name, rating.quantity)
+            t_out, average = moving_average(t, np.broadcast_to(series, result.nodes[name]
+                                                                .output_W.shape), window)
+            peak = float(np.max(average))
+            checks.append(RatingCheck(name, rating, window, t_out, average, peak,
+                                      rating.value - peak))
+    return checks
+
+
+def rating_violations(network: Network, result: Result) -> list[Violation]:
+    """The ratings exceeded, as violations of kind ``rating`` with their margins."""
+    from powergraph.solver.result import Violation
+    from powergraph.solver.solve import _intervals
+
+    out = []
+    for check in check_ratings(network, result):
+        if check.margin >= 0:
+            continue
+        unit, scale = UNITS[check.rating.quantity]
+        over = np.asarray(check.average > check.rating.value)
+        mask = np.asarray(over.reshape(-1, over.shape[-1]).any(axis=0) if over.ndim > 1 else over)
+        text = (f"{check.label} rating: the {check.window_s:g} s moving average reaches "
+                f"{check.peak / scale:.1f} {unit} > {check.rating.value / scale:.1f} {unit} "
+                f"(margin {check.margin / scale:.1f} {unit})")
+        for start, stop in _intervals(check.time_s, mask):
+            out.append(Violation(check.node, "rating", text, start, stop, check.peak))
+    return out
