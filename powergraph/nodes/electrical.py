@@ -23,7 +23,7 @@ from powergraph.nodes.base import (
 )
 from powergraph.nodes.losses import input_power
 from powergraph.schema.efficiency import EfficiencyParams
-from powergraph.schema.nodes import FedParams
+from powergraph.schema.nodes import VOLTAGE_LIMITS_FIELD, FedParams, VoltageLimits
 from powergraph.schema.ratings import RatedParams
 from powergraph.schema.signals import Signal
 
@@ -65,6 +65,7 @@ class ConverterParams(FedParams, EfficiencyParams, RatedParams):
 
 class BusParams(FedParams):
     type: Literal["bus"]
+    voltage_limits_V: VoltageLimits | Literal["none"] | None = VOLTAGE_LIMITS_FIELD
 
 
 class _VoltageSource(Node):

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import ConfigDict, Field, PositiveFloat, field_validator
+from pydantic import ConfigDict, Field, PositiveFloat, field_validator, model_validator
 
 from powergraph.schema.base import Strict
 from powergraph.schema.signals import Signal
@@ -69,6 +69,25 @@ class FedParams(NodeParams):
         return dict(self.feeders)
 
 
+class VoltageLimits(Strict):
+    """Steady-state supply voltage limits [V]."""
+
+    low: PositiveFloat = Field(description="lowest acceptable supply voltage, V")
+    high: PositiveFloat = Field(description="highest acceptable supply voltage, V")
+
+    @model_validator(mode="after")
+    def _order(self) -> VoltageLimits:
+        if not self.low < self.high:
+            raise ValueError(f"low ({self.low:g} V) must be below high ({self.high:g} V)")
+        return self
+
+
+VOLTAGE_LIMITS_FIELD = Field(
+    None, description="steady-state supply voltage limits {low, high}, V, reported as "
+                      "power-quality violations (default: MIL-STD-704F normal limits of the "
+                      "28 VDC, 270 VDC and 115 VAC systems); 'none': not checked")
+
+
 class ElectricalInputParams(Strict):
     """Fields of a node fed with electrical power: what supply it takes (checked against its
     feeder by the graph checks)."""
@@ -81,6 +100,7 @@ class ElectricalInputParams(Strict):
                                       "gives one); reactive power Q = P·tan(acos(pf))")
     power_factor_type: Literal["lagging", "leading"] = Field(
         "lagging", description="lagging (inductive, Q > 0) or leading (capacitive, Q < 0)")
+    voltage_limits_V: VoltageLimits | Literal["none"] | None = VOLTAGE_LIMITS_FIELD
 
 
 class ConsumerParams(FedParams):

@@ -460,9 +460,11 @@ def _violations(network: Network, ctx: SolveContext, result: Result,
             short = any_sample(limits[name] < 1.0 - RATIO_TOLERANCE)
             add(name, "soc_limit", short, float(np.min(limits[name])),
                 "state of charge at its limit: the other feeders took over")
+    from powergraph.solver.quality import quality_violations
     from powergraph.solver.ratings import rating_violations  # uses the analysis stage
 
     out.extend(rating_violations(network, result))
+    out.extend(quality_violations(network, result))
     for name, unserved in result.unserved_W.items():
         missing = any_sample(np.abs(unserved) > 1e-9)
         add(name, "unserved", missing, float(np.max(np.abs(unserved))),
