@@ -47,6 +47,7 @@ __all__ = [
     "SignalError",
     "SolverError",
     "YamlError",
+    "ela",
     "load",
     "monte_carlo",
     "solve",
@@ -163,3 +164,16 @@ def monte_carlo(
     except ModelError as exc:
         raise locate(arch, exc) from None
     return MonteCarloResult(result, nominal, level)
+
+
+def ela(arch: Architecture, *, failures: list[list[str]] | None = None,
+        shed: list[str] | None = None) -> Any:
+    """Electrical load analysis of ``arch``: bus loads and generator margins in the normal case,
+    each generator lost in turn and ``failures`` (plus the file's ``ela:`` cases), with the
+    ``shed`` loads removed in the failure cases (see :mod:`powergraph.analysis.ela`)."""
+    from powergraph.analysis.ela import ela as analyse
+
+    try:
+        return analyse(arch, failures=failures, shed=shed)
+    except ModelError as exc:
+        raise locate(arch, exc) from None

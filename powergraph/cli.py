@@ -402,5 +402,41 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
         click.echo(_montecarlo_table(summary, level))
 
 
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--fail", "failures", multiple=True, metavar="GEN[,GEN...]",
+              help="a failure case beyond each generator lost in turn (repeatable)")
+@click.option("--shed", "shed", default=None, metavar="NODE[,NODE...]",
+              help="loads shed in the failure cases (default: the file's ela.shed)")
+@click.option("--json", "as_json", is_flag=True, help="print the analysis as JSON")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False),
+              help="write the generator loads per case as a figure (.png, .pdf, .svg)")
+@guarded
+def ela(file: str, failures: tuple[str, ...], shed: str | None, as_json: bool,
+        plot_file: str | None) -> None:
+    """Electrical load analysis: bus loads, generator margins, normal and failure cases."""
+    import powergraph as pg
+    from powergraph.analysis.ela import ela as analyse
+    from powergraph.analysis.ela import ela_figure
+
+    if plot_file:
+        _need_matplotlib()
+    arch = pg.load(file)
+    try:
+        with np.errstate(all="ignore"):
+            report = analyse(arch, failures=[f.split(",") for f in failures],
+                             shed=shed.split(",") if shed is not None else None)
+    except pg.ModelError as exc:
+        raise pg.locate(arch, exc) from None
+    if plot_file:
+        from powergraph.analysis import plots
+
+        click.echo(str(plots.save(ela_figure(report), Path(plot_file))), err=True)
+    if as_json:
+        click.echo(json.dumps(report.to_dict(), indent=2))
+    else:
+        click.echo(report.table())
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()

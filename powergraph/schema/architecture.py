@@ -69,6 +69,15 @@ class TimeGrid(Strict):
 NodeName = Annotated[str, StringConstraints(pattern=QUALIFIED_NAME_PATTERN)]
 
 
+class ElaSpec(Strict):
+    """Electrical load analysis cases beyond each generator lost in turn."""
+
+    failures: list[list[str]] = Field(
+        default_factory=list, description="failure cases: each a list of generators lost together")
+    shed: list[str] = Field(
+        default_factory=list, description="loads shed in every failure case (e.g. the galleys)")
+
+
 class ArchitectureBase(Strict):
     """Top-level fields of an architecture file (``nodes`` is added per registered types)."""
 
@@ -82,6 +91,7 @@ class ArchitectureBase(Strict):
     mission: Mission | None = Field(
         None, description="flight phases (inline, or a mission file path relative to this file)")
     uncertain: bool = Field(False, description="turn every uncertainty block on")
+    ela: ElaSpec | None = Field(None, description="electrical load analysis cases (powergraph ela)")
 
     _source: Any = PrivateAttr(default=None)
     _path: Any = PrivateAttr(default=None)

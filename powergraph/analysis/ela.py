@@ -1,0 +1,396 @@
+"""Electrical load analysis (ELA): bus loads and generator margins, normal and failure cases.
+
+What an electrical engineer tabulates for certification (an ELA in the sense of AC 43.13 /
+ARP 4754 practice), from one nominal solve:
+
+- **per bus** (and per phase on three-phase buses, balanced): the connected load (the sum of the
+  peak demands of the bus's direct consumers), the average load over the flight and the largest
+  5 s and 5 min moving-average loads, in kW and kVA;
+- **per generator and case**: the same loads at the generator's output, and its margin to each
+  of its ratings (``ratings`` by duration, else ``rating_VA``, else ``rating_W``), each rating
+  against the moving-average peak over its own duration (a continuous rating over the longest
+  duration named, 300 s if none), per phase for three-phase machines.
+
+Cases: the normal one, each generator lost in turn, and the architecture's own list
+(``ela: {failures: [[gen_a, gen_b], ...], shed: [node, ...]}``). In a failure case the loads on
+the ``shed`` list are removed from whichever generator fed them, and each lost generator's
+remaining load is transferred as the file describes it: at each node downstream that the file
+feeds from several feeders (time-varying shares: a bus transfer), the part of its load that came
+from the lost generator goes to the generators upstream of its other feeders; whatever it fed
+with no other feeder goes to the remaining generators of the same kind (AC or DC) through the
+bus tie. A transferred part is shared in proportion to the receivers' continuous ratings. Active
+and reactive power are transferred separately (S = √(P² + Q²) of the sums). Feeder losses on the
+new path are not recomputed (the usual ELA simplification).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from powergraph.analysis.criteria import average, peak
+from powergraph.errors import ModelError
+from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.ratings import CONTINUOUS_WINDOW_S
+from powergraph.solver.result import Result
+
+Array = np.ndarray
+SHORT_S = 5.0
+LONG_S = 300.0
+
+
+@dataclass
+class Loads:
+    """Average and moving-average peak loads of one series pair (P, S), kW and kVA."""
+
+    average_kW: float
+    average_kVA: float
+    peak_5s_kW: float
+    peak_5s_kVA: float
+    peak_5min_kW: float
+    peak_5min_kVA: float
+
+
+@dataclass
+class BusLoad:
+    bus: str
+    kind: str  # "AC" or "DC"
+    phases: int
+    connected_kW: float
+    connected_kVA: float
+    loads: Loads
+
+
+@dataclass
+class Margin:
+    rating: str  # "continuous", "5 min", "5 s"...
+    window_s: float
+    rated_kVA: float  # kW for power_W ratings
+    unit: str  # "kVA" or "kW"
+    load: float  # the moving-average peak over the window, in ``unit``
+    margin: float  # rated − load (negative: exceeded)
+
+
+@dataclass
+class GeneratorCase:
+    generator: str
+    phases: int
+    loads: Loads
+    margins: list[Margin]
+    lost: bool = False
+
+
+@dataclass
+class Case:
+    name: str
+    failed: list[str]
+    shed: list[str]
+    generators: list[GeneratorCase]
+    notes: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Ela:
+    architecture: str
+    buses: list[BusLoad]
+    cases: list[Case]
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    def table(self) -> str:
+        """The ELA as text tables (buses, then generator margins per case and phase)."""
+        return ela_table(self)
+
+
+def _loads(t: Array, p: Array, s: Array) -> Loads:
+    span = float(t[-1] - t[0])
+
+    def pk(x: Array, window: float) -> float:
+        return float(np.max(peak(t, x, min(window, span)))) / 1e3
+
+    return Loads(float(np.max(average(t, p))) / 1e3, float(np.max(average(t, s))) / 1e3,
+                 pk(p, SHORT_S), pk(s, SHORT_S), pk(p, LONG_S), pk(s, LONG_S))
+
+
+def _pq(result: Result, name: str, output: bool) -> tuple[Array, Array]:
+    node = result.nodes[name]
+    p = np.asarray(node.output_W if output else node.input_W, dtype=float)
+    q = np.asarray(node.variables["reactive_power_var"], dtype=float) \
+        if "reactive_power_var" in node.variables else np.zeros_like(p)
+    return np.broadcast_to(p, result.time.shape), np.broadcast_to(q, result.time.shape)
+
+
+def _supply_fractions(network: Any, result: Result, generators: list[str]) -> dict[str, dict[str, Array]]:
+    """For every node, the fraction of its draw supplied by each generator, over time."""
+    fractions: dict[str, dict[str, Array]] = {}
+    shape = result.time.shape
+    for name in network.order:
+        if name in generators:
+            fractions[name] = {name: np.ones(shape)}
+            continue
+        feeders = network.feeders[name]
+        mix: dict[str, Array] = {}
+        if feeders:
+            edges = [np.broadcast_to(np.abs(result.edges.get((f, name), 0.0)), shape)
+                     for f in feeders]
+            total = sum(edges)
+            for feeder, edge in zip(feeders, edges, strict=True):
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    weight = np.where(total > 0, edge / total, 1.0 / len(feeders))
+                for g, frac in fractions.get(feeder, {}).items():
+                    mix[g] = mix.get(g, 0.0) + weight * frac
+        fractions[name] = mix
+    return fractions
+
+
+def _continuous_rating(node: Any) -> float:
+    p = node.params
+    ratings = getattr(p, "ratings", None) or []
+    for r in ratings:
+        if r.duration_s is None and r.quantity in ("power_VA", "power_W"):
+            return r.value
+    return float(getattr(p, "rating_VA", None) or getattr(p, "rating_W", None) or 1.0)
+
+
+def _margins(node: Any, t: Array, p: Array, s: Array) -> list[Margin]:
+    params = node.params
+    ratings = getattr(params, "ratings", None)
+    span = float(t[-1] - t[0])
+    entries: list[tuple[str, float | None, float]] = []
+    if ratings:
+        entries = [(r.quantity, r.duration_s, r.value) for r in ratings
+                   if r.quantity in ("power_VA", "power_W")]
+    elif getattr(params, "rating_VA", None):
+        entries = [("power_VA", None, float(params.rating_VA))]
+    elif getattr(params, "rating_W", None):
+        entries = [("power_W", None, float(params.rating_W))]
+    longest = max((d for _, d, _ in entries if d is not None), default=CONTINUOUS_WINDOW_S)
+    out = []
+    for quantity, duration, value in entries:
+        window = min(duration if duration is not None else longest, span)
+        series = s if quantity == "power_VA" else p
+        load = float(np.max(peak(t, series, window)))
+        label = "continuous" if duration is None else (
+            f"{duration / 60:g} min" if duration >= 60 and duration % 60 == 0 else f"{duration:g} s")
+        out.append(Margin(label, window, value / 1e3, "kVA" if quantity == "power_VA" else "kW",
+                          load / 1e3, (value - load) / 1e3))
+    return out
+
+
+def ela(arch: ArchitectureBase, result: Result | None = None, *,
+        failures: list[list[str]] | None = None, shed: list[str] | None = None) -> Ela:
+    """The electrical load analysis of ``arch`` (solved nominally unless ``result`` is given).
+
+    ``failures`` and ``shed`` add to (and ``shed`` replaces, when given) the architecture's own
+    ``ela:`` section.
+    """
+    import powergraph as pg
+    from powergraph.solver.solve import Network
+
+    network = Network(arch)
+    result = result if result is not None else pg.solve(arch)
+    t = result.time
+    spec = getattr(arch, "ela", None)
+    user_failures = [list(f) for f in (spec.failures if spec is not None else [])]
+    user_failures += [list(f) for f in failures or []]
+    shed_list = list(shed) if shed is not None else list(spec.shed if spec is not None else [])
+    generators = [n for n in network.order if network.nodes[n].type_name == "generator"]
+    for where, names in (("shed", shed_list), *(("failures", f) for f in user_failures)):
+        for n in names:
+            if n not in network.nodes:
+                raise ModelError(f"no node '{n}'", ("ela", where))
+            if where == "failures" and n not in generators:
+                raise ModelError(f"'{n}' is not a generator", ("ela", where))
+    graph = network.graph
+
+    def kind(name: str) -> str:
+        domains = graph.nodes[name].get("output_domains", ()) or (graph.nodes[name].get(
+            "input_domain") or "",)
+        return "AC" if any(d == "electrical_ac" for d in domains) else "DC"
+
+    def phases(name: str) -> int:
+        return int(getattr(network.nodes[name].params, "phases", 1)) if kind(name) == "AC" else 1
+
+    # ------------------------------------------------------------------ buses
+    buses: list[BusLoad] = []
+    for name in network.order:
+        node = network.nodes[name]
+        if node.type_name != "bus" or not str(graph.nodes[name].get("input_domain")).startswith(
+                "electrical"):
+            continue
+        p, q = _pq(result, name, output=False)
+        connected_p = connected_s = 0.0
+        for child in network.consumers[name]:
+            cp, cq = _pq(result, child, output=False)
+            connected_p += float(np.max(cp))
+            connected_s += float(np.max(np.hypot(cp, cq)))
+        upstream = [g for g in generators if g in _ancestors(graph, name)]
+        ph = max((phases(g) for g in upstream), default=1) if kind(name) == "AC" else 1
+        buses.append(BusLoad(name, kind(name), ph, connected_p / 1e3, connected_s / 1e3,
+                             _loads(t, p, np.hypot(p, q))))
+
+    # ------------------------------------------------------------------ cases
+    fractions = _supply_fractions(network, result, generators)
+    base = {g: _pq(result, g, output=True) for g in generators}
+    cases = [("normal", [])] + [(f"{g} lost", [g]) for g in generators] + \
+        [(" + ".join(f) + " lost", f) for f in user_failures]
+    out_cases: list[Case] = []
+    for case_name, failed in cases:
+        p_gen = {g: base[g][0].copy() for g in generators}
+        q_gen = {g: base[g][1].copy() for g in generators}
+        notes: list[str] = []
+        shed_here = shed_list if failed else []
+        for n in shed_here:
+            pn, qn = _pq(result, n, output=False)
+            for g, frac in fractions.get(n, {}).items():
+                p_gen[g] = p_gen[g] - pn * frac
+                q_gen[g] = q_gen[g] - qn * frac
+        for f in failed:
+            moved_p, moved_q = p_gen[f], q_gen[f]
+            covered = np.zeros(t.shape)  # fraction of f's load already transferred
+            done: set[str] = set()
+            points: list[str] = []  # the nodes where its load transfers
+            for n in network.order:
+                if n in done or n == f or n not in fractions or f not in fractions[n]:
+                    continue
+                feeders = network.feeders[n]
+                if len(feeders) < 2:
+                    continue
+                others = [a for a in feeders if not any(
+                    g in failed for g in _generators_upstream(graph, a, generators))]
+                receivers = sorted({g for a in others
+                                    for g in _generators_upstream(graph, a, generators)
+                                    if g not in failed})
+                if not receivers:
+                    continue
+                pn, qn = _pq(result, n, output=False)
+                part_p, part_q = pn * fractions[n][f], qn * fractions[n][f]
+                for n_shed in shed_here:  # shed loads behind n are already removed
+                    if n_shed in _descendants(graph, n):
+                        ps, qs = _pq(result, n_shed, output=False)
+                        part_p = part_p - ps * fractions[n_shed].get(f, 0.0)
+                        part_q = part_q - qs * fractions[n_shed].get(f, 0.0)
+                _share(network, receivers, part_p, part_q, p_gen, q_gen)
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    covered = covered + np.where(moved_p != 0, part_p / moved_p, 0.0)
+                done |= _descendants(graph, n)
+                points.append(n)
+                notes.append(f"{f}: the load through {n} transfers to {', '.join(receivers)}")
+            rest = 1.0 - np.clip(covered, 0.0, 1.0)
+            rest_p, rest_q = moved_p * rest, moved_q * rest
+            # the losses of the lost channel's own feeders up to the transfer points go with it
+            for n in _descendants(graph, f) - done - {f}:
+                if any(n in _ancestors(graph, m) for m in points):
+                    loss = np.broadcast_to(np.asarray(result.nodes[n].loss_W), t.shape)
+                    rest_p = rest_p - loss * fractions[n].get(f, 0.0)
+            if np.any(np.abs(rest_p) > 1e-6 * max(float(np.max(np.abs(moved_p))), 1.0)):
+                tie = [g for g in generators if g not in failed and kind(g) == kind(f)]
+                if tie:
+                    _share(network, tie, rest_p, rest_q, p_gen, q_gen)
+                    notes.append(f"{f}: the rest of its load transfers through the bus tie to "
+                                 f"{', '.join(tie)}")
+                else:
+                    notes.append(f"{f}: no generator of its kind is left: its load is unpowered")
+            p_gen[f] = np.zeros(t.shape)
+            q_gen[f] = np.zeros(t.shape)
+        rows = []
+        for g in generators:
+            s = np.hypot(p_gen[g], q_gen[g])
+            rows.append(GeneratorCase(g, phases(g), _loads(t, p_gen[g], s),
+                                      [] if g in failed else _margins(network.nodes[g], t,
+                                                                      p_gen[g], s),
+                                      lost=g in failed))
+        out_cases.append(Case(case_name, list(failed), list(shed_here), rows, notes))
+    return Ela(arch.name, buses, out_cases)
+
+
+def _share(network: Any, receivers: list[str], p: Array, q: Array,
+           p_gen: dict[str, Array], q_gen: dict[str, Array]) -> None:
+    weights = np.array([_continuous_rating(network.nodes[g]) for g in receivers])
+    weights = weights / weights.sum()
+    for g, w in zip(receivers, weights, strict=True):
+        p_gen[g] = p_gen[g] + w * p
+        q_gen[g] = q_gen[g] + w * q
+
+
+def _ancestors(graph: Any, name: str) -> set[str]:
+    import networkx as nx
+
+    return set(nx.ancestors(graph, name))
+
+
+def _descendants(graph: Any, name: str) -> set[str]:
+    import networkx as nx
+
+    return set(nx.descendants(graph, name)) | {name}
+
+
+def _generators_upstream(graph: Any, name: str, generators: list[str]) -> list[str]:
+    up = _ancestors(graph, name) | {name}
+    return [g for g in generators if g in up]
+
+
+# ---------------------------------------------------------------------------- text
+def ela_table(report: Ela) -> str:
+    """Bus loads and generator margins as fixed-width text tables."""
+    lines = [f"Electrical load analysis: {report.architecture}", "",
+             "Bus loads (balanced phases: per phase = total / phases)"]
+    head = (f"{'bus':<22} {'kind':<4} {'ph':>2} {'connected kW':>12} {'kVA':>7} "
+            f"{'average kW':>10} {'kVA':>7} {'5 s kW':>8} {'kVA':>7} {'5 min kW':>8} {'kVA':>7}")
+    lines += [head, "-" * len(head)]
+    for b in report.buses:
+        ld = b.loads
+        lines.append(f"{b.bus:<22} {b.kind:<4} {b.phases:>2} {b.connected_kW:>12.2f} "
+                     f"{b.connected_kVA:>7.2f} {ld.average_kW:>10.2f} {ld.average_kVA:>7.2f} "
+                     f"{ld.peak_5s_kW:>8.2f} {ld.peak_5s_kVA:>7.2f} {ld.peak_5min_kW:>8.2f} "
+                     f"{ld.peak_5min_kVA:>7.2f}")
+    for case in report.cases:
+        lines += ["", f"Case: {case.name}" + (f" (shed: {', '.join(case.shed)})" if case.shed
+                                              else "")]
+        head = (f"{'generator':<20} {'phase':<5} {'average kVA':>11} {'5 s kVA':>8} "
+                f"{'5 min kVA':>9}  margins (rating: rated - load)")
+        lines += [head, "-" * len(head)]
+        for g in case.generators:
+            names = ["A", "B", "C"] if g.phases == 3 else ["-"]
+            n = len(names)
+            for phase in names:
+                if g.lost:
+                    text = "lost"
+                else:
+                    text = "; ".join(
+                        f"{m.rating}: {m.rated_kVA / n:.2f} - {m.load / n:.2f} = "
+                        f"{m.margin / n:+.2f} {m.unit}" for m in g.margins) or "no rating"
+                ld = g.loads
+                lines.append(f"{g.generator:<20} {phase:<5} {ld.average_kVA / n:>11.2f} "
+                             f"{ld.peak_5s_kVA / n:>8.2f} {ld.peak_5min_kVA / n:>9.2f}  {text}")
+        lines += [f"  note: {note}" for note in case.notes]
+    return "\n".join(lines)
+
+
+def ela_figure(report: Ela) -> Any:
+    """Bar chart: each generator's 5 min load per case against its continuous rating."""
+    from matplotlib.figure import Figure
+
+    gens = [g.generator for g in report.cases[0].generators]
+    fig = Figure(figsize=(max(6.0, 1.2 * len(report.cases) * len(gens) / 2), 4.5))
+    ax = fig.add_subplot()
+    width = 0.8 / max(len(gens), 1)
+    for k, g in enumerate(gens):
+        loads = [c.generators[k].loads.peak_5min_kVA for c in report.cases]
+        x = np.arange(len(report.cases)) + k * width
+        ax.bar(x, loads, width, label=g)
+        rated = next((m.rated_kVA for m in report.cases[0].generators[k].margins
+                      if m.rating == "continuous"), None)
+        if rated is not None:
+            ax.hlines(np.full(x.shape, rated), x - width / 2, x + width / 2, linestyles="dashed",
+                      colors="black")
+    ax.set_xticks(np.arange(len(report.cases)) + width * (len(gens) - 1) / 2)
+    ax.set_xticklabels([c.name for c in report.cases], rotation=20, ha="right")
+    ax.set_ylabel("5 min load, kVA (dashed: continuous rating)")
+    ax.set_title(f"Electrical load analysis: {report.architecture}")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    return fig
