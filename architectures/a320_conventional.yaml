@@ -12,6 +12,8 @@ description: >
   and brakes; galleys, avionics, lights and fuel pumps.
 extends: common/short_haul.yaml
 time: {step_s: 0.1}
+# electrical load analysis (powergraph ela): the galleys are shed on a single generator
+ela: {shed: [galley_fwd, galley_aft]}
 nodes:
   # ============================================================== electrical generation (115 VAC)
   gen_1: {system: engine_generator, inputs: {engine: engine_1}}
