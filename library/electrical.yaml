@@ -179,7 +179,12 @@ presets:
     length_m: 20
     resistance_ohm_per_m: 0.000322
     max_drop_fraction: 0.035
+    ratings: [{current_A: 245}]
     references:
+      ratings: >
+        engineering estimate: continuous ampacity of a single AWG 1/0 copper aircraft wire in
+        free air, about 245 A (typical wire-ampacity charts of SAE AS50881); not derated for
+        bundling or altitude: check the installation
       length_m: engineering estimate (engine to the electronics bay of a single-aisle aircraft)
       resistance_ohm_per_m: >
         engineering estimate: annealed copper AWG 1/0 at 20 deg C, 0.3224 mOhm/m (standard AWG
@@ -194,7 +199,11 @@ presets:
     length_m: 10
     resistance_ohm_per_m: 0.00206
     max_drop_fraction: 0.036
+    ratings: [{current_A: 46}]
     references:
+      ratings: >
+        engineering estimate: continuous ampacity of AWG 8 copper aircraft wire in a bundle,
+        about 46 A (typical wire-ampacity charts of SAE AS50881, bundle-derated)
       length_m: engineering estimate
       resistance_ohm_per_m: >
         engineering estimate: annealed copper AWG 8 at 20 deg C, 2.061 mOhm/m (standard AWG table)

@@ -394,3 +394,23 @@ def ela_figure(report: Ela) -> Any:
     ax.legend(fontsize="small")
     fig.tight_layout()
     return fig
+
+
+def ela_html(report: Ela) -> str:
+    """The generator margins of every case as an HTML table (for the HTML report)."""
+    from html import escape
+
+    rows = []
+    for case in report.cases:
+        for g in case.generators:
+            n = 3 if g.phases == 3 else 1
+            margins = "lost" if g.lost else "; ".join(
+                f"{m.rating}: {m.margin / n:+.2f} {m.unit}" for m in g.margins) or "no rating"
+            rows.append(f"<tr><td>{escape(case.name)}</td><td>{escape(g.generator)}</td>"
+                        f"<td>{'A, B, C' if n == 3 else '-'}</td>"
+                        f"<td class=\"num\">{g.loads.peak_5s_kVA / n:.2f}</td>"
+                        f"<td class=\"num\">{g.loads.peak_5min_kVA / n:.2f}</td>"
+                        f"<td>{escape(margins)}</td></tr>")
+    head = ("<tr><th>case</th><th>generator</th><th>phases</th><th>5 s kVA per phase</th>"
+            "<th>5 min kVA per phase</th><th>margin per phase (rated − load)</th></tr>")
+    return f"<table>{head}{''.join(rows)}</table>"

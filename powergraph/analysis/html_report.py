@@ -222,6 +222,11 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
                          for k, v in fuel.items()]))
     parts.append("<h3>Limits exceeded</h3>")
     parts.append(_violations(summary))
+    if any(r.type == "generator" for r in result.nodes.values()):
+        from powergraph.analysis.ela import ela, ela_html
+
+        parts.append("<h3>Electrical load analysis</h3>")
+        parts.append(ela_html(ela(arch, result)))
     if figures:
         parts.append("<h3>Figures</h3>")
         parts.append('<div class="figures">')

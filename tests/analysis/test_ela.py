@@ -111,3 +111,12 @@ def test_cli_ela(write):
     bad = runner.invoke(main, ["ela", str(path), "--fail", "pump"])
     assert bad.exit_code == 1 and "'pump' is not a generator" in bad.output
     assert "Traceback" not in bad.output
+
+
+def test_html_section_lists_every_case_and_generator(write):
+    from powergraph.analysis.ela import ela_html
+
+    report = pg.ela(pg.load(write(TWO_BUSES)))
+    html = ela_html(report)
+    assert html.count("<tr>") == 1 + 5 * 3  # header + cases × generators
+    assert "<td>gen_a lost</td><td>gen_a</td><td>A, B, C</td>" in html and ">lost<" in html
