@@ -23,7 +23,7 @@ may give its own, ``voltage_limits_V: {low: …, high: …}``, or switch the che
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -63,10 +63,12 @@ def voltage_limits(network: Network, name: str) -> tuple[float, float, str] | No
     return None if found is None else (*found[:2], f"{found[2]} (MIL-STD-704F normal)")
 
 
-def quality_violations(network: Network, result: Result) -> list[Violation]:
-    """Voltages (buses and electrical consumers) and generator frequencies out of limits."""
+def quality_violations(network: Network, result: Result,
+                       imposed: dict[str, Any] | None = None) -> list[Violation]:
+    """Voltages (buses and electrical consumers) and generator frequencies (from the efforts
+    the solve imposed, ``imposed``) out of limits."""
     from powergraph.solver.result import Violation
-    from powergraph.solver.solve import _intervals
+    from powergraph.solver.violations import runs
 
     out: list[Violation] = []
     t = result.time
@@ -74,17 +76,24 @@ def quality_violations(network: Network, result: Result) -> list[Violation]:
     def report(name: str, values: np.ndarray, low: float, high: float, what: str,
                unit: str) -> None:
         values = np.asarray(values)
-        for bad, worst, word, limit in ((values < low, np.min, "below", low),
-                                        (values > high, np.max, "above", high)):
+        for bad, word, limit in ((values < low, "below", low),
+                                 (values > high, "above", high)):
             mask = bad.reshape(-1, t.size).any(axis=0) if bad.ndim > 1 else bad
             if not np.any(mask):
                 continue
-            w = float(worst(values))
-            for start, stop in _intervals(t, np.asarray(mask)):
+            flat = values.reshape(-1, t.size)
+            per_time = flat.min(axis=0) if word == "below" else flat.max(axis=0)
+            starts, stops = runs(np.asarray(mask))
+            for a, b in zip(starts.tolist(), stops.tolist(), strict=True):
+                k = a + int(np.argmin(per_time[a:b]) if word == "below"
+                            else np.argmax(per_time[a:b]))
+                w = float(per_time[k])
                 out.append(Violation(
                     name, "power_quality",
                     f"{what} {w:.4g} {unit} {word} the {limit:g} {unit} limit ({low:g} to "
-                    f"{high:g} {unit})", start, stop, w))
+                    f"{high:g} {unit})", float(t[a]), float(t[b - 1]), w, limit=limit,
+                    unit=unit, worst_s=float(t[k]), quantity=what,
+                    sense="min" if word == "below" else "max"))
 
     for name, node in network.nodes.items():
         res = result.nodes[name]
@@ -95,7 +104,8 @@ def quality_violations(network: Network, result: Result) -> list[Violation]:
                 report(name, np.broadcast_to(res.variables["voltage_V"], res.input_W.shape),
                        low, high, f"supply voltage ({system})", "V")
         spec = getattr(node.params, "frequency_Hz", None)
-        frequency = network.imposed.get(name, {}).get("frequency_Hz")
+        frequency = (imposed if imposed is not None else network.imposed).get(
+            name, {}).get("frequency_Hz")
         if spec is not None and frequency is not None:
             low, high = (CONSTANT_FREQUENCY if constant_of(spec) == 400.0
                          else VARIABLE_FREQUENCY)

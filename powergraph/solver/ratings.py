@@ -47,13 +47,20 @@ class RatingCheck(NamedTuple):
         return f"{d / 60:g} min" if d >= 60 and d % 60 == 0 else f"{d:g} s"
 
 
+def apparent_output(network: Network, result: Result, name: str) -> Array:
+    """The apparent power a node delivers [VA]: √(P² + Q²) on an AC output, P on DC."""
+    node = result.nodes[name]
+    if "electrical_ac" in node.output_domains and "apparent_power_VA" in node.variables \
+            and name not in network.ac_fed:
+        return np.asarray(node.variables["apparent_power_VA"])
+    return np.abs(node.output_W)
+
+
 def rated_series(network: Network, result: Result, name: str, quantity: str) -> Array:
     """The rated quantity of a node over time."""
-    from powergraph.solver.solve import _apparent_output
-
     node = result.nodes[name]
     if quantity == "power_VA":
-        return _apparent_output(network, result, name)
+        return apparent_output(network, result, name)
     if quantity == "current_A":
         return np.abs(np.asarray(node.variables["current_A"]))
     return np.asarray(node.output_W)
@@ -84,20 +91,39 @@ def check_ratings(network: Network, result: Result) -> list[RatingCheck]:
 
 
 def rating_violations(network: Network, result: Result) -> list[Violation]:
-    """The ratings exceeded, as violations of kind ``rating`` with their margins."""
+    """``rating_VA`` against the apparent output power, and every rating by duration against
+    its moving-average peak, as violations of kind ``rating`` with their margins."""
+    from powergraph.nodes.limits import LimitCheck
     from powergraph.solver.result import Violation
-    from powergraph.solver.solve import _intervals
+    from powergraph.solver.violations import check_violations, runs
 
-    out = []
+    out: list[Violation] = []
+    t = result.time
+    for name, node in network.nodes.items():
+        rating_va = getattr(node.params, "rating_VA", None)
+        if rating_va is not None:
+            apparent = apparent_output(network, result, name)
+            out.extend(check_violations(name, LimitCheck(
+                "rating", "apparent output", "VA", apparent, float(rating_va),
+                "{quantity} {value} exceeds the rating {limit} (margin {margin})"),
+                t, result.nodes[name].output_W.shape))
     for check in check_ratings(network, result):
         if check.margin >= 0:
             continue
         unit, scale = UNITS[check.rating.quantity]
-        over = np.asarray(check.average > check.rating.value)
-        mask = np.asarray(over.reshape(-1, over.shape[-1]).any(axis=0) if over.ndim > 1 else over)
+        limit = check.rating.value
+        excess = np.asarray(check.average - limit)
+        per_time = excess.reshape(-1, excess.shape[-1]).max(axis=0) if excess.ndim > 1 \
+            else excess
         text = (f"{check.label} rating: the {check.window_s:g} s moving average reaches "
-                f"{check.peak / scale:.1f} {unit} > {check.rating.value / scale:.1f} {unit} "
+                f"{check.peak / scale:.1f} {unit} > {limit / scale:.1f} {unit} "
                 f"(margin {check.margin / scale:.1f} {unit})")
-        for start, stop in _intervals(check.time_s, mask):
-            out.append(Violation(check.node, "rating", text, start, stop, check.peak))
+        starts, stops = runs(per_time > 0)
+        si_unit = {"power_W": "W", "power_VA": "VA", "current_A": "A"}[check.rating.quantity]
+        for a, b in zip(starts.tolist(), stops.tolist(), strict=True):
+            k = a + int(np.argmax(per_time[a:b]))
+            out.append(Violation(check.node, "rating", text, float(check.time_s[a]),
+                                 float(check.time_s[b - 1]), float(per_time[k] + limit),
+                                 limit=limit, unit=si_unit, worst_s=float(check.time_s[k]),
+                                 quantity=f"{check.label} {check.window_s:g} s average"))
     return out

@@ -81,7 +81,7 @@ def test_p_q_s_through_a_cable_with_r_and_x(write):
                                    "tight.yaml")))
     (violation,) = tight.violations
     assert violation.node == "gen" and violation.kind == "rating"
-    assert "kVA exceeds the rating 30.0 kVA" in violation.message
+    assert "exceeds the rating 30 kVA" in violation.message and violation.unit == "VA"
     assert violation.worst == pytest.approx(ref["s_in"], rel=1e-9)
 
 
