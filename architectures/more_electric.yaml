@@ -39,7 +39,7 @@ nodes:
     tsfc_kg_per_N_s:
       phase: {taxi_out: 0.88e-5, takeoff: 0.92e-5, climb: 1.32e-5, cruise: 1.5e-5, descent: 1.41e-5,
               approach: 1.1e-5, landing: 1.06e-5, taxi_in: 0.88e-5}
-      transition_s: 120
+      transition_s: 20
     speed_rad_per_s:
       phase: {taxi_out: 785, takeoff: 1283, climb: 1244, cruise: 1178, descent: 943,
               approach: 1073, landing: 995, taxi_in: 785}
@@ -141,7 +141,7 @@ nodes:
       power_W: &galley_profile
         phase: {taxi_out: 2000, takeoff: 1000, climb: 5000, cruise: 12000, descent: 4000,
                 approach: 1000, landing: 1000, taxi_in: 2000}
-        transition_s: 120
+        transition_s: 30  # shorter than take-off (60 s): the shed value is reached
   galley_2: {type: galley, from: ac_l2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
   galley_3: {type: galley, from: ac_r1, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
   galley_4: {type: galley, from: ac_r2, supply_voltage_V: 235, profile: {power_W: *galley_profile}}
