@@ -13,6 +13,8 @@ description: >
   and brakes; galleys, avionics, lights and fuel pumps.
 extends: common/short_haul.yaml
 time: {step_s: 0.1}
+# electrical load analysis (powergraph ela): the galleys are shed on a single generator
+ela: {shed: [galley_fwd, galley_aft]}
 nodes:
   # ============================================================== electrical generation (115 VAC)
   # Operating logic (A320 electrical system description; REFERENCES.md "Community data for the

@@ -9,11 +9,15 @@ presets:
     voltage_V: 115
     frequency_Hz: 400
     rating_W: 90000
+    rating_VA: 90000
+    ratings: [{power_VA: 90000}, {power_VA: 135000, duration_s: 300}, {power_VA: 180000, duration_s: 5}]
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
+      rating_VA: "A320 family type training material: IDGs 90 kVA each (shared/REFERENCES.md)"
       mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -45,7 +49,11 @@ presets:
     voltage_V: 28
     rating_W: 5600
     losses: {fixed_W: 150, proportional: 0.08}
+    input_power_factor: 0.95
     references:
+      input_power_factor: >
+        engineering estimate: a 6- or 12-pulse transformer-rectifier draws about 0.95 lagging at
+        rated load (displacement and distortion together)
       mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: A320 family type training material, three TRs of 200 A (shared/REFERENCES.md); 28 V x 200 A
       losses: engineering estimate (no-load magnetising loss and rectifier conduction loss)
@@ -64,11 +72,15 @@ presets:
     voltage_V: 115
     frequency_Hz: 400
     rating_W: 90000
+    rating_VA: 90000
+    ratings: [{power_VA: 90000}, {power_VA: 135000, duration_s: 300}, {power_VA: 180000, duration_s: 5}]
     efficiency:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
+      rating_VA: "A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md)"
       mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -87,8 +99,12 @@ presets:
     voltage_V: 115
     frequency_Hz: 400
     rating_W: 5000
+    rating_VA: 5000
+    ratings: [{power_VA: 5000}, {power_VA: 7500, duration_s: 300}, {power_VA: 10000, duration_s: 5}]
     efficiency: 0.85
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
+      rating_VA: "A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md)"
       mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -108,11 +124,15 @@ presets:
     voltage_V: 235
     frequency_Hz: 600
     rating_W: 250000
+    rating_VA: 250000
+    ratings: [{power_VA: 250000}, {power_VA: 375000, duration_s: 300}, {power_VA: 500000, duration_s: 5}]
     efficiency:
       map:
         load_fraction: [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.62, 0.75, 0.86, 0.91, 0.92, 0.92]
     references:
+      ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
+      rating_VA: "787 two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md)"
       mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: >
@@ -155,9 +175,13 @@ presets:
     output: ac
     voltage_V: 115
     frequency_Hz: 400
+    phases: 1
     rating_W: 1000
+    rating_VA: 1000
     efficiency: 0.85
     references:
+      phases: A320 static inverter, single-phase 115 VAC (shared/REFERENCES.md)
+      rating_VA: "A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md)"
       mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       rating_W: >
         A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md);
@@ -176,7 +200,12 @@ presets:
     length_m: 20
     resistance_ohm_per_m: 0.000322
     max_drop_fraction: 0.035
+    ratings: [{current_A: 245}]
     references:
+      ratings: >
+        engineering estimate: continuous ampacity of a single AWG 1/0 copper aircraft wire in
+        free air, about 245 A (typical wire-ampacity charts of SAE AS50881); not derated for
+        bundling or altitude: check the installation
       mass_kg: "copper mass of the conductors (mass model 'cable'): 8 960 kg/m³ x 53.4 mm² (= 1.72e-8 ohm m / R') x 20 m x 3 x 1.3 insulation; give mass_kg again where length_m is changed"
       length_m: engineering estimate (engine to the electronics bay of a single-aisle aircraft)
       resistance_ohm_per_m: >
@@ -193,7 +222,11 @@ presets:
     length_m: 10
     resistance_ohm_per_m: 0.00206
     max_drop_fraction: 0.036
+    ratings: [{current_A: 46}]
     references:
+      ratings: >
+        engineering estimate: continuous ampacity of AWG 8 copper aircraft wire in a bundle,
+        about 46 A (typical wire-ampacity charts of SAE AS50881, bundle-derated)
       mass_kg: "copper mass of the conductors (mass model 'cable'): 8 960 kg/m³ x 8.3 mm² (= 1.72e-8 ohm m / R') x 10 m x 1 x 1.3 insulation; give mass_kg again where length_m is changed"
       length_m: engineering estimate
       resistance_ohm_per_m: >

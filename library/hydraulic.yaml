@@ -49,6 +49,7 @@ presets:
     mass_kg: 20.6
     description: 767-class AC motor pump, 115 VAC three-phase, 3000 psi, 7 gpm
     supply: ac
+    power_factor: 0.8
     pressure_Pa: 20.7e6
     max_flow_m3_per_s: 4.42e-4
     rating_W: 9100
@@ -56,6 +57,8 @@ presets:
     mechanical_efficiency: 0.88
     motor_efficiency: 0.88
     references:
+      power_factor: >
+        engineering estimate: three-phase induction motor at rated load, 0.8 lagging
       mass_kg: "mass model 'motor_pump' of library/mass_models.yaml at the rating: 6 kg + 1.6 kg/kW (engineering estimate, ±35 %)"
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       max_flow_m3_per_s: 767 AC motor pumps 7 gpm (shared/REFERENCES.md); 7 x 6.309e-5 m3/s

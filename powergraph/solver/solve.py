@@ -9,12 +9,23 @@ is then run a second time with its delivery fixed.
 
 from __future__ import annotations
 
+import functools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from powergraph.errors import ModelError
-from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite, as_array
+from powergraph.nodes.base import (
+    ELECTRICAL_AC,
+    Effort,
+    Flow,
+    LazyVariables,
+    Node,
+    SolveContext,
+    WithVariables,
+    all_finite,
+    as_array,
+)
 from powergraph.nodes.limits import LimitCheck
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.graph import build_graph, make_nodes
@@ -22,6 +33,8 @@ from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.penalties import apply_fuel_penalties
 from powergraph.solver.result import NodeResult, Result, Violation
 from powergraph.solver.violations import check_violations
+from powergraph.solver.voltages import plan as plan_voltages
+from powergraph.solver.voltages import solve_voltages
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -47,7 +60,13 @@ class Network:
         self.share_specs = {n: {f: self.graph.edges[f, n]["share"] for f in self.feeders[n]}
                             for n in self.order}
         self.edge_domain = {e: self.graph.edges[e].get("domain", "") for e in self.graph.edges}
+        # nodes fed with AC: their reactive power is summed towards the sources
+        self.ac_fed = {n for n in self.order
+                       if self.graph.nodes[n].get("input_domain") == ELECTRICAL_AC}
         self.shares: dict[str, dict[str, Any]] = {}
+        self.imposed: dict[str, Effort] = {}  # the efforts of the last forward pass
+        self.voltage_plan = plan_voltages(self)
+        self.voltage_sweeps = 0  # sweeps of the last solve's voltage solve
 
     def _consumers_first(self) -> list[str]:
         """Every node after all its consumers, siblings one after another: the post-order of a
@@ -113,18 +132,35 @@ class Network:
             upstream = imposed[feeders[0]] if feeders else {}
             received[name] = upstream
             imposed[name] = self.nodes[name].output_effort(ctx, upstream)
+        self.imposed = imposed
         return received
 
     def backward(self, ctx: SolveContext, received: dict[str, Effort],
-                 limits: dict[str, Array], first_pass: bool) -> _Pass:
+                 limits: dict[str, Array], first_pass: bool, previous: _Pass | None = None,
+                 only: set[str] | None = None, same_inputs: bool = False) -> _Pass:
+        """The backward pass; with ``previous`` and ``only``, the nodes not in ``only`` keep
+        their flows of ``previous`` (their inputs did not change), and with ``same_inputs``
+        so do those of ``only`` whose consumers draw exactly what they drew in ``previous``
+        (their received efforts being those of ``previous``)."""
         out = _Pass()
         for name in self.backward_order:
             node = self.nodes[name]
+            if only is not None and name not in only:
+                self._keep(name, previous, only, out)
+                continue
             outputs = out.draws.pop(name, {})
+            if same_inputs and _same_draws(previous, out, name, outputs):  # type: ignore[arg-type]
+                self._keep(name, previous, only, out)
+                continue
+            out.domain_outputs[name] = outputs
             output = _total(list(outputs.values()), ctx.zero)
+            output_var = out.q_draws.pop(name, 0.0)
+            flow: Flow
             try:
-                if node.dynamic:
-                    flow: Flow = node.integrate(  # type: ignore[attr-defined]
+                if node.uses_reactive:
+                    flow = node.backward_ac(ctx, output, output_var, received[name])
+                elif node.dynamic:
+                    flow = node.integrate(  # type: ignore[attr-defined]
                         ctx, output, received[name], limit=first_pass)
                 else:
                     flow = node.backward_domains(ctx, outputs, output, received[name])
@@ -142,7 +178,46 @@ class Network:
             self._split(name, flow.input_W, limits, out)
             for feeder in self.feeders[name]:  # into the feeders' running sums, while hot
                 out.draw(feeder, self.edge_domain[(feeder, name)], out.edges[(feeder, name)])
+            out.q_out[name] = output_var
+            if name in self.ac_fed:
+                self._split_reactive(name, node.reactive_input(flow, output_var), out)
         return out
+
+    def _split_reactive(self, name: str, input_var: Array | float, out: _Pass) -> None:
+        """The reactive power a node draws, shared among its feeders as its active power."""
+        out.q_in[name] = input_var
+        if isinstance(input_var, float) and input_var == 0.0:
+            return
+        for feeder, share in self.shares[name].items():
+            edge = input_var if isinstance(share, float) and share == 1.0 else share * input_var
+            out.q_edges[(feeder, name)] = edge
+            out.q_draws[feeder] = out.q_draws.get(feeder, 0.0) + edge
+
+    def _keep(self, name: str, previous: _Pass | None, only: set[str] | None,
+              out: _Pass) -> None:
+        """Node ``name`` keeps its flow of ``previous``; its edges go into the sums of the
+        feeders evaluated again."""
+        assert previous is not None and only is not None
+        out.draws.pop(name, None)
+        out.flows[name] = previous.flows[name]
+        out.outputs[name] = previous.outputs[name]
+        out.domain_outputs[name] = previous.domain_outputs[name]
+        out.q_draws.pop(name, None)
+        out.q_out[name] = previous.q_out[name]
+        if name in previous.q_in:
+            out.q_in[name] = previous.q_in[name]
+        if name in previous.unserved:
+            out.unserved[name] = previous.unserved[name]
+        for feeder in self.feeders[name]:
+            edge = previous.edges[(feeder, name)]
+            out.edges[(feeder, name)] = edge
+            if feeder in only:
+                out.draw(feeder, self.edge_domain[(feeder, name)], edge)
+            q_edge = previous.q_edges.get((feeder, name))
+            if q_edge is not None:
+                out.q_edges[(feeder, name)] = q_edge
+                if feeder in only:
+                    out.q_draws[feeder] = out.q_draws.get(feeder, 0.0) + q_edge
 
     def _split(self, name: str, input_W: Array, limits: dict[str, Array], out: _Pass) -> None:
         shares = self.shares[name]
@@ -175,6 +250,13 @@ class _Pass:
     def __init__(self) -> None:
         self.flows: dict[str, Flow] = {}
         self.outputs: dict[str, Array] = {}
+        self.domain_outputs: dict[str, dict[str, Array]] = {}  # the draws by output domain
+        # AC reactive power [var]: drawn from each node's feeders, by its consumers, per edge,
+        # and the running sums of the consumers' draws (0.0 where there is none)
+        self.q_in: dict[str, Array | float] = {}
+        self.q_out: dict[str, Array | float] = {}
+        self.q_edges: dict[tuple[str, str], Array | float] = {}
+        self.q_draws: dict[str, Array | float] = {}
         self.edges: dict[tuple[str, str], Array] = {}
         self.unserved: dict[str, Array] = {}
         # per feeder and output domain: the running sum of its consumers' draws so far
@@ -192,6 +274,19 @@ class _Pass:
         else:
             sums[domain] = np.add(total, power)
             self._owned.add((feeder, domain))
+
+
+def _same_draws(previous: _Pass, out: _Pass, name: str, outputs: dict[str, Array]) -> bool:
+    """Whether a node's consumers draw exactly what they drew in ``previous`` (active and
+    reactive)."""
+    q_old, q_new = previous.q_out.get(name, 0.0), out.q_draws.get(name, 0.0)
+    same_q = q_old is q_new or np.array_equal(q_old, q_new)
+    return same_q and _same(outputs, previous.domain_outputs[name])
+
+
+def _same(a: dict[str, Array], b: dict[str, Array]) -> bool:
+    """Whether two nodes' draws by domain are the same values."""
+    return a.keys() == b.keys() and all(a[k] is b[k] or np.array_equal(a[k], b[k]) for k in a)
 
 
 def _total(arrays: list[Array], zero: Array) -> Array:
@@ -212,25 +307,96 @@ def solve_network(network: Network, ctx: SolveContext) -> Result:
         network.evaluate_shares(ctx)
         received = network.efforts(ctx)
         first = network.backward(ctx, received, {}, first_pass=True)
+        if network.voltage_plan is not None:
+            first, network.voltage_sweeps = solve_voltages(
+                network, ctx, network.voltage_plan, received, network.imposed, first)
         limits = {name: flow.supply_ratio for name, flow in first.flows.items()
                   if flow.supply_ratio is not None and network.nodes[name].role == "source"
                   and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
         final = network.backward(ctx, received, limits, first_pass=False) if limits else first
-    return _result(network, ctx, final, first, limits)
+    return _result(network, ctx, final, first, limits, received)
+
+
+def _voltage(network: Network, ctx: SolveContext, name: str,
+             received: dict[str, Effort]) -> Array | None:
+    """The voltage an electrical node sees at its input; a node fed otherwise (a generator, a
+    battery): the voltage at its output."""
+    info = network.graph.nodes[name]
+    domain = info.get("input_domain")
+    if domain is not None and domain.startswith("electrical"):
+        effort = received.get(name, {})
+    elif any(d.startswith("electrical") for d in info.get("output_domains", ())):
+        effort = network.imposed.get(name, {})
+    else:
+        return None
+    voltage = effort.get("voltage_V")
+    return None if voltage is None else as_array(ctx, voltage)
+
+
+SQRT3 = float(np.sqrt(3.0))
+
+
+def _same_value(value: Array) -> Array:
+    return value
+
+
+def _evaluate_all(functions: dict[str, Any]) -> dict[str, Array]:
+    return {k: f() for k, f in functions.items()}
+
+
+def _ac_variables(network: Network, ctx: SolveContext, name: str, final: _Pass,
+                  received: dict[str, Effort]) -> dict[str, Any]:
+    """AC nodes' reactive power, apparent power and power factor (at the input of an AC-fed
+    node; at the output of a generator or inverter), and the line voltage of three-phase
+    nodes (√3 × the line-to-neutral voltage)."""
+    out: dict[str, Any] = {}
+    info = network.graph.nodes[name]
+    flow = final.flows[name]
+    if name in network.ac_fed:
+        active, reactive = flow.input_W, final.q_in.get(name, 0.0)
+        effort = received.get(name, {})
+    elif ELECTRICAL_AC in info.get("output_domains", ()):  # generators, inverters
+        active, reactive = final.outputs[name], final.q_out.get(name, 0.0)
+        effort = network.imposed.get(name, {})
+    else:
+        return out
+
+    def apparent() -> Array:
+        return as_array(ctx, np.hypot(active, reactive))
+
+    def factor() -> Array:
+        s = np.hypot(active, reactive)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return as_array(ctx, np.where(s > 0, np.abs(active) / s, 1.0))
+
+    out["reactive_power_var"] = lambda: as_array(ctx, reactive)
+    out["apparent_power_VA"] = apparent
+    out["power_factor"] = factor
+    if "voltage_V" in effort and float(np.max(effort.get("phases", 1.0))) == 3.0:
+        out["line_voltage_V"] = lambda: as_array(ctx, SQRT3 * np.asarray(effort["voltage_V"]))
+    return out
 
 
 def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
-            limits: dict[str, Array]) -> Result:
+            limits: dict[str, Array], received: dict[str, Effort] | None = None) -> Result:
     nodes: dict[str, NodeResult] = {}
     for name in network.order:
         node, flow = network.nodes[name], final.flows[name]
+        variables = flow.variables
+        voltage = None if received is None else _voltage(network, ctx, name, received)
+        extra = _ac_variables(network, ctx, name, final, received or {})
+        if voltage is not None:
+            extra["voltage_V"] = functools.partial(_same_value, voltage)
+        if extra:
+            variables = WithVariables(variables, LazyVariables(
+                list(extra), functools.partial(_evaluate_all, extra)))
         nodes[name] = NodeResult(
             type=node.type_name, role=node.role,
             input_W=as_array(ctx, flow.input_W),
             output_W=as_array(ctx, final.outputs[name]),
             loss_W=as_array(ctx, flow.loss_W),
             dissipated_W=as_array(ctx, flow.dissipated_W),
-            variables=flow.variables,
+            variables=variables,
             power_variable=node.power_variable,
             input_domain=network.graph.nodes[name].get("input_domain"),
             output_domains=tuple(network.graph.nodes[name].get("output_domains", ())),
@@ -243,9 +409,16 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         sample_shape=ctx.sample_shape,
     )
 
+    imposed = network.imposed
+
     def find() -> list[Violation]:
+        from powergraph.solver.quality import quality_violations
+        from powergraph.solver.ratings import rating_violations
+
         with np.errstate(all="ignore"):
-            return _violations(network, ctx, final, limits)
+            return [*_violations(network, ctx, final, limits),
+                    *rating_violations(network, result),
+                    *quality_violations(network, result, imposed)]
 
     result.defer_violations(find)  # the limit checks run when the violations are first read
     apply_fuel_penalties(network, ctx, result)
