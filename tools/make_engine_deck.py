@@ -38,6 +38,7 @@ import argparse
 import csv
 import datetime as _dt
 import importlib.util
+import itertools
 import json
 import math
 import platform
@@ -169,8 +170,10 @@ def residual_norm(prob) -> float:
     return float(od._residuals.get_norm())
 
 
-def solve_point(prob, alt_ft: float, mach: float, thrust_lbf: float) -> dict | None:
-    """Run the off-design point; return its figures or None if it does not converge."""
+def converge(prob, cond: tuple[float, float, float]) -> bool:
+    """Run the off-design point at ``cond`` = (altitude ft, Mach, net thrust lbf) from the state
+    now in the model; True if it converged (residual and thrust checked)."""
+    alt_ft, mach, thrust_lbf = cond
     prob.set_val("OD.fc.alt", alt_ft, units="ft")
     prob.set_val("OD.fc.MN", mach if mach > 0 else MACH_ZERO)
     prob.set_val("OD.Fn_max", thrust_lbf, units="lbf")
@@ -178,12 +181,19 @@ def solve_point(prob, alt_ft: float, mach: float, thrust_lbf: float) -> dict | N
         prob.run_model()
     except Exception as exc:  # an AnalysisError or a thermo failure: no point
         print(f"  failed: {exc}", flush=True)
-        return None
+        return False
     fn = float(prob.get_val("OD.perf.Fn", units="lbf")[0])
     norm = residual_norm(prob)
     if not (math.isfinite(norm) and abs(fn - thrust_lbf) < 1e-4 * thrust_lbf and norm < 1e-5):
         print(f"  not converged: Fn {fn:.1f} lbf, residual norm {norm:.2e}", flush=True)
-        return None
+        return False
+    return True
+
+
+def point_figures(prob, cond: tuple[float, float, float]) -> dict:
+    """The deck's figures at a converged point: the sensitivities by analytic derivatives."""
+    alt_ft, mach, thrust_lbf = cond
+    norm = residual_norm(prob)
     totals = prob.compute_totals(of=["OD.perf.Wfuel", "OD.hpc.cust:stat:W"],
                                  wrt=["OD.hp_shaft.HPX", "OD.hpc.cust:frac_W"])
     # compute_totals works in the variables' own units: Wfuel lbm/s, HPX hp, W lbm/s
@@ -232,20 +242,120 @@ def secant_check(prob, point: dict) -> dict:
             "bleed_derivative_ratio": round(point["bleed_fuel_ratio"], 6)}
 
 
-def sweep_order(alts, machs, thrusts):
-    """The order of the off-design runs: by continuation (each (altitude, Mach) line from its
-    cruise-like thrust up, then down, starting from the last line's first point), the lines
-    the short-haul mission crosses first, so that a run cut short still covers the mission."""
-    priority = [(35000.0, 0.8), (35000.0, 0.6), (20000.0, 0.6), (20000.0, 0.8), (20000.0, 0.25),
-                (0.0, 0.25), (0.0, 0.6), (0.0, 0.0), (35000.0, 0.25), (20000.0, 0.0),
+DESIGN_COND = (35000.0, 0.8, 5500.0)
+"""The off-design point that converges from the model's default initial guesses (the design
+condition): every continuation path starts there or at a point converged in this run."""
+MAX_HALVINGS = 2
+"""A step that fails is split in two (each half again, down to 1/4 of the step)."""
+STEP_LIMITS = (1.0, 1.5, 2.0, 3.0, 4.0, 6.0, math.inf)
+"""The continuation path's largest step (``distance``): the smallest limit that connects."""
+STEP_COST = 0.3
+"""A path's cost is the sum of its steps' squared lengths (small steps are safer) plus this much
+per step (each is a cycle solve)."""
+
+
+def line_priority(alts, machs):
+    """The (altitude, Mach) lines in the order they are filled: those the short-haul mission
+    crosses first (cruise, descent and climb lines, then the ground), so that a run cut short
+    still covers the mission."""
+    priority = [(35000.0, 0.8), (35000.0, 0.6), (20000.0, 0.6), (20000.0, 0.8), (0.0, 0.25),
+                (0.0, 0.0), (20000.0, 0.25), (0.0, 0.6), (35000.0, 0.25), (20000.0, 0.0),
                 (35000.0, 0.0), (0.0, 0.8)]
-    lines = [(alts.index(a), machs.index(m)) for a, m in priority if a in alts and m in machs]
-    lines += [(ia, im) for ia in range(len(alts)) for im in range(len(machs))
-              if (ia, im) not in lines]
-    mid = min(range(len(thrusts)), key=lambda i: abs(thrusts[i] - 5500.0))
-    up, down = list(range(mid, len(thrusts))), list(range(mid - 1, -1, -1))
-    for ia, im in lines:
-        yield ia, im, up, down
+    lines = [(a, m) for a, m in priority if a in alts and m in machs]
+    return lines + [(a, m) for a in alts for m in machs if (a, m) not in lines]
+
+
+def distance(a: tuple[float, float, float], b: tuple[float, float, float]) -> float:
+    """The continuation distance between two operating points: 15 000 ft, a Mach step of 0.2 and
+    a factor 2 in thrust each count 1."""
+    return (abs(a[0] - b[0]) / 15000.0 + abs(a[1] - b[1]) / 0.2
+            + abs(math.log(a[2] / b[2])) / math.log(2.0))
+
+
+def midpoint(a, b):
+    return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, math.sqrt(a[2] * b[2]))
+
+
+def fmt(cond) -> str:
+    return f"{cond[0]:.0f} ft, M {cond[1]:.3g}, {cond[2]:.0f} lbf"
+
+
+class Continuation:
+    """Converges off-design points by continuation: each from the converged state nearest to it
+    (``states``: operating point → the model's output vector), the step split in halves where it
+    fails."""
+
+    def __init__(self, prob, states: dict | None = None):
+        self.prob = prob
+        prob.final_setup()  # the values set so far go into the model's vectors
+        self.states: dict[tuple[float, float, float], object] = dict(states or {})
+        self.initial = prob.model._outputs.asarray(copy=True)  # the default guesses
+        self.solves = 0
+        self.substeps = 0
+
+    def _try(self, state, cond) -> object | None:
+        self.prob.model._outputs.set_val(state)
+        self.solves += 1
+        t0 = time.time()
+        ok = converge(self.prob, cond)
+        print(f"    {'ok  ' if ok else 'FAIL'} {fmt(cond)} ({time.time() - t0:.0f} s)", flush=True)
+        return self.prob.model._outputs.asarray(copy=True) if ok else None
+
+    def _walk(self, start, state, cond, halvings: int) -> object | None:
+        new = self._try(state, cond)
+        if new is not None or halvings == 0:
+            return new
+        mid = midpoint(start, cond)
+        mid_state = self._walk(start, state, mid, halvings - 1)
+        if mid_state is None:
+            return None
+        self.substeps += 1
+        return self._walk(mid, mid_state, cond, halvings - 1)
+
+    def path(self, cond, seeds) -> list:
+        """The continuation path to ``cond``: from a converged state through grid points known to
+        converge (``seeds``), the one whose largest step is smallest (then the shortest)."""
+        nodes = list(self.states) + [s for s in seeds if s not in self.states and s != cond]
+        nodes.append(cond)
+        for limit in STEP_LIMITS:
+            best = {n: 0.0 for n in self.states}
+            back: dict = {}
+            todo = set(nodes)
+            while todo:
+                here = min(todo, key=lambda n: best.get(n, math.inf))
+                if here not in best:
+                    break
+                todo.remove(here)
+                if here == cond:
+                    chain = [cond]
+                    while chain[-1] in back:
+                        chain.append(back[chain[-1]])
+                    return chain[::-1]
+                for other in todo:
+                    step = distance(here, other)
+                    cost = best[here] + step ** 2 + STEP_COST
+                    if step <= limit and cost < best.get(other, math.inf):
+                        best[other], back[other] = cost, here
+        raise AssertionError("unreachable: the last step limit is infinite")
+
+    def reach(self, cond, seeds=()) -> tuple[object | None, str]:
+        """Converge ``cond`` and leave the model at it. ``seeds``: grid points known to converge
+        (a resumed run's points, without a state here), stepping stones of the path. Returns the
+        state (None if it failed) and the path taken, for the log and the provenance."""
+        if not self.states:  # the design condition converges from the default guesses
+            state = self._try(self.initial, DESIGN_COND)
+            if state is None:
+                raise SystemExit("the design condition does not converge from the defaults")
+            self.states[DESIGN_COND] = state
+        chain = self.path(cond, seeds)
+        text = "path " + " -> ".join(fmt(c) for c in chain)
+        print(f"  {text}", flush=True)
+        for here, there in itertools.pairwise(chain):
+            state = self._walk(here, self.states[here], there, MAX_HALVINGS)
+            if state is None:
+                return None, text + f" (failed from {fmt(here)})"
+            self.states[there] = state
+        return self.states[cond], text
 
 
 def git_commit(path: Path) -> str | None:
@@ -268,8 +378,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--grid", choices=sorted(GRIDS), default="full")
     parser.add_argument("--name", default="cfm56_pycycle")
     parser.add_argument("--resume", action="store_true",
-                        help="keep the points already in the CSV (a run cut short) and run the "
-                             "others; the first point is rerun as the continuation's start")
+                        help="keep the points already in the CSV (a run cut short) and the runs "
+                             "and failures in the deck's provenance, and run the others; the kept "
+                             "points are stepping stones of the continuation (rerun where used)")
+    parser.add_argument("--only", default=None, metavar="ALT:MACH[:THRUST],...",
+                        help="run only these lines or points (ft, Mach, lbf), in this order "
+                             "(e.g. to split a run between processes, then --merge)")
+    parser.add_argument("--merge", type=Path, nargs="*", default=[], metavar="CSV",
+                        help="add the points of other runs' CSVs (and the runs and failures in "
+                             "the provenance of the deck YAML beside each)")
+    parser.add_argument("--no-run", dest="run", action="store_false",
+                        help="run nothing: write the deck from the kept and merged points")
     parser.add_argument("--no-secant-check", dest="secant_check", action="store_false",
                         help="skip the finite-difference check of the derivatives at cruise")
     args = parser.parse_args(argv)
@@ -284,67 +403,116 @@ def main(argv: list[str] | None = None) -> int:
     versions = {"om-pycycle": pycycle.__version__, "openmdao": openmdao.__version__,
                 "numpy": numpy.__version__, "python": platform.python_version()}
     points: dict[tuple[int, int, int], dict] = {}
+    history: dict[str, list] = {"runs": [], "failed": [], "secant_check": None}
+    this_run = {"command": command, "date": _dt.datetime.now(_dt.timezone.utc).strftime(
+        "%Y-%m-%d %H:%M UTC"), "points_converged": [], "solves": 0, "substeps": 0}
+    failed_now: dict[tuple[float, float, float], dict] = {}
 
-    def write(check: dict | None, complete: bool) -> None:
-        write_deck(args, (alts, machs, thrusts), points, check, complete, versions, command,
-                   time.time() - started)
+    def key_of(cond) -> tuple[int, int, int]:
+        return alts.index(cond[0]), machs.index(cond[1]), thrusts.index(cond[2])
+
+    def cond_of(key) -> tuple[float, float, float]:
+        return alts[key[0]], machs[key[1]], thrusts[key[2]]
+
+    def read_points(path: Path) -> None:
+        with path.open() as handle:
+            for row in csv.DictReader(handle):
+                values = {k: float(v) for k, v in row.items()}
+                points[key_of((values["altitude_ft"], values["mach"], values["thrust_lbf"]))] = \
+                    values
+        deck_yaml = path.with_suffix(".yaml")
+        if deck_yaml.is_file():
+            import yaml
+            prov = (yaml.safe_load(deck_yaml.read_text()) or {}).get("provenance", {})
+            runs = prov.get("runs")
+            if runs is None and prov.get("command"):  # a deck written before runs were kept
+                runs = [{"command": prov["command"], "date": prov.get("date"),
+                         "points_converged": prov.get("points")}]
+            for run in runs or []:
+                if run not in history["runs"]:
+                    history["runs"].append(run)
+            for fail in prov.get("failed", []):
+                if fail not in history["failed"]:
+                    history["failed"].append(fail)
+            history["secant_check"] = history["secant_check"] or prov.get("secant_check")
+
+    def write(complete: bool) -> None:
+        fixed = {tuple(f["point"]) for f in history["failed"]} & {cond_of(k) for k in points}
+        failed = [f for f in history["failed"] if tuple(f["point"]) not in fixed
+                  and tuple(f["point"]) not in failed_now] + list(failed_now.values())
+        this_run.update(run_time_s=round(time.time() - started, 1))
+        ran = args.run or this_run.get("secant_check")
+        runs = history["runs"] + ([this_run] if ran else [])
+        write_deck(args, (alts, machs, thrusts), points, history["secant_check"], complete,
+                   versions, command, time.time() - started, runs, failed)
 
     csv_path = args.points_csv or args.output.with_suffix(".csv")
     if args.resume and csv_path.is_file():
-        with csv_path.open() as handle:
-            for row in csv.DictReader(handle):
-                key = (alts.index(float(row["altitude_ft"])), machs.index(float(row["mach"])),
-                       thrusts.index(float(row["thrust_lbf"])))
-                points[key] = {k: float(v) for k, v in row.items()}
+        read_points(csv_path)
         print(f"resuming: {len(points)} points kept from {csv_path}", flush=True)
-    prob = build_problem(load_hbtf(args.example))
-    previous = None  # the state of the previous line's first converged point
-    for ia, im, up, down in sweep_order(alts, machs, thrusts):
-        first = None
-        for direction in (up, down):
-            start = first if first is not None else previous
-            if start is not None:
-                prob.model._outputs.set_val(start)
-            for it in direction:
-                alt, mach, thrust = alts[ia], machs[im], thrusts[it]
-                if thrust > MAX_THRUST_LBF.get(alt, 1e9):
-                    continue
-                if (ia, im, it) in points and (first is not None or previous is not None):
-                    continue  # resumed: kept from the CSV
-                t0 = time.time()
-                print(f"alt {alt:7.0f} ft  M {mach:4.2f}  Fn {thrust:7.0f} lbf", flush=True)
-                point = solve_point(prob, alt, mach, thrust)
-                if point is None:
-                    if start is not None:  # go on from the last good state
-                        prob.model._outputs.set_val(start)
-                    continue
-                start = prob.model._outputs.asarray(copy=True)
-                if first is None:
-                    first = start
-                points[(ia, im, it)] = point
-                print(f"  {point['shaft_sfc_kg_per_kWh']:.4f} kg/kWh, bleed ratio "
-                      f"{point['bleed_fuel_ratio']:.5f} ({point['bleed_fuel_ratio'] * 3600:.1f} "
-                      f"kg/h per kg/s), Wf {point['fuel_kg_per_s'] * 3600:.1f} kg/h, "
-                      f"{time.time() - t0:.1f} s", flush=True)
-                write(None, complete=False)  # a run cut short still leaves a deck
-        if first is not None:
-            previous = first
-    check = None
-    cruise = next((k for k, p in points.items() if p["altitude_ft"] == 35000.0
-                   and p["mach"] == 0.8 and p["thrust_lbf"] == 5500.0), None)
-    if cruise is not None and args.secant_check:
-        prob.set_val("OD.fc.alt", 35000.0, units="ft")
-        prob.set_val("OD.fc.MN", 0.8)
-        prob.set_val("OD.Fn_max", 5500.0, units="lbf")
-        prob.run_model()
-        check = secant_check(prob, points[cruise])
-    write(check, complete=True)
-    print(json.dumps({"points": len(points), "run_time_s": round(time.time() - started, 1),
-                      "secant_check": check}, indent=1))
+    for other in args.merge:
+        before = len(points)
+        read_points(other)
+        print(f"merged {len(points) - before} new points from {other}", flush=True)
+
+    feasible = [(a, m, f) for a in alts for m in machs for f in thrusts
+                if f <= MAX_THRUST_LBF.get(a, 1e9)]
+    if args.only:
+        wanted: list[tuple[float, ...]] = [tuple(float(x) for x in item.split(":"))
+                                           for item in args.only.split(",")]
+        lines = wanted
+    else:
+        lines = list(line_priority(alts, machs))
+    if not args.run:
+        lines = []
+    prob = build_problem(load_hbtf(args.example)) if lines or args.secant_check else None
+    cont = Continuation(prob) if prob is not None else None
+    kept = {cond_of(k) for k in points}  # converged before: stepping stones
+    for line in lines:
+        todo = [c for c in feasible if c[:len(line)] == tuple(line)
+                and key_of(c) not in points]
+        while todo:
+            # the point of the line nearest to a converged one first: the line grows outward
+            known = list(cont.states) + [cond_of(k) for k in points]
+            cond = min(todo, key=lambda c: min(distance(c, k) for k in known) if known else 0)
+            todo.remove(cond)
+            t0 = time.time()
+            print(f"alt {cond[0]:7.0f} ft  M {cond[1]:4.2f}  Fn {cond[2]:7.0f} lbf", flush=True)
+            state, path = cont.reach(cond, seeds=sorted(kept))
+            this_run.update(solves=cont.solves, substeps=cont.substeps)
+            if state is None:
+                failed_now[cond] = {"point": list(cond), "path": path, "reason": (
+                    f"no convergence (Newton {OD_MAXITER} iterations, the step from the nearest "
+                    f"converged point halved {MAX_HALVINGS} times)")}
+                print(f"  FAILED {fmt(cond)} {path}", flush=True)
+                write(complete=False)
+                continue
+            failed_now.pop(cond, None)
+            point = point_figures(prob, cond)
+            points[key_of(cond)] = point
+            this_run["points_converged"].append(list(cond))
+            print(f"  {point['shaft_sfc_kg_per_kWh']:.4f} kg/kWh, bleed ratio "
+                  f"{point['bleed_fuel_ratio']:.5f} ({point['bleed_fuel_ratio'] * 3600:.1f} "
+                  f"kg/h per kg/s), Wf {point['fuel_kg_per_s'] * 3600:.1f} kg/h, {path}, "
+                  f"{time.time() - t0:.1f} s", flush=True)
+            write(complete=False)  # a run cut short still leaves a deck
+    cruise = (35000.0, 0.8, 5500.0)
+    if (args.secant_check and prob is not None and cruise in feasible
+            and key_of(cruise) in points):
+        cont.reach(cruise, seeds=sorted(kept))
+        history["secant_check"] = secant_check(prob, points[key_of(cruise)])
+        this_run["secant_check"] = True
+    complete = all(key_of(c) in points for c in feasible)
+    write(complete=complete)
+    print(json.dumps({"points": len(points), "of": len(feasible),
+                      "failed": [list(c) for c in failed_now],
+                      "run_time_s": round(time.time() - started, 1),
+                      "secant_check": history["secant_check"]}, indent=1))
     return 0
 
 
-def write_deck(args, grid, points, check, complete, versions, command, elapsed) -> None:
+def write_deck(args, grid, points, check, complete, versions, command, elapsed,
+               runs, failed) -> None:
     """Write the deck YAML and the CSV of raw points."""
     import yaml  # PyYAML, installed in the tool's environment (tools/README.md)
 
@@ -355,6 +523,11 @@ def write_deck(args, grid, points, check, complete, versions, command, elapsed) 
                   for it in range(len(thrusts))] for im in range(len(machs))]
                 for ia in range(len(alts))]
 
+    feasible = [(a, m, f) for a in alts for m in machs for f in thrusts
+                if f <= MAX_THRUST_LBF.get(a, 1e9)]
+    failed_points = {tuple(f["point"]) for f in failed}
+    done = {(p["altitude_ft"], p["mach"], p["thrust_lbf"]) for p in points.values()}
+    not_run = [list(c) for c in feasible if c not in done and c not in failed_points]
     deck = {
         "format": "powergraph-engine-deck/1",
         "name": args.name,
@@ -399,6 +572,9 @@ def write_deck(args, grid, points, check, complete, versions, command, elapsed) 
             "run_time_s": round(elapsed, 1),
             "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
             "command": command,
+            "runs": runs,
+            "failed": failed,
+            "not_run": not_run,
         },
     }
     args.output.parent.mkdir(parents=True, exist_ok=True)
