@@ -35,13 +35,53 @@ def at(alt_ft: float, mach: float, thrust_lbf: float, table: str) -> tuple[float
 def test_provenance_is_complete() -> None:
     prov = DECK.provenance
     for key in ("tool", "versions", "model", "model_source", "design", "off_design",
-                "sensitivities", "date", "command"):
+                "sensitivities", "date", "command", "runs"):
         assert prov.get(key), f"provenance.{key} missing"
     assert prov["versions"]["om-pycycle"].startswith("4.4")
+    for run in prov["runs"]:  # every run that made the points: its command, to rerun it
+        assert run["command"].startswith("tools/make_engine_deck.py") and run["date"]
     # every number in the tables is one pyCycle point of the CSV, and the other way round
     assert prov["points"] == len(POINTS) == int(np.sum(~np.isnan(TABLES["shaft_sfc_kg_per_kWh"])))
     assert np.array_equal(np.isnan(TABLES["shaft_sfc_kg_per_kWh"]),
                           np.isnan(TABLES["bleed_fuel_ratio"]))
+
+
+# the engine's envelope at altitude (provenance.not_attempted): thrust above it is not run
+ENVELOPE_LBF = {0.0: np.inf, 20000.0: 12000.0, 35000.0: 6500.0}
+GRID_FT = [round(a / FT_M, 1) for a in AXES[0]]
+GRID_LBF = [round(f / LB_N, 1) for f in AXES[2]]
+
+
+def test_every_null_cell_is_accounted_for() -> None:
+    """A cell without data is beyond the envelope, a point that failed (with the reason) or a
+    point not run; the lists in the provenance name exactly the null cells inside the envelope."""
+    failed = {tuple(f["point"]) for f in DECK.provenance.get("failed") or []}
+    not_run = {tuple(p) for p in DECK.provenance.get("not_run") or []}
+    assert not failed & not_run
+    for fail in DECK.provenance.get("failed") or []:
+        assert fail["reason"] and fail["path"], fail
+    null = np.isnan(TABLES["shaft_sfc_kg_per_kWh"])
+    for ia, alt in enumerate(GRID_FT):
+        for im, mach in enumerate(AXES[1]):
+            for it, thrust in enumerate(GRID_LBF):
+                cond = (alt, float(mach), thrust)
+                listed = cond in failed or cond in not_run
+                inside = thrust <= ENVELOPE_LBF[alt]
+                assert null[ia, im, it] == (listed or not inside), cond
+                assert not (listed and not inside), cond
+
+
+MISSING = sorted({tuple(f["point"]) for f in DECK.provenance.get("failed") or []}
+                 | {tuple(p) for p in DECK.provenance.get("not_run") or []})
+
+
+@pytest.mark.parametrize("alt, mach, thrust", MISSING or [pytest.param(0, 0, 0, marks=pytest.mark.skip(
+    reason="every point inside the envelope converged"))])
+def test_a_point_without_data_is_flagged(alt, mach, thrust) -> None:
+    """A failed or not-run point is null in every table and the engine flags it there."""
+    for name in ("shaft_sfc_kg_per_kWh", "bleed_fuel_ratio"):
+        value, outside = at(alt, mach, thrust, name)
+        assert outside and np.isfinite(value) and value > 0, (name, alt, mach, thrust)
 
 
 def test_derivatives_match_finite_differences() -> None:
