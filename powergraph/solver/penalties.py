@@ -171,7 +171,7 @@ def apply_fuel_penalties(network: Network, ctx: SolveContext, result: Result) ->
         variables: dict[str, Any] = dict(r.variables)
         variables["drag_fuel_kg_per_s"] = as_array(ctx, drag_fuel)
         variables["mass_fuel_kg_per_s"] = as_array(ctx, mass_fuel)
-        variables["thrust_N"] = as_array(ctx, (np.asarray(drag) + mass_thrust) / n)
+        variables["penalty_thrust_N"] = as_array(ctx, (np.asarray(drag) + mass_thrust) / n)
         variables["fuel_kg_per_s"] = as_array(
             ctx, np.asarray(r.variables["fuel_kg_per_s"]) + drag_fuel + mass_fuel)
         r.variables = variables

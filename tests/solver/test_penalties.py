@@ -123,7 +123,7 @@ def test_causes_sum_to_fuel(write):
         assert sum(p[c] for p in phases.values()) == pytest.approx(penalty[c], rel=1e-9, abs=1e-12)
     assert penalty["drag"] > 0 and penalty["mass"] > 0 and penalty["shaft"] > 0
     # the drag and mass thrust reported per engine
-    thrust = result.variable("eng_1", "thrust_N")
+    thrust = result.variable("eng_1", "penalty_thrust_N")
     assert thrust[-1] > result.variable("cac", "ram_drag_N")[-1] / 2
 
 
