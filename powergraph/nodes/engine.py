@@ -94,8 +94,9 @@ class Engine(Node):
     With ``tsfc_kg_per_N_s`` and the architecture's ``aircraft:``, the solver adds the fuel for
     the systems' drag and mass (:mod:`powergraph.solver.penalties`) to ``fuel_kg_per_s``; the
     causes are the variables ``shaft_fuel_kg_per_s``, ``bleed_fuel_kg_per_s`` (and
-    ``drag_fuel_kg_per_s``, ``mass_fuel_kg_per_s`` and ``penalty_thrust_N``, the extra thrust for the systems' drag and
-    mass, when priced; ``thrust_N`` is the net thrust given for an offtake deck).
+    ``drag_fuel_kg_per_s``, ``mass_fuel_kg_per_s`` and ``penalty_thrust_N``, the extra thrust
+    for the systems' drag and mass, when priced; ``thrust_N`` is the net thrust given for an
+    offtake deck).
 
     Two output ports: the shaft (mechanical) and the bleed port (pneumatic, whose power is the
     enthalpy flow above ambient ṁ·c_p·(T_bleed − T_ambient)). The node's power is all it
