@@ -13,7 +13,7 @@ nodes:
       # net thrust per engine, N (shared/REFERENCES.md, A320-class points): ground idle 2 000 lbf,
       # take-off 20 000 lbf, climb 9 000 lbf (at 20 000 ft), cruise 4 500 lbf, descent near
       # idle 1 500 lbf, approach and landing 3 000 lbf
-      phase: {taxi_out: 8896, takeoff: 88964, climb: 40034, cruise: 20017, descent: 6672,
+      phase: {taxi_out: 8896, takeoff: 88964, climb: 40033, cruise: 20017, descent: 6673,
               approach: 13345, landing: 13345, taxi_in: 8896}
       transition_s: 30   # shorter than the 60 s take-off and landing phases
     references:

@@ -7,273 +7,65 @@ description: 'CFM56-class high-bypass turbofan (pyCycle high_bypass_turbofan exa
   and net thrust per engine, off-design at fixed net thrust. null: no pyCycle point (beyond the engine''s
   thrust at that altitude, not converged, or not run); powergraph flags such points as outside the deck.'
 axes:
-  altitude_m:
-  - 0.0
-  - 6096.0
-  - 10668.0
-  mach:
-  - 0.0
-  - 0.25
-  - 0.6
-  - 0.8
-  thrust_N:
-  - 6672.332
-  - 13344.665
-  - 24465.219
-  - 40033.995
-  - 88964.432
+  altitude_m: [0.0, 6096.0, 10668.0]
+  mach: [0.0, 0.25, 0.6, 0.8]
+  thrust_N: [6672.332, 13344.665, 24465.219, 40033.995, 88964.432]
 tables:
   shaft_sfc_kg_per_kWh:
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - 0.222686
-      - 0.208245
-      - 0.198047
-      - 0.194089
-      - 0.170045
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - 0.182474
-      - 0.17531
-      - 0.162663
-      - 0.149945
-      - null
-    - - 0.172301
-      - 0.167626
-      - 0.170521
-      - 0.150003
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - 0.173087
-      - 0.134955
-      - null
-      - null
-    - - 0.167883
-      - 0.167123
-      - 0.143656
-      - null
-      - null
+  - - [0.216176, 0.227167, 0.214943, 0.203817, null]
+    - [0.222686, 0.208245, 0.198047, 0.194089, 0.170045]
+    - [0.191429, 0.184747, 0.178102, 0.183681, null]
+    - [null, null, null, null, null]
+  - - [null, null, null, null, null]
+    - [0.203879, 0.193689, 0.175632, 0.165247, null]
+    - [0.182474, 0.17531, 0.162663, 0.149945, null]
+    - [0.172301, 0.167626, 0.170521, 0.150003, null]
+  - - [null, null, null, null, null]
+    - [null, null, null, null, null]
+    - [0.180015, 0.173087, 0.134955, null, null]
+    - [0.167883, 0.167123, 0.143656, null, null]
   bleed_fuel_ratio:
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - 0.0091584
-      - 0.0105028
-      - 0.0115679
-      - 0.0125324
-      - 0.0177448
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - 0.0110458
-      - 0.0122868
-      - 0.0146111
-      - 0.018744
-      - null
-    - - 0.0124905
-      - 0.0136921
-      - 0.0149817
-      - 0.0199176
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - 0.0119206
-      - 0.0196451
-      - null
-      - null
-    - - 0.0117161
-      - 0.0132427
-      - 0.019347
-      - null
-      - null
+  - - [0.0103465, 0.0088193, 0.009954, 0.011114, null]
+    - [0.0091584, 0.0105028, 0.0115679, 0.0125324, 0.0177448]
+    - [0.0121132, 0.0128548, 0.0141478, 0.0152857, null]
+    - [null, null, null, null, null]
+  - - [null, null, null, null, null]
+    - [0.0091764, 0.010233, 0.0124258, 0.01477, null]
+    - [0.0110458, 0.0122868, 0.0146111, 0.018744, null]
+    - [0.0124905, 0.0136921, 0.0149817, 0.0199176, null]
+  - - [null, null, null, null, null]
+    - [null, null, null, null, null]
+    - [0.0100141, 0.0119206, 0.0196451, null, null]
+    - [0.0117161, 0.0132427, 0.019347, null, null]
   fuel_kg_per_s:
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - 0.167844
-      - 0.23605
-      - 0.353012
-      - 0.524799
-      - 1.144616
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - 0.162978
-      - 0.251693
-      - 0.407055
-      - 0.652415
-      - null
-    - - 0.19849
-      - 0.300306
-      - 0.476541
-      - 0.750745
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - 0.208254
-      - 0.38081
-      - null
-      - null
-    - - 0.144611
-      - 0.242636
-      - 0.432477
-      - null
-      - null
+  - - [0.124664, 0.162683, 0.242778, 0.369059, null]
+    - [0.167844, 0.23605, 0.353012, 0.524799, 1.144616]
+    - [0.261464, 0.358475, 0.520597, 0.753024, null]
+    - [null, null, null, null, null]
+  - - [null, null, null, null, null]
+    - [0.110251, 0.174649, 0.289949, 0.472563, null]
+    - [0.162978, 0.251693, 0.407055, 0.652415, null]
+    - [0.19849, 0.300306, 0.476541, 0.750745, null]
+  - - [null, null, null, null, null]
+    - [null, null, null, null, null]
+    - [0.121993, 0.208254, 0.38081, null, null]
+    - [0.144611, 0.242636, 0.432477, null, null]
   tsfc_kg_per_N_s:
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - 2.51552e-05
-      - 1.76887e-05
-      - 1.44291e-05
-      - 1.31088e-05
-      - 1.2866e-05
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - 2.4426e-05
-      - 1.8861e-05
-      - 1.66381e-05
-      - 1.62965e-05
-      - null
-    - - 2.97482e-05
-      - 2.25038e-05
-      - 1.94783e-05
-      - 1.87527e-05
-      - null
-  - - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - null
-      - null
-      - null
-      - null
-    - - null
-      - 1.56058e-05
-      - 1.55653e-05
-      - null
-      - null
-    - - 2.16732e-05
-      - 1.81822e-05
-      - 1.76772e-05
-      - null
-      - null
+  - - [1.86838e-05, 1.21909e-05, 9.9234e-06, 9.2186e-06, null]
+    - [2.51552e-05, 1.76887e-05, 1.44291e-05, 1.31088e-05, 1.2866e-05]
+    - [3.91863e-05, 2.68628e-05, 2.12791e-05, 1.88096e-05, null]
+    - [null, null, null, null, null]
+  - - [null, null, null, null, null]
+    - [1.65236e-05, 1.30875e-05, 1.18515e-05, 1.1804e-05, null]
+    - [2.4426e-05, 1.8861e-05, 1.66381e-05, 1.62965e-05, null]
+    - [2.97482e-05, 2.25038e-05, 1.94783e-05, 1.87527e-05, null]
+  - - [null, null, null, null, null]
+    - [null, null, null, null, null]
+    - [1.82834e-05, 1.56058e-05, 1.55653e-05, null, null]
+    - [2.16732e-05, 1.81822e-05, 1.76772e-05, null, null]
 provenance:
   tool: pyCycle (OpenMDAO)
-  versions:
-    om-pycycle: 4.4.0
-    openmdao: 3.45.1
-    numpy: 2.3.5
-    python: 3.11.7
+  versions: {om-pycycle: 4.4.0, openmdao: 3.45.1, numpy: 2.3.5, python: 3.11.7}
   model: HBTF of pyCycle's example_cycles/high_bypass_turbofan.py, CEA thermodynamics (the example's setting)
   model_source: OpenMDAO/pyCycle@65faca6c95506122812f74a3e66079266327d95e:example_cycles/high_bypass_turbofan.py
   design: 35 000 ft, M 0.8, ISA, Fn 5 900 lbf, T4 2 857 degR, fan PR 1.685, LPC PR 1.935, HPC PR 9.369,
@@ -286,10 +78,66 @@ provenance:
   not_attempted: 'thrust above the engine''s envelope: > 12 000 lbf at 20 000 ft, > 6 500 lbf at 35 000
     ft'
   secant_check: null
-  points: 18
+  points: 31
   complete: false
-  run_time_s: 1888.8
-  date: 2026-12-18 06:52 UTC
+  run_time_s: 5573.1
+  date: 2026-12-18 08:02 UTC
   command: tools/make_engine_deck.py --example /tmp/deck_pyc/high_bypass_turbofan.py --example-source
     OpenMDAO/pyCycle@65faca6c95506122812f74a3e66079266327d95e:example_cycles/high_bypass_turbofan.py --output
-    library/engine_decks/cfm56_pycycle.yaml --resume
+    library/engine_decks/cfm56_pycycle.yaml --resume --no-run --no-secant-check --merge /tmp/deck2_A.csv
+    /tmp/deck2_B.csv
+  runs:
+  - {command: 'tools/make_engine_deck.py --example /tmp/deck_pyc/high_bypass_turbofan.py --example-source
+      OpenMDAO/pyCycle@65faca6c95506122812f74a3e66079266327d95e:example_cycles/high_bypass_turbofan.py
+      --output library/engine_decks/cfm56_pycycle.yaml --resume', date: '2026-12-18 06:52 UTC', points_in_deck: 18,
+    run_time_s: 1888.8}
+  - command: tools/make_engine_deck.py --example /tmp/deck_pyc/high_bypass_turbofan.py --example-source
+      OpenMDAO/pyCycle@65faca6c95506122812f74a3e66079266327d95e:example_cycles/high_bypass_turbofan.py
+      --output /tmp/deck2_A.yaml --resume --no-secant-check --only 0:0:1500,0:0:3000,0:0.6,0:0,0:0.8
+    date: 2026-12-18 07:29 UTC
+    points_converged:
+    - [0.0, 0.0, 1500.0]
+    - [0.0, 0.0, 3000.0]
+    - [0.0, 0.6, 1500.0]
+    - [0.0, 0.6, 3000.0]
+    - [0.0, 0.6, 5500.0]
+    - [0.0, 0.6, 9000.0]
+    - [0.0, 0.0, 5500.0]
+    - [0.0, 0.0, 9000.0]
+    solves: 21
+    substeps: 3
+    run_time_s: 1996.6
+  - command: tools/make_engine_deck.py --example /tmp/deck_pyc/high_bypass_turbofan.py --example-source
+      OpenMDAO/pyCycle@65faca6c95506122812f74a3e66079266327d95e:example_cycles/high_bypass_turbofan.py
+      --output /tmp/deck2_B.yaml --resume --no-secant-check --only 35000:0.6:1500,20000:0.25,35000:0.25,20000:0,35000:0
+    date: 2026-12-18 07:29 UTC
+    points_converged:
+    - [35000.0, 0.6, 1500.0]
+    - [20000.0, 0.25, 1500.0]
+    - [20000.0, 0.25, 3000.0]
+    - [20000.0, 0.25, 5500.0]
+    - [20000.0, 0.25, 9000.0]
+    solves: 15
+    substeps: 3
+    run_time_s: 1687.7
+  failed:
+  - point: [0.0, 0.6, 20000.0]
+    path: path 0 ft, M 0.6, 9000 lbf -> 0 ft, M 0.6, 20000 lbf (failed from 0 ft, M 0.6, 9000 lbf)
+    reason: no convergence (Newton 20 iterations, the step from the nearest converged point halved 2 times)
+  not_run:
+  - [0.0, 0.0, 20000.0]
+  - [0.0, 0.8, 1500.0]
+  - [0.0, 0.8, 3000.0]
+  - [0.0, 0.8, 5500.0]
+  - [0.0, 0.8, 9000.0]
+  - [0.0, 0.8, 20000.0]
+  - [20000.0, 0.0, 1500.0]
+  - [20000.0, 0.0, 3000.0]
+  - [20000.0, 0.0, 5500.0]
+  - [20000.0, 0.0, 9000.0]
+  - [35000.0, 0.0, 1500.0]
+  - [35000.0, 0.0, 3000.0]
+  - [35000.0, 0.0, 5500.0]
+  - [35000.0, 0.25, 1500.0]
+  - [35000.0, 0.25, 3000.0]
+  - [35000.0, 0.25, 5500.0]

@@ -132,9 +132,9 @@ REFERENCES = [
     ("approach SL M 0.25", 0.0, 0.25, 3000.0, 0.207, (37.0, 61.0)),
     ("ground idle SL static", 0.0, 0.0, 2000.0, 0.229, (34.0, 38.0)),
 ]
-NOT_COVERED = {"ground idle SL static"}
-"""Points the shipped deck has no pyCycle data around: its Mach 0 line was not run (the run was
-cut short, docs/engine_decks.md); there the deck takes the M 0.25 line and flags the point."""
+NOT_COVERED: set[str] = set()
+"""Points of the table the shipped deck has no pyCycle data around (it would take the nearest
+line's values and flag the point): none since its Mach 0 sea-level line was run."""
 SHAFT_BAND = 0.12
 """The deck's shaft sensitivity agrees with the REFERENCES figure within ±12 %: the figures there
 are secants over 0–250 hp at the same engine; the deck's are derivatives at 250 hp."""
