@@ -27,6 +27,12 @@ import networkx as nx
 import numpy as np
 
 from powergraph.analysis.criteria import filtered_power
+from powergraph.analysis.palette import (
+    LOSS_COLOUR,
+    OVERLAY_COLOURS,
+    TYPE_COLOURS,
+    type_colours,
+)
 from powergraph.errors import ModelError
 from powergraph.schema.hints import did_you_mean
 from powergraph.solver.result import Result
@@ -52,19 +58,7 @@ __all__ = [
 #: Above this many points a trajectory is drawn from a min/max envelope (spikes kept).
 MAX_DRAWN_POINTS = 20_000
 
-#: Colours of the node types (unknown types take the next colour of ``_SPARE_COLOURS``).
-TYPE_COLOURS = {
-    "engine": "#1f4e79",
-    "battery": "#2e8b57",
-    "gearbox": "#8d6e63",
-    "generator": "#4a90c2",
-    "converter": "#9467bd",
-    "bus": "#5d6d7e",
-    "load": "#f39c12",
-    "ema": "#c0392b",
-}
-_SPARE_COLOURS = ("#17becf", "#bcbd22", "#8c564b", "#e377c2", "#2ca02c", "#ff7f0e", "#1f77b4")
-LOSS_COLOUR = "#9e9e9e"
+# One palette for every figure (powergraph.analysis.palette), plotly ones included.
 ROLE_NAMES = {"source": "source", "converter": "converter", "consumer": "consumer"}
 
 
@@ -135,21 +129,6 @@ def _fuel(kg: float) -> str:
     if abs(kg) >= 1e-3:
         return f"{kg * 1e3:.3g} g"
     return f"{kg * 1e6:.3g} mg"
-
-
-def type_colours(types: Sequence[str]) -> dict[str, str]:
-    """A colour per node type: fixed for the shipped types, spare colours for the others."""
-    out: dict[str, str] = {}
-    spare = 0
-    for name in types:
-        if name in out:
-            continue
-        if name in TYPE_COLOURS:
-            out[name] = TYPE_COLOURS[name]
-        else:
-            out[name] = _SPARE_COLOURS[spare % len(_SPARE_COLOURS)]
-            spare += 1
-    return out
 
 
 def _nominal(result: Result, what: str) -> Result:
@@ -237,23 +216,23 @@ def node_power(result: Result, node: str, window_s: float = 1.0,
     fig = _figure(9.0, 4.2)
     ax = fig.add_subplot()
     tt, pp = _envelope(t, p)
-    ax.plot(tt / tscale, pp / scale, color="#9bbcd9", linewidth=0.7, label="P(t)", gid="power")
+    ax.plot(tt / tscale, pp / scale, color=OVERLAY_COLOURS["power"], linewidth=0.7, label="P(t)", gid="power")
     s = _stride(t.size)
-    ax.plot(t[s] / tscale, filtered[s] / scale, color="#1f4e79", linewidth=1.6,
+    ax.plot(t[s] / tscale, filtered[s] / scale, color=OVERLAY_COLOURS["filtered"], linewidth=1.6,
             label=f"moving average $\\bar{{P}}_T(t)$, T = {window_s:g} s", gid="filtered")
-    ax.axhline(average / scale, color="#2e8b57", linestyle="--", linewidth=1.3,
+    ax.axhline(average / scale, color=OVERLAY_COLOURS["average"], linestyle="--", linewidth=1.3,
                label=f"average = {_fmt(average / scale, unit)}", gid="average")
-    ax.axhline(peak / scale, color="#c0392b", linestyle="-.", linewidth=1.3,
+    ax.axhline(peak / scale, color=OVERLAY_COLOURS["peak"], linestyle="-.", linewidth=1.3,
                label=f"peak $\\hat{{P}}_T$ = {_fmt(peak / scale, unit)}", gid="peak")
     after = t >= t[0] + window_s - 1e-9 * max(1.0, abs(float(t[-1])))
     if np.any(after):
         k = int(np.flatnonzero(after)[np.argmax(filtered[after])])
-        ax.plot([t[k] / tscale], [filtered[k] / scale], marker="o", color="#c0392b",
+        ax.plot([t[k] / tscale], [filtered[k] / scale], marker="o", color=OVERLAY_COLOURS["peak"],
                 markersize=5, linestyle="none", gid="peak_marker")
         late = t[k] > t[0] + 0.75 * (t[-1] - t[0])
         ax.annotate(f"$\\hat{{P}}_T$ at t = {t[k] / tscale:.4g} {tunit}",
                     (t[k] / tscale, peak / scale), xytext=(-6 if late else 6, 5),
-                    textcoords="offset points", fontsize=8, color="#c0392b",
+                    textcoords="offset points", fontsize=8, color=OVERLAY_COLOURS["peak"],
                     ha="right" if late else "left", va="bottom")
     ax.set_xlim(t[0] / tscale, t[-1] / tscale)
     ax.set_xlabel(f"time [{tunit}]")
@@ -909,27 +888,27 @@ def montecarlo_histogram(mc: MonteCarloResult, node: str, criterion: str = "peak
     label = _LABELS.get(criterion, criterion)
     if fit.std > 0:
         bins = int(np.clip(np.sqrt(x.size) * 1.5, 10, 50))
-        ax.hist(xs, bins=bins, density=True, color="#9bbcd9", edgecolor="white", linewidth=0.6,
+        ax.hist(xs, bins=bins, density=True, color=OVERLAY_COLOURS["power"], edgecolor="white", linewidth=0.6,
                 label=f"{x.size} samples", gid="histogram")
         lo = min(xs.min(), (fit.mean - 4 * fit.std) / scale)
         hi = max(xs.max(), (fit.mean + 4 * fit.std) / scale)
         grid = np.linspace(lo, hi, 400)
         m, s = fit.mean / scale, fit.std / scale
         pdf = np.exp(-0.5 * ((grid - m) / s) ** 2) / (s * np.sqrt(2 * np.pi))
-        ax.plot(grid, pdf, color="#1f4e79", linewidth=1.8, gid="normal_fit",
+        ax.plot(grid, pdf, color=OVERLAY_COLOURS["filtered"], linewidth=1.8, gid="normal_fit",
                 label=f"normal fit μ = {_fmt(m, unit)}, σ = {_fmt(s, unit)}\n"
                       f"(Kolmogorov–Smirnov p = {fit.p_value:.2f})")
         for q, text in ((-1.96, "μ − 1.96σ"), (1.96, "μ + 1.96σ")):
-            ax.axvline(m + q * s, color="#1f4e79", linestyle=":", linewidth=1.0)
+            ax.axvline(m + q * s, color=OVERLAY_COLOURS["filtered"], linestyle=":", linewidth=1.0)
             ax.text(m + q * s, 0.97, text, transform=ax.get_xaxis_transform(), fontsize=8,
-                    ha="center", va="top", color="#1f4e79",
+                    ha="center", va="top", color=OVERLAY_COLOURS["filtered"],
                     bbox={"facecolor": "white", "alpha": 0.8, "linewidth": 0, "pad": 1})
         ax.set_ylabel(f"probability density [1/{unit}]")
     else:
-        ax.hist(xs, bins=1, color="#9bbcd9", label=f"{x.size} samples (no spread)",
+        ax.hist(xs, bins=1, color=OVERLAY_COLOURS["power"], label=f"{x.size} samples (no spread)",
                 gid="histogram")
         ax.set_ylabel("samples")
-    ax.axvline(nominal / scale, color="#c0392b", linestyle="--", linewidth=1.4, gid="nominal",
+    ax.axvline(nominal / scale, color=OVERLAY_COLOURS["peak"], linestyle="--", linewidth=1.4, gid="nominal",
                label=f"nominal run {_fmt(nominal / scale, unit)}")
     ax.set_xlabel(f"{label} of {node} [{unit}]")
     window = f", T = {mc.run.plan.window_s:g} s" if criterion == "peak_W" else ""
@@ -992,7 +971,7 @@ def montecarlo_band(mc: MonteCarloResult, node: str, level: float | None = None,
                         gid="band" if i == 0 else "band_zoom")
         ax.plot(ts, median[s] / scale, color="#b9770e", linewidth=0.9, linestyle="--",
                 label="median of the samples", gid="median" if i == 0 else "median_zoom")
-        ax.plot(ts, nominal[s] / scale, color="#1f4e79", linewidth=1.0, label="nominal run",
+        ax.plot(ts, nominal[s] / scale, color=OVERLAY_COLOURS["filtered"], linewidth=1.0, label="nominal run",
                 gid="nominal" if i == 0 else "nominal_zoom")
         ax.set_xlim(lo_t / tscale, hi_t / tscale)
         ax.set_xlabel(f"time [{tunit}]")
@@ -1014,9 +993,10 @@ def montecarlo_convergence(mc: MonteCarloResult, node: str, criterion: str = "pe
     fig = _figure(8.0, 4.0)
     ax = fig.add_subplot()
     ax.fill_between(n, (mean - 1.96 * stderr) / scale, (mean + 1.96 * stderr) / scale,
-                    color="#9bbcd9", alpha=0.6, linewidth=0, gid="interval",
+                    color=OVERLAY_COLOURS["power"], alpha=0.6, linewidth=0, gid="interval",
                     label="95 % confidence interval of the mean (± 1.96 standard errors)")
-    ax.plot(n, mean / scale, color="#1f4e79", linewidth=1.4, label="running mean", gid="mean")
+    ax.plot(n, mean / scale, color=OVERLAY_COLOURS["filtered"], linewidth=1.4, label="running mean",
+            gid="mean")
     final, half = float(mean[-1]), float(1.96 * stderr[-1])
     ax.axhline(final / scale, color="#555555", linestyle=":", linewidth=1.0, gid="final",
                label=f"after {n[-1]} samples: {_fmt(final / scale, unit)} "
