@@ -137,6 +137,37 @@ def _figure(fig: Figure, caption: str) -> str:
             f'src="data:image/png;base64,{encoded}"><figcaption>{alt}</figcaption></figure>')
 
 
+class _Figures:
+    """Figures of the page: interactive plotly ``<div>``s (plotly.js inlined once in the page's
+    head) or, with ``interactive=False``, embedded PNGs from matplotlib."""
+
+    def __init__(self, interactive: bool):
+        self.interactive = interactive
+        self.count = 0
+
+    def add(self, make_interactive: Any, make_static: Any, caption: str) -> str:
+        self.count += 1
+        if not self.interactive:
+            return _figure(make_static(), caption)
+        from powergraph.analysis.interactive import figure_html
+
+        div = figure_html(make_interactive(), f"figure-{self.count}")
+        return f'<figure class="plotly">{div}<figcaption>{_e(caption)}</figcaption></figure>'
+
+
+def _plotly_available() -> bool:
+    try:
+        import plotly  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _script_safe(js: str) -> str:
+    """Script text that cannot close its ``<script>`` element early."""
+    return js.replace("</script", "<\\/script")
+
+
 def _table(header: Sequence[tuple[str, bool]], rows: Sequence[Sequence[str]],
            css: str = "") -> str:
     """A table from ``(label, numeric)`` columns and rows of ready (escaped) cells."""
@@ -196,6 +227,31 @@ def _sources_table(summary: dict[str, Any]) -> str:
     return _table(header, rows, "criteria")
 
 
+def _phase_table(summary: dict[str, Any]) -> str:
+    """Per flight phase, each source's average and peak power and the total's (phase
+    criteria of :func:`powergraph.analysis.breakdown.phase_criteria`)."""
+    phases = summary.get("phases", {})
+    if not phases:
+        return ""
+    sources = list(summary["sources"])
+    values = [t[n][k] for t in phases.values() for n in sources if n in t
+              for k in ("average_W", "peak_W")]
+    power = _unit(values, "W")
+    energy = _unit([t[n]["energy_J"] for t in phases.values() for n in sources if n in t], "J")
+    header = [("phase", False)] + [
+        (f"{n} {k} {power[0] if k != 'energy' else energy[0]}", True)
+        for n in sources for k in ("average", "peak", "energy")]
+    rows = []
+    for phase, table in phases.items():
+        cells = [f"<b>{_e(phase)}</b>"]
+        for n in sources:
+            c = table.get(n)
+            cells += (["—"] * 3 if c is None else
+                      [power[1](c["average_W"]), power[1](c["peak_W"]), energy[1](c["energy_J"])])
+        rows.append(cells)
+    return "<h3>Per phase</h3>" + _table(header, rows, "phases")
+
+
 def _violations(summary: dict[str, Any]) -> str:
     items = summary.get("violation_summary", summary["violations"])
     if not items:
@@ -237,7 +293,9 @@ def _fuel_by_cause(summary: dict[str, Any]) -> str:
 
 
 def _architecture_section(index: int, arch: ArchitectureBase, result: Result, window_s: float,
-                          node_plots: str | Sequence[str], figures: bool) -> tuple[str, dict[str, Any]]:
+                          node_plots: str | Sequence[str], figures: _Figures | None
+                          ) -> tuple[str, dict[str, Any]]:
+    from powergraph.analysis import interactive as ip
     from powergraph.analysis import plots
 
     summary = solve_summary(arch, result, window_s)
@@ -276,6 +334,7 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
     parts.append(_sources_table(summary))
     parts.append('<p class="note">Averages and energies of the sources add up to the total at '
                  "the sources (by domain); peaks do not add up (they need not coincide).</p>")
+    parts.append(_phase_table(summary))
     parts.append("<h3>Extra fuel</h3>")
     parts.append(_table([("engine", False), ("extra fuel kg", True)],
                         [[_e(k) if k != "total" else "<b>total</b>", _kg(v)]
@@ -289,19 +348,37 @@ def _architecture_section(index: int, arch: ArchitectureBase, result: Result, wi
         parts.append("<h3>Electrical load analysis</h3>")
         parts.append(ela_html(ela(arch, result)))
     if figures:
+        phases = arch.phases()
         parts.append("<h3>Figures</h3>")
         parts.append('<div class="figures">')
-        parts.append(_figure(plots.architecture_graph(result, window_s=window_s),
-                             f"{arch.name}: architecture, node area ∝ energy"))
-        parts.append(_figure(plots.sankey(result),
-                             f"{arch.name}: energy flow over the flight, losses at each converter"))
-        phases = arch.phases()
-        parts.append(_figure(plots.power_by_domain(result, phases=phases),
-                             f"{arch.name}: power drawn at the sources by consumer group"))
-        for n in _node_plot_list(result, node_plots):
-            parts.append(_figure(plots.node_power(result, n, window_s, phases=phases),
-                                 f"{arch.name}: power of {n} with its moving average, average "
-                                 "and peak"))
+        parts.append(figures.add(
+            lambda: ip.architecture_graph(result, window_s, summary["nodes"]),
+            lambda: plots.architecture_graph(result, window_s=window_s),
+            f"{arch.name}: architecture, node area ∝ energy"))
+        parts.append(figures.add(
+            lambda: ip.sankey(result), lambda: plots.sankey(result),
+            f"{arch.name}: energy flow over the flight, losses at each converter"))
+        parts.append(figures.add(
+            lambda: ip.power_by_domain(result, phases=phases),
+            lambda: plots.power_by_domain(result, phases=phases),
+            f"{arch.name}: power drawn at the sources by consumer group"))
+        names = _node_plot_list(result, node_plots)
+        if figures.interactive:
+            for role, group in (("sources", [n for n in names if result.nodes[n].role == "source"]),
+                                ("nodes", [n for n in names if result.nodes[n].role != "source"])):
+                if group:
+                    parts.append(figures.add(
+                        lambda group=group, role=role: ip.node_powers(
+                            result, group, window_s, phases=phases, title=f"Power of the {role}"),
+                        None,
+                        f"{arch.name}: power of {', '.join(group)} (min/max per pixel column: "
+                        f"every peak drawn), ◆ peak of the moving average over T = {window_s:g} "
+                        "s; click a legend entry to hide it"))
+        else:
+            for n in names:
+                parts.append(_figure(plots.node_power(result, n, window_s, phases=phases),
+                                     f"{arch.name}: power of {n} with its moving average, "
+                                     "average and peak"))
         parts.append("</div>")
     parts.append("</section>")
     return "\n".join(parts), summary
@@ -399,7 +476,8 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
             "no such node.</p>" + nodes + "</section>")
 
 
-def _montecarlo_section(index: int, mc: MonteCarloResult, figures: bool) -> str:
+def _montecarlo_section(index: int, mc: MonteCarloResult, figures: _Figures | None) -> str:
+    from powergraph.analysis import interactive as ip
     from powergraph.analysis import plots
     from powergraph.analysis.statistics import SUMMARY_CRITERIA
 
@@ -441,16 +519,21 @@ def _montecarlo_section(index: int, mc: MonteCarloResult, figures: bool) -> str:
         parts.append("<h3>Figures</h3>")
         parts.append('<div class="figures">')
         for node in [main, *consumers[:3]]:
-            parts.append(_figure(plots.montecarlo_histogram(mc, node, "peak_W"),
-                                 f"{name}: distribution of the peak power of {node} with the "
-                                 "fitted normal"))
-        parts.append(_figure(plots.montecarlo_convergence(mc, main, "peak_W"),
-                             f"{name}: convergence of the mean peak power of {main}"))
+            parts.append(figures.add(
+                lambda node=node: ip.montecarlo_histogram(mc, node, "peak_W"),
+                lambda node=node: plots.montecarlo_histogram(mc, node, "peak_W"),
+                f"{name}: distribution of the peak power of {node} with the fitted normal"))
+        parts.append(figures.add(
+            lambda: ip.montecarlo_convergence(mc, main, "peak_W"),
+            lambda: plots.montecarlo_convergence(mc, main, "peak_W"),
+            f"{name}: convergence of the mean peak power of {main}"))
         banded = [n for n in sources if n in mc.run.bands] or list(mc.run.bands)[:1]
         for node in banded[:2]:
-            parts.append(_figure(plots.montecarlo_band(mc, node),
-                                 f"{name}: power of {node}, nominal run within the "
-                                 f"{100 * mc.level:g} % band of the samples"))
+            parts.append(figures.add(
+                lambda node=node: ip.montecarlo_band(mc, node),
+                lambda node=node: plots.montecarlo_band(mc, node),
+                f"{name}: power of {node}, nominal run within the {100 * mc.level:g} % band "
+                "of the samples"))
         parts.append("</div>")
     parts.append("</section>")
     return "\n".join(parts)
@@ -467,6 +550,7 @@ def render_report(
     title: str = "powergraph report",
     node_plots: str | Sequence[str] = "auto",
     figures: bool = True,
+    interactive: bool | None = None,
 ) -> str:
     """The HTML page of solved architectures, as one self-contained string.
 
@@ -486,7 +570,11 @@ def render_report(
         consumers, at most :data:`AUTO_NODE_PLOTS`); a name absent from an architecture is an
         error.
     figures : bool
-        False leaves out every figure (tables only; matplotlib is then not needed).
+        False leaves out every figure (tables only; neither plotly nor matplotlib is needed).
+    interactive : bool, optional
+        True: plotly figures (zoom, pan, hover, legend clicks; plotly.js inlined once in the
+        page, which opens offline); False: static PNGs from matplotlib. Default: interactive
+        when plotly is installed (the ``report`` extra).
     """
     runs = list(results)
     if not runs:
@@ -508,10 +596,16 @@ def render_report(
     else:
         mcs = [montecarlo]
 
+    if interactive is None:
+        interactive = _plotly_available()
+    elif interactive and not _plotly_available():
+        raise ModelError("interactive figures need plotly: pip install 'powergraph[report]' "
+                         "(or interactive=False for static PNGs)", ("interactive",))
+    book = _Figures(bool(interactive)) if figures else None
     sections: list[str] = []
     summaries: list[dict[str, Any]] = []
     for i, (arch, result) in enumerate(runs):
-        text, summary = _architecture_section(i, arch, result, window_s, node_plots, figures)
+        text, summary = _architecture_section(i, arch, result, window_s, node_plots, book)
         sections.append(text)
         summaries.append(summary)
     nav = []
@@ -521,6 +615,7 @@ def render_report(
     nav += [f'<a href="#{_anchor("mc", i)}">Monte Carlo — {_e(mc.nominal.architecture)}</a>'
             for i, mc in enumerate(mcs)]
     from powergraph import __version__
+    from powergraph.analysis.interactive import plotly_script
 
     names = ", ".join(arch.name for arch, _ in runs)
     page = [
@@ -528,7 +623,10 @@ def render_report(
         '<html lang="en"><head><meta charset="utf-8">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
         f"<title>{_e(title)} — {_e(names)}</title>",
-        f"<style>{_CSS}</style></head><body><main>",
+        f"<style>{_CSS}</style>",
+        *([f'<script type="text/javascript">{_script_safe(plotly_script())}</script>']
+          if book is not None and book.interactive else []),
+        "</head><body><main>",
         f"<header><h1>{_e(title)}</h1>",
         f'<p class="muted">{len(runs)} architecture{"s" if len(runs) > 1 else ""}: {_e(names)} · '
         f"peak window T = {window_s:g} s"
@@ -539,7 +637,7 @@ def render_report(
     if len(runs) > 1:
         page.append(_comparison(summaries, [r for _, r in runs], window_s))
     page.extend(sections)
-    page.extend(_montecarlo_section(i, mc, figures) for i, mc in enumerate(mcs))
+    page.extend(_montecarlo_section(i, mc, book) for i, mc in enumerate(mcs))
     page.append(f"<footer>powergraph {_e(__version__)} · virtual iron bird · units SI, their "
                 "prefix chosen per column (W, kW, MW; J, kJ, MJ, GJ), fuel in kg</footer>")
     page.append("</main></body></html>")

@@ -77,6 +77,8 @@ def page(runs, mc):
 
 
 def test_self_contained(page):
+    """No external resource: scripts are inline (plotly.js once), no src/href leaves the page,
+    no URL outside the inlined library."""
     doc = parse(page)
     assert page.startswith("<!DOCTYPE html>")
     for tag, attrs in doc.tags:
@@ -84,14 +86,33 @@ def test_self_contained(page):
             value = attrs.get(key)
             if value is not None:
                 assert value.startswith(("data:", "#")), (tag, key, value[:60])
-        assert tag not in ("link", "script", "iframe", "object", "embed")
-    assert "http" not in page  # no URL at all, not even in CSS
-    assert "@import" not in page and "url(" not in page
+        assert tag not in ("link", "iframe", "object", "embed")
+        if tag == "script":
+            assert "src" not in attrs
+    scripts = re.findall(r"<script[^>]*>(.*?)</script>", page, flags=re.S)
+    library = [s for s in scripts if "plotly.js v" in s[:2000] or len(s) > 1_000_000]
+    assert len(library) == 1  # inlined once per page, not once per figure
+    outside = re.sub(r"<script[^>]*>.*?</script>", "", page, flags=re.S)
+    assert "http" not in outside  # no URL at all, not even in CSS
+    assert "@import" not in outside and "url(" not in outside
     assert any(tag == "style" for tag, _ in doc.tags)
 
 
-def test_images_decode_as_png(page):
+def test_interactive_figures(page):
+    pytest.importorskip("plotly")
+    divs = re.findall(r'<div id="(figure-\d+)" class="plotly-graph-div"', page)
+    # per architecture: graph, sankey, by domain, sources, consumers; Monte Carlo: 4 histograms,
+    # convergence, band
+    assert len(divs) >= 2 * 5 + 3 and len(set(divs)) == len(divs)
+    for d in divs:
+        assert re.search(rf'Plotly\.newPlot\(\s*"{d}"', page), d
+    assert "<img" not in page
+
+
+def test_static_pngs_when_asked(runs, mc):
+    page = render_report(runs, window_s=1.0, montecarlo=mc, interactive=False)
     doc = parse(page)
+    assert "<script" not in page and "http" not in page
     images = [attrs for tag, attrs in doc.tags if tag == "img"]
     # per architecture: graph, sankey, by-domain and the sources' and consumers' power;
     # per Monte Carlo run: histograms, convergence, band
@@ -104,6 +125,22 @@ def test_images_decode_as_png(page):
         width = int.from_bytes(data[16:20], "big")
         assert attrs["width"] == str(width)
         assert attrs["alt"]
+
+
+def test_per_phase_table(tmp_path):
+    arch = pg.load(ROOT / "architectures" / "a320_conventional.yaml")
+    result = pg.solve(arch)
+    page = render_report([(arch, result)], figures=False)
+    assert "<h3>Per phase</h3>" in page
+    text = "\n".join(parse(page).text)
+    from powergraph.analysis.breakdown import phase_criteria
+
+    table = phase_criteria(result, 1.0)
+    cruise = table["cruise"]["engine_1"]
+    unit, scale, decimals = column_unit([cruise["average_W"]], "W")
+    assert "cruise" in text and any(
+        f"{cruise['average_W'] / s:,.{d}f}" in text
+        for _, s, d in [column_unit([cruise["average_W"]], "W"), (None, 1e3, 1), (None, 1e3, 2)])
 
 
 def test_tables_hold_every_node_and_criterion(page, runs):
@@ -149,7 +186,8 @@ def test_montecarlo_section(page, mc):
 
 
 def test_write_report_and_errors(runs, tmp_path):
-    path = write_report(tmp_path / "out" / "report.html", runs[:1], node_plots=["gen"])
+    path = write_report(tmp_path / "out" / "report.html", runs[:1], node_plots=["gen"],
+                        interactive=False)
     text = path.read_text(encoding="utf-8")
     assert text.count("<img") == 4  # graph, sankey, by domain, gen
     with pytest.raises(pg.ModelError, match="did you mean 'gen'"):
