@@ -127,7 +127,7 @@ def test_static_pngs_when_asked(runs, mc):
         assert attrs["alt"]
 
 
-def test_per_phase_table(tmp_path):
+def test_per_phase_table():
     arch = pg.load(ROOT / "architectures" / "a320_conventional.yaml")
     result = pg.solve(arch)
     page = render_report([(arch, result)], figures=False)
@@ -136,11 +136,15 @@ def test_per_phase_table(tmp_path):
     from powergraph.analysis.breakdown import phase_criteria
 
     table = phase_criteria(result, 1.0)
-    cruise = table["cruise"]["engine_1"]
-    unit, scale, decimals = column_unit([cruise["average_W"]], "W")
-    assert "cruise" in text and any(
-        f"{cruise['average_W'] / s:,.{d}f}" in text
-        for _, s, d in [column_unit([cruise["average_W"]], "W"), (None, 1e3, 1), (None, 1e3, 2)])
+    sources = result.sources
+    values = [table[p][n][k] for p in table for n in sources for k in ("average_W", "peak_W")]
+    unit, scale, decimals = column_unit(values, "W")  # one unit for the whole table
+    assert f"engine_1 average {unit}" in text and f"engine_1 peak {unit}" in text
+    for phase in table:
+        assert phase in text
+        for n in sources:
+            for k in ("average_W", "peak_W"):
+                assert f"{table[phase][n][k] / scale:,.{decimals}f}" in text, (phase, n, k)
 
 
 def test_tables_hold_every_node_and_criterion(page, runs):
