@@ -325,9 +325,11 @@ def architecture_graph(result: Result, window_s: float = 1.0,
     return fig
 
 
-def sankey(result: Result) -> Figure:
+def sankey(result: Result, min_fraction: float = 0.02) -> Figure:
     """The energy over the flight from the sources to the consumers, the converters' losses in
-    one grey sink; node colours by type, link colours by domain."""
+    one grey sink; node colours by type, link colours by domain. Consumers below
+    ``min_fraction`` of the sources' energy are merged per domain ("hydraulic consumers (24)",
+    their names on hover) so that the labels of a 100-node aircraft stay readable."""
     import plotly.graph_objects as go
 
     t = np.asarray(result.time, dtype=float)
@@ -335,36 +337,51 @@ def sankey(result: Result) -> Figure:
     def integral(p: Any) -> float:
         return float(np.trapezoid(_series(result, p), t)) if t.size > 1 else 0.0
 
-    names = list(result.nodes)
+    total = sum(abs(integral(result.power(n))) for n in result.sources) or 1.0
+    consumers = [n for n, r in result.nodes.items() if r.role == "consumer"]
+    small = {n for n in consumers if abs(integral(result.nodes[n].input_W)) < min_fraction * total}
+    groups: dict[str, list[str]] = {}
+    for n in consumers:
+        if n in small:
+            groups.setdefault(_edge_domain(result, n), []).append(n)
+    target_of = {n: n for n in result.nodes if n not in small}
+    for d, members in groups.items():
+        for n in members:
+            target_of[n] = f"{d} consumers ({len(members)})"
+    names = list(dict.fromkeys(target_of[n] for n in result.nodes))
     index = {n: i for i, n in enumerate(names)}
     colours = type_colours(sorted({r.type for r in result.nodes.values()},
                                   key=lambda t: (t not in TYPE_COLOURS, t)))
-    source, target, value, colour = [], [], [], []
+    colour_of = {target_of[n]: colours[r.type] for n, r in result.nodes.items() if n not in small}
+    colour_of.update({f"{d} consumers ({len(m)})": domain_colour(d) for d, m in groups.items()})
+    hover = {target_of[n]: n for n in result.nodes if n not in small}
+    hover.update({f"{d} consumers ({len(m)})": "<br>".join(m) for d, m in groups.items()})
+    links: dict[tuple[int, int], list[Any]] = {}
     for (u, v), flow in result.edges.items():
         e = abs(integral(flow))
         if e > 0:
-            source.append(index[u])
-            target.append(index[v])
-            value.append(e / 3.6e6)
-            colour.append(domain_colour(_edge_domain(result, v)))
+            link = links.setdefault((index[target_of[u]], index[target_of[v]]),
+                                    [0.0, domain_colour(_edge_domain(result, v))])
+            link[0] += e / 3.6e6
     loss = len(names)
     for n, r in result.nodes.items():
         if r.role == "converter":
             e = integral(r.loss_W)
             if e > 0:
-                source.append(index[n])
-                target.append(loss)
-                value.append(e / 3.6e6)
-                colour.append(LOSS_COLOUR)
+                links[(index[n], loss)] = [e / 3.6e6, LOSS_COLOUR]
     fig = go.Figure(go.Sankey(
         arrangement="snap", valueformat=".4g", valuesuffix=" kWh",
-        node={"label": [*names, "losses"], "pad": 8, "thickness": 12,
-              "color": [*(colours[result.nodes[n].type] for n in names), LOSS_COLOUR]},
-        link={"source": source, "target": target, "value": value,
-              "color": [_fade(c) for c in colour]}))
-    rows = max(sum(1 for r in result.nodes.values() if r.role == "consumer"), 10)
-    return _layout(fig, "Energy over the flight (kWh), losses at each converter",
-                   height=min(max(420, 16 * rows), 1400), hovermode="closest")
+        node={"label": [*names, "losses"], "pad": 10, "thickness": 12,
+              "customdata": [*(hover[n] for n in names), "converter losses"],
+              "hovertemplate": "%{customdata}<br>%{value}<extra></extra>",
+              "color": [*(colour_of[n] for n in names), LOSS_COLOUR]},
+        link={"source": [k[0] for k in links], "target": [k[1] for k in links],
+              "value": [v[0] for v in links.values()],
+              "color": [_fade(v[1]) for v in links.values()]}))
+    rows = max(len(consumers) - len(small) + len(groups), 10)
+    return _layout(fig, "Energy over the flight (kWh), losses at each converter; small "
+                   "consumers merged per domain (names on hover)",
+                   height=min(max(460, 30 * rows), 1400), hovermode="closest")
 
 
 def _fade(colour: str, alpha: float = 0.35) -> str:
