@@ -147,7 +147,8 @@ def node_powers(result: Result, nodes: Sequence[str], window_s: float = 1.0,
             colour = spare[i % len(spare)]
         seen.add(colour)
         td, pd = minmax_decimate(t, p, columns)
-        fig.add_trace(go.Scattergl(x=td / tscale, y=(pd / scale).astype(np.float32), name=n,
+        fig.add_trace(go.Scattergl(x=(td / tscale).astype(np.float32),
+                                   y=(pd / scale).astype(np.float32), name=n,
                                    mode="lines", line={"width": 1.2, "color": colour},
                                    hovertemplate=f"%{{y:.4g}} {unit}<extra>{n}</extra>"))
         filtered = filtered_power(t, p, window_s)
@@ -188,7 +189,7 @@ def power_by_domain(result: Result, phases: Sequence[tuple[str, float, float]] |
                                                                           sources]]))
     unit, scale = _unit(float(np.max(np.abs(sources))) if t.size else 0.0, "W")
     fig = go.Figure()
-    x = t[keep] / tscale
+    x = (t[keep] / tscale).astype(np.float32)
     for g in order:
         colour = domain_colour(g.removesuffix(" losses")) if g.endswith(" losses") else \
             domain_colour(g)
@@ -430,7 +431,7 @@ def montecarlo_band(mc: MonteCarloResult, node: str, columns: int = DISPLAY_COLU
     keep = np.unique(np.concatenate([np.searchsorted(t, minmax_decimate(t, y, columns)[0])
                                      for y in (lower, upper, nominal)]))
     unit, scale = _unit(float(max(np.max(np.abs(upper)), np.max(np.abs(nominal)))), "W")
-    x = t[keep] / tscale
+    x = (t[keep] / tscale).astype(np.float32)
     fig = go.Figure()
     fig.add_trace(go.Scatter(x=x, y=(np.asarray(lower)[keep] / scale).astype(np.float32),
                              mode="lines", line={"width": 0}, name="lower", showlegend=False,
