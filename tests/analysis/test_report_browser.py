@@ -16,7 +16,9 @@ from pathlib import Path
 import pytest
 
 pytest.importorskip("plotly")
-playwright = pytest.importorskip("playwright.sync_api")
+pytest.importorskip("playwright.sync_api")
+
+from playwright.sync_api import sync_playwright
 
 import powergraph as pg
 from powergraph.analysis.html_report import write_report
@@ -47,7 +49,7 @@ def report(a320, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def browser():
-    with playwright.sync_playwright() as p:
+    with sync_playwright() as p:
         try:
             b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
         except Exception as error:  # a binary that cannot start here (sandbox, libraries)
@@ -92,7 +94,8 @@ def test_legend_click_hides_a_trace(page):
     before = page.evaluate(f"{div}._fullData.map(t => t.visible)")
     assert all(v is True for v in before)
     page.locator(".js-plotly-plot").nth(3).locator(".legend .traces").first.click()
-    page.wait_for_timeout(300)
+    # plotly waits its double-click delay before acting on a single click
+    page.wait_for_function(f"{div}._fullData[0].visible === 'legendonly'", timeout=10_000)
     after = page.evaluate(f"{div}._fullData.map(t => t.visible)")
     assert after[0] == "legendonly" and after.count("legendonly") >= 1
     assert page.errors == []
@@ -114,7 +117,8 @@ def test_zoom_relayout(page):
     page.mouse.down()
     page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.5, steps=5)
     page.mouse.up()
-    page.wait_for_timeout(300)
+    page.wait_for_function(f"{div}._fullLayout.xaxis.range[1] - {div}._fullLayout.xaxis.range[0]"
+                           f" < 0.5 * ({full[1]} - {full[0]})", timeout=10_000)
     dragged = page.evaluate(f"{div}._fullLayout.xaxis.range.slice()")
     assert dragged[1] - dragged[0] < 0.5 * (full[1] - full[0])
     assert page.errors == []
