@@ -50,6 +50,7 @@ __all__ = [
     "YamlError",
     "load",
     "monte_carlo",
+    "optimize",
     "size",
     "solve",
     "sweep",
@@ -86,6 +87,15 @@ def solve(arch: Architecture, **options: Any) -> Result:
         return _solve(arch, **options)
     except ModelError as exc:
         raise locate(arch, exc) from None
+
+
+def optimize(space: str | Path | Any, **options: Any) -> Any:
+    """NSGA-II over a design space (a ``powergraph-design-space/1`` file or a loaded one): see
+    :func:`powergraph.analysis.optimize.optimize` (``generations``, ``population``, ``seed``,
+    ``workers``, ``out``, ``resume``). Needs the ``optimize`` extra (pymoo)."""
+    from powergraph.analysis.optimize import optimize as _optimize
+
+    return _optimize(space, **options)
 
 
 def monte_carlo(

@@ -299,6 +299,43 @@ def size(file: str, margins: tuple[str, ...], models: str | None, out: str | Non
                    f"{sizing.mass_kg:,.0f} kg")
 
 
+@main.command()
+@click.argument("space", type=click.Path(dir_okay=False))
+@click.option("--generations", type=click.IntRange(min=1),
+              help="generations of NSGA-II (default: the space's algorithm.generations)")
+@click.option("--population", type=click.IntRange(min=4),
+              help="designs per generation (default: the space's algorithm.population)")
+@click.option("--seed", type=int, help="seed of the search (default: the space's algorithm.seed)")
+@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+              help="processes evaluating the designs of a generation")
+@click.option("--out", "out", type=click.Path(file_okay=False), default="optimize_out",
+              show_default=True,
+              help="folder: checkpoint.pkl, front.csv, designs.csv, designs/design_<i>.yaml")
+@click.option("--resume", is_flag=True, help="continue a killed run from --out's checkpoint")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False),
+              help="draw the front (first two objectives) to this image (needs matplotlib)")
+@click.option("--json", "as_json", is_flag=True, help="print the front as JSON records")
+@guarded
+def optimize(space: str, generations: int | None, population: int | None, seed: int | None,
+             workers: int, out: str, resume: bool, plot_file: str | None,
+             as_json: bool) -> None:
+    """Search a design space (NSGA-II): the Pareto front as a table, a CSV and architecture files."""
+    from powergraph.analysis.optimize import optimize as run_search
+
+    if plot_file:
+        _need_matplotlib()
+    result = run_search(space, generations=generations, population=population, seed=seed,
+                        workers=workers, out=out, resume=resume, progress=not as_json)
+    if plot_file:
+        result.plot(plot_file)
+    if as_json:
+        click.echo(json.dumps(result.records(), indent=2, default=str))
+    else:
+        click.echo(result.text())
+        click.echo(f"\nwrote {out}/front.csv, {out}/designs.csv and {len(result.files)} "
+                   f"designs in {out}/designs/" + (f"; {plot_file}" if plot_file else ""))
+
+
 def _parse_set(values: tuple[str, ...]) -> dict[str, list[Any]]:
     import yaml
 

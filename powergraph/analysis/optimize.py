@@ -277,8 +277,9 @@ class Design:
 @dataclass
 class OptimizeResult:
     """The search's outcome: every evaluated design (``designs``, in evaluation order) and the
-    Pareto front (``front``: the feasible non-dominated designs of the final population, sorted
-    by the first objective)."""
+    Pareto front (``front``: the feasible non-dominated designs of the final population that no
+    evaluated design dominates, sorted by the first objective; at most a population of them,
+    spread by NSGA-II's crowding distance)."""
 
     space: DesignSpace
     designs: list[Design]
@@ -561,6 +562,8 @@ def optimize(space: DesignSpace | str | Path, *, generations: int | None = None,
     try:
         while algorithm.has_next():
             pop = algorithm.ask()
+            if pop is None or len(pop) == 0:
+                break  # no new design left to try: a small discrete space is exhausted
             genes = encoding.repair(pop.get("X"))
             pop.set("X", genes)
             keys = [tuple(float(g) for g in row) for row in genes]
@@ -592,7 +595,8 @@ def optimize(space: DesignSpace | str | Path, *, generations: int | None = None,
     designs = [cache[k] for k in order]
     final = [cache[tuple(float(g) for g in row)] for row in encoding.repair(
         algorithm.pop.get("X"))]
-    front = pareto_front(final, space.objectives)
+    archive = pareto_front(designs, space.objectives)
+    front = [d for d in pareto_front(final, space.objectives) if d in archive]
     result = OptimizeResult(space, designs, front, generations, seed, population)
     if folder is not None:
         result.write_csv(folder / "front.csv")
