@@ -356,6 +356,8 @@ def _check_paths(space: DesignSpace, data: dict[str, Any]) -> list[Problem]:
         parts = path.split(".")
         if parts[0] == "nodes":
             names = nodes | instances
+            if len(parts) == 2 and has_value and isinstance(value, dict):
+                return  # a whole node, new or replacing one (its checks come with the design)
             if not any(".".join(parts[1:end]) in names for end in range(2, len(parts) + 1)):
                 word = parts[1] if len(parts) > 1 else ""
                 if len(parts) > 2 and f"{parts[1]}.{parts[2]}" not in names:
