@@ -1,6 +1,7 @@
 # Design space of the A320-size aircraft (architectures/a320_conventional.yaml): flight-control
-# actuator class per surface group, bleed or electric packs, generator rating; no limit violated,
-# every rating kept 10 % above its 1 s peak; objectives: fuel for the systems and their mass.
+# actuator class per surface group, bleed or electric packs, IDG rating; converters, compressors,
+# actuator drives and pumps sized per design (masses from the mass models); no limit violated;
+# objectives: the systems' fuel (offtakes, drag, mass, APU) and their mass.
 # Run: powergraph optimize examples/a320_space.yaml --workers 2 --out optimize_a320
 # (or python examples/optimize_a320.py, which also draws docs/images/optimize_a320.png).
 format: powergraph-design-space/1
@@ -55,18 +56,24 @@ variables:
                        profile: {mass_flow_kg_per_s: 0.6}}
   generators:
     description: >
-      both IDGs at one rating; mass from the generator mass model (library/mass_models.yaml:
-      18 kg + 0.30 kg/kW)
+      both IDGs from a catalogue of ratings, their mass from the generator mass model
+      (library/mass_models.yaml: 18 kg + 0.30 kg/kW); the APU generator stays at 90 kVA
     choices:
       90kVA: {nodes.gen_1.generator.rating_W: 90000, nodes.gen_1.generator.mass_kg: 45.0,
               nodes.gen_2.generator.rating_W: 90000, nodes.gen_2.generator.mass_kg: 45.0}
+      120kVA: {nodes.gen_1.generator.rating_W: 120000, nodes.gen_1.generator.mass_kg: 54.0,
+               nodes.gen_2.generator.rating_W: 120000, nodes.gen_2.generator.mass_kg: 54.0}
       150kVA: {nodes.gen_1.generator.rating_W: 150000, nodes.gen_1.generator.mass_kg: 63.0,
                nodes.gen_2.generator.rating_W: 150000, nodes.gen_2.generator.mass_kg: 63.0}
-      250kVA: {nodes.gen_1.generator.rating_W: 250000, nodes.gen_1.generator.mass_kg: 93.0,
-               nodes.gen_2.generator.rating_W: 250000, nodes.gen_2.generator.mass_kg: 93.0}
+      200kVA: {nodes.gen_1.generator.rating_W: 200000, nodes.gen_1.generator.mass_kg: 78.0,
+               nodes.gen_2.generator.rating_W: 200000, nodes.gen_2.generator.mass_kg: 78.0}
 objectives:
   - {name: fuel_kg, fuel_kg: total}
   - {name: system_mass_kg, system_mass_kg: true}
 constraints:
-  - {no_violations: true}
+  - {no_violations: true}   # every limit a node knows: ratings, maps, pressures, unserved power
+# every design's converters (TRUs, ATRUs), compressors, actuator drives and pumps sized as
+# `powergraph size` does (ratings from its own peaks + 25 %, masses from the mass models); the
+# generators are the catalogue choice above
+size: {margin: 0.25, classes: [converter, compressor, actuator_drive, hydraulic_pump, motor_pump]}
 algorithm: {generations: 6, population: 12, seed: 1}

@@ -31,7 +31,7 @@ def main(out: str = "optimize_a320", workers: int = 2) -> None:
     for d in result.designs:
         if not d.feasible:
             print("  " + ", ".join(f"{k}={v}" for k, v in d.values.items())
-                  + f": {d.outcome.violations} violation kinds")
+                  + f": {'; '.join(d.outcome.kinds) or d.outcome.error}")
     image = HERE.parent / "docs" / "images" / "optimize_a320.png"
     image.parent.mkdir(parents=True, exist_ok=True)
     result.plot(image, "fuel_kg", "system_mass_kg")

@@ -41,7 +41,13 @@ from typing import Any
 import numpy as np
 
 from powergraph.errors import InputError, PowergraphError, Problem
-from powergraph.schema.design_space import Constraint, DesignSpace, Objective, load_design_space
+from powergraph.schema.design_space import (
+    Constraint,
+    DesignSpace,
+    Objective,
+    SizeSpec,
+    load_design_space,
+)
 
 try:  # pymoo is the optional extra `optimize`; the rest of the module works without it
     from pymoo.core.repair import Repair as _RepairBase
@@ -131,6 +137,7 @@ class Task:
     settings: dict[str, Any]
     objectives: tuple[Objective, ...]
     constraints: tuple[Constraint, ...]
+    size: SizeSpec | None = None
 
 
 @dataclass
@@ -141,7 +148,9 @@ class Outcome:
     objectives: list[float]
     constraints: list[float]
     error: str | None = None
-    violations: int = 0
+    violations: int = 0  # violation summaries (per node and kind)
+    kinds: list[str] = field(default_factory=list)  # "node: kind" of each summary
+    sized: dict[str, float] = field(default_factory=dict)  # the sizing's rating_W and mass_kg
 
 
 class _Base:
@@ -165,15 +174,27 @@ def evaluate(task: Task) -> Outcome:
         write_design(file, data)
         try:
             arch = pg.load(file)
+            sized: dict[str, float] = {}
+            if task.size is not None:
+                sizing = pg.size(arch, margin=task.size.margin, keep_mass=task.size.keep_mass)
+                classes = task.size.classes
+                for n in sizing.nodes:
+                    if classes is not None and n.klass not in classes:
+                        continue
+                    if n.basis == "rating_W" and n.rating > 0:
+                        sized[f"nodes.{n.node}.rating_W"] = float(n.rating)
+                    sized[f"nodes.{n.node}.mass_kg"] = float(n.mass_kg)
+                arch = sizing.sized if classes is None else pg.variant(arch, set=sized)
             result = pg.solve(arch)
             objectives = [_objective(arch, result, o) for o in task.objectives]
             constraints = [_constraint(arch, result, c) for c in task.constraints]
-            violations = len(result.violation_summary())
+            summary = result.violation_summary()
+            kinds = [f"{v.node}: {v.kind}" for v in summary]
         except (PowergraphError, ValueError, FloatingPointError) as exc:
             message = " ".join(str(exc).split())
             return Outcome([math.nan] * len(task.objectives),
                            [INFEASIBLE] * len(task.constraints), message)
-    return Outcome(objectives, constraints, None, violations)
+    return Outcome(objectives, constraints, None, len(kinds), kinds, sized)
 
 
 def _objective(arch: Any, result: Any, obj: Objective) -> float:
@@ -214,7 +235,7 @@ def _constraint(arch: Any, result: Any, con: Constraint) -> float:
         kinds = None if con.no_violations is True else set(con.no_violations)
         total = 0.0
         for v in result.violations:
-            if kinds is not None and v.kind not in kinds:
+            if (kinds is not None and v.kind not in kinds) or v.kind in con.ignore:
                 continue
             margin = v.margin
             scale = abs(v.limit) if v.limit else 1.0
@@ -301,8 +322,12 @@ class OptimizeResult:
             row.update(zip(self.objective_names, d.outcome.objectives, strict=True))
             row.update({c.label: g for c, g in zip(self.space.constraints,
                                                     d.outcome.constraints, strict=True)})
+            row.update({f"sized.{k.removeprefix('nodes.')}": v
+                        for k, v in d.outcome.sized.items() if k.endswith(".rating_W")})
             row["feasible"] = d.feasible
             row["generation"] = d.generation
+            if d.outcome.kinds:
+                row["violations"] = "; ".join(d.outcome.kinds)
             if d.outcome.error:
                 row["error"] = d.outcome.error
             rows.append(row)
@@ -352,7 +377,8 @@ class OptimizeResult:
             summary = ", ".join(f"{k}={_cell(v)}" for k, v in d.values.items())
             objectives = ", ".join(f"{n} {v:,.6g}" for n, v in
                                    zip(self.objective_names, d.outcome.objectives, strict=True))
-            data = overlay(base, {**self.space.model.set, **d.settings}, extends=rel,
+            data = overlay(base, {**self.space.model.set, **d.settings, **d.outcome.sized},
+                           extends=rel,
                            name=f"{base.name} (Pareto design {i})",
                            description=f"{summary}; {objectives}")
             path = folder / f"design_{i}.yaml"
@@ -398,7 +424,7 @@ def _cell(value: Any) -> str:
     return f"{value:,.6g}" if isinstance(value, float) else str(value)
 
 
-class RoundChoices(_RepairBase):  # type: ignore[misc, valid-type]
+class RoundChoices(_RepairBase):  # type: ignore[misc, valid-type, unused-ignore]
     """Round the integer and choice genes into their bounds (pymoo calls it on every
     offspring, before duplicates are eliminated)."""
 
@@ -450,7 +476,7 @@ class _Encoding:
             if var.kind == "choice":
                 values[name] = var.labels[int(gene)]
             elif var.kind == "integer":
-                values[name] = int(round(gene))
+                values[name] = round(float(gene))
             else:
                 values[name] = float(gene)
             settings.update(var.settings(gene))
@@ -570,7 +596,8 @@ def optimize(space: DesignSpace | str | Path, *, generations: int | None = None,
             todo = [k for k in dict.fromkeys(keys) if k not in cache]
             decoded = {k: encoding.decode(k) for k in todo}
             tasks = [Task(base_file, nodes, instances, {**fixed, **decoded[k][1]},
-                          tuple(space.objectives), tuple(space.constraints)) for k in todo]
+                          tuple(space.objectives), tuple(space.constraints), space.model.size)
+                     for k in todo]
             generation = int(algorithm.n_iter or 1)
             for key, outcome in zip(todo, _map(pool, tasks), strict=True):
                 values, settings = decoded[key]
@@ -630,7 +657,7 @@ def pareto_front(designs: Sequence[Design], objectives: Sequence[Objective]) -> 
     if not feasible:
         return []
     F = np.array([_minimised(objectives, d.outcome) for d in feasible])
-    keep = []
+    keep: list[int] = []
     for i in range(len(feasible)):
         dominated = np.any(np.all(F <= F[i], axis=1) & np.any(F < F[i], axis=1))
         duplicate = any(np.array_equal(F[i], F[j]) for j in keep)

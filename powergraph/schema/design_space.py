@@ -102,9 +102,9 @@ class Variable(Strict):
             option = self.choices[int(value)]
             return {p: option for p in self.paths}
         if self.kind == "integer":
-            number: float = int(round(value)) * self.scale
+            number: float = round(float(value)) * self.scale
             if self.scale == 1.0:
-                number = int(round(value))
+                number = round(float(value))
             return {p: number for p in self.paths}
         return {p: float(value) for p in self.paths}
 
@@ -188,6 +188,7 @@ class Constraint(Strict):
     """One constraint (a design that breaks one is infeasible): exactly one of the fields."""
 
     no_violations: Literal[True] | list[str] | None = None  # True, or only these kinds
+    ignore: list[str] = Field(default_factory=list)  # with no_violations: kinds not counted
     rating_margin: float | None = Field(None, ge=0, lt=1)
     rating_window_s: float = Field(1.0, gt=0)
     voltage: VoltageLimit | None = None
@@ -198,6 +199,8 @@ class Constraint(Strict):
     def _one(self) -> Constraint:
         given = [k for k in ("no_violations", "rating_margin", "voltage", "max_system_mass_kg",
                              "limit") if getattr(self, k) is not None]
+        if self.ignore and self.no_violations is None:
+            raise ValueError("'ignore:' (violation kinds) goes with 'no_violations:'")
         if len(given) != 1:
             raise ValueError("a constraint is one of 'no_violations: true' (or a list of kinds), "
                              "'rating_margin: 0.1', 'voltage: {node, min_V, max_V}', "
@@ -219,6 +222,15 @@ class Constraint(Strict):
         return f"limit.{self.limit.node}.{self.limit.criterion}"
 
 
+class SizeSpec(Strict):
+    """Size every design before pricing it (``powergraph size``: ratings from the design's own
+    peaks with these margins, masses from library/mass_models.yaml)."""
+
+    margin: float | dict[str, float] = 0.25
+    keep_mass: bool = False
+    classes: list[str] | None = None  # only these component classes (default: every class)
+
+
 class Algorithm(Strict):
     """Defaults of the search (the command line overrides them)."""
 
@@ -236,6 +248,7 @@ class DesignSpaceModel(Strict):
     variables: dict[str, Variable]
     objectives: list[Objective] = Field(min_length=1)
     constraints: list[Constraint] = Field(default_factory=list)
+    size: SizeSpec | None = None
     algorithm: Algorithm = Field(default_factory=Algorithm)
     window_s: float = Field(1.0, gt=0)
 
@@ -329,10 +342,12 @@ def _allowed(loc: Loc, data: Any) -> list[str]:
     if head == "constraints" and len(loc) == 2:
         return fields(Constraint)
     if head == "constraints" and len(loc) == 3:
-        return fields({"voltage": VoltageLimit, "limit": CriterionLimit}.get(str(loc[2]),
-                                                                              Constraint))
+        sub: dict[str, type[Strict]] = {"voltage": VoltageLimit, "limit": CriterionLimit}
+        return fields(sub.get(str(loc[2]), Constraint))
     if head == "algorithm":
         return fields(Algorithm)
+    if head == "size":
+        return fields(SizeSpec)
     return []
 
 
@@ -378,6 +393,15 @@ def _check_paths(space: DesignSpace, data: dict[str, Any]) -> list[Problem]:
 
     for key, value in space.model.set.items():
         check(key, ("set", key), value, True)
+    if space.model.size is not None and space.model.size.classes is not None:
+        from powergraph.analysis.sizing import load_mass_models  # the analysis stage, lazily
+
+        known = load_mass_models().classes
+        for i, klass in enumerate(space.model.size.classes):
+            if klass not in known:
+                problems.append(space.problem(
+                    f"no component class '{klass}'{did_you_mean(klass, known)} (classes: "
+                    f"{', '.join(known)})", ("size", "classes", i)))
     for name, var in space.variables.items():
         loc: Loc = ("variables", name)
         if isinstance(var.choices, dict):

@@ -195,3 +195,56 @@ def test_discrete_choices_and_system_instances(write, tmp_path):
         ("bus_a", "keep"), ("bus_b", "keep"), ("bus_a", "heavy"), ("bus_b", "heavy")}
     assert [(d.values["feeder"], d.values["light_gen"]) for d in result.front] == [
         ("bus_a", "keep")]  # the better generator, the lighter one: dominates
+
+
+def test_sized_designs_price_the_mass_models_and_files_keep_the_sizing(write, tmp_path):
+    """With `size:`, each design is sized before it is priced: the generator's mass follows its
+    own peak (18 kg + 0.30 kg/kW at 1.25 x the load over η), and the written file carries it."""
+    from powergraph.analysis.sizing import load_mass_models
+
+    write(ARCH.replace("efficiency: 0.9}", "efficiency: 0.9, rating_W: 90000, mass_kg: 45}"),
+          "arch.yaml")
+    space = write("""\
+    format: powergraph-design-space/1
+    architecture: arch.yaml
+    variables:
+      power: {path: nodes.heater.profile.power_W, choices: [2000, 8000]}
+    objectives:
+      - {fuel_kg: shaft}
+      - {system_mass_kg: true}
+    size: {margin: 0.25, classes: [generator]}
+    constraints:
+      - {no_violations: true}
+    algorithm: {generations: 2, population: 4}
+    """, "space.yaml")
+    result = pg.optimize(space, out=tmp_path / "out")
+    model = load_mass_models().classes["generator"]
+    by_power = {d.values["power"]: d for d in result.designs}
+    for power, d in by_power.items():
+        rating = d.outcome.sized["nodes.gen.rating_W"]
+        assert rating == pytest.approx(1.25 * int(power), rel=1e-6)  # the output it delivers
+        assert d.outcome.objectives[1] == pytest.approx(model.mass_kg(rating), rel=1e-9)
+    assert [d.values["power"] for d in result.front] == ["2000"]  # less fuel, lighter
+    for d, file in zip(result.front, result.files, strict=True):
+        solved = pg.solve(pg.load(file))
+        assert solved.system_mass_kg == pytest.approx(d.outcome.objectives[1], rel=1e-12)
+
+
+def test_ignored_violation_kinds(write):
+    write(ARCH.replace("efficiency: 0.9}", "efficiency: 0.9, rating_W: 3000}"), "arch.yaml")
+    text = """\
+    format: powergraph-design-space/1
+    architecture: arch.yaml
+    variables:
+      power: {path: nodes.heater.profile.power_W, choices: [2000, 8000]}
+    objectives:
+      - {fuel_kg: shaft}
+    constraints:
+      - {no_violations: true%s}
+    algorithm: {generations: 1, population: 4}
+    """
+    strict = pg.optimize(write(text % "", "a.yaml"))
+    assert {d.values["power"]: d.feasible for d in strict.designs} == {"2000": True,
+                                                                      "8000": False}
+    lax = pg.optimize(write(text % ", ignore: [rating]", "b.yaml"))
+    assert all(d.feasible for d in lax.designs)
