@@ -248,3 +248,55 @@ def test_ignored_violation_kinds(write):
                                                                       "8000": False}
     lax = pg.optimize(write(text % ", ignore: [rating]", "b.yaml"))
     assert all(d.feasible for d in lax.designs)
+
+
+def test_the_readme_space_loads_and_its_electric_option_solves(tmp_path):
+    import re
+
+    from powergraph.analysis.optimize import Task, _instances, evaluate
+    from powergraph.schema.design_space import load_design_space
+
+    text = (ROOT / "README.md").read_text()
+    block = next(b for b in re.findall(r"```yaml\n(.*?)```", text, re.S)
+                 if b.startswith("format: powergraph-design-space/1"))
+    file = tmp_path / "space.yaml"
+    file.write_text(block.replace("../architectures/", f"{ROOT}/architectures/"))
+    space = load_design_space(file)
+    electric = {**space.model.set, **space.variables["packs"].settings(1),
+                **space.variables["gen_rating"].settings(150000.0)}
+    # the nominal objectives only (the Monte Carlo one is left out: it is slow)
+    outcome = evaluate(Task(str(space.base.path.resolve()), frozenset(space.base.nodes),
+                            frozenset(_instances(space.base)), electric,
+                            tuple(space.objectives[:3]), tuple(space.constraints),
+                            space.model.size))
+    assert outcome.error is None
+    assert outcome.sized["nodes.pack_atru_1.rating_W"] > 0
+    assert outcome.objectives[2] > 50e3  # the IDG carries the electric pack
+
+
+def test_a_monte_carlo_percentile_objective(write):
+    """fuel ∝ α with α ~ U(0.9, 1.1) on the heater: the 95th percentile of the fuel over the
+    samples is about 1.09 x the nominal (sampling error of 64 samples: a few 0.1 %)."""
+    from powergraph.analysis.optimize import Task, _instances, evaluate
+    from powergraph.schema.design_space import load_design_space
+
+    write(ARCH.replace("profile: {power_W: 5000}}", "profile: {power_W: 5000},\n"
+                       "           uncertainty: {alpha: {dist: uniform, low: 0.9, high: 1.1}}}"),
+          "arch.yaml")
+    space = load_design_space(write("""\
+    format: powergraph-design-space/1
+    architecture: arch.yaml
+    variables:
+      power: {path: nodes.heater.profile.power_W, range: [1000, 10000]}
+    objectives:
+      - {fuel_kg: total}
+      - {name: robust, fuel_kg: total, monte_carlo: {samples: 64, percentile: 95, seed: 4}}
+      - {name: median, fuel_kg: total, monte_carlo: {samples: 64, percentile: 50, seed: 4}}
+    """, "space.yaml"))
+    outcome = evaluate(Task(str(space.base.path.resolve()), frozenset(space.base.nodes),
+                            frozenset(_instances(space.base)), space.variables["power"].settings(
+                                4000.0), tuple(space.objectives), ()))
+    nominal, robust, median = outcome.objectives
+    assert nominal == pytest.approx(SFC * 4.0 / 0.9, rel=1e-9)
+    assert robust / nominal == pytest.approx(1.09, abs=0.01)
+    assert median / nominal == pytest.approx(1.0, abs=0.02)
