@@ -42,31 +42,40 @@ variables:
       ema:
         nodes.spoilers.system: spoilers_electric
         nodes.spoilers.inputs: {supply_a: dc_bus_1, supply_b: dc_ess_bus, supply_c: dc_bus_2}
-  packs:
-    description: two bleed-air packs, or two electric cabin-air compressors, each behind
-      an ATRU on its AC bus
+  pack_1:
+    description: >
+      pack 1 on bleed air (engine 1), or an electric cabin-air compressor behind an ATRU on
+      AC BUS 1 (the 787's, at the A320's pack flow: 0.6 kg/s)
     choices:
       bleed: {}
       electric:
         nodes.pack_atru_1: {type: atru_787, from: ac_bus_1}
-        nodes.pack_atru_2: {type: atru_787, from: ac_bus_2}
         nodes.pack_1: {type: cabin_air_compressor_787, from: pack_atru_1, ram_air_kg_per_s: 0.35,
                        profile: {mass_flow_kg_per_s: 0.6}}
+  pack_2:
+    description: pack 2 likewise (engine 2, AC BUS 2)
+    choices:
+      bleed: {}
+      electric:
+        nodes.pack_atru_2: {type: atru_787, from: ac_bus_2}
         nodes.pack_2: {type: cabin_air_compressor_787, from: pack_atru_2, ram_air_kg_per_s: 0.35,
                        profile: {mass_flow_kg_per_s: 0.6}}
-  generators:
+  idg_1:
     description: >
-      both IDGs from a catalogue of ratings, their mass from the generator mass model
+      IDG 1 from a catalogue of ratings, its mass from the generator mass model
       (library/mass_models.yaml: 18 kg + 0.30 kg/kW); the APU generator stays at 90 kVA
     choices:
-      90kVA: {nodes.gen_1.generator.rating_W: 90000, nodes.gen_1.generator.mass_kg: 45.0,
-              nodes.gen_2.generator.rating_W: 90000, nodes.gen_2.generator.mass_kg: 45.0}
-      120kVA: {nodes.gen_1.generator.rating_W: 120000, nodes.gen_1.generator.mass_kg: 54.0,
-               nodes.gen_2.generator.rating_W: 120000, nodes.gen_2.generator.mass_kg: 54.0}
-      150kVA: {nodes.gen_1.generator.rating_W: 150000, nodes.gen_1.generator.mass_kg: 63.0,
-               nodes.gen_2.generator.rating_W: 150000, nodes.gen_2.generator.mass_kg: 63.0}
-      200kVA: {nodes.gen_1.generator.rating_W: 200000, nodes.gen_1.generator.mass_kg: 78.0,
-               nodes.gen_2.generator.rating_W: 200000, nodes.gen_2.generator.mass_kg: 78.0}
+      90kVA: {nodes.gen_1.generator.rating_W: 90000, nodes.gen_1.generator.mass_kg: 45.0}
+      120kVA: {nodes.gen_1.generator.rating_W: 120000, nodes.gen_1.generator.mass_kg: 54.0}
+      150kVA: {nodes.gen_1.generator.rating_W: 150000, nodes.gen_1.generator.mass_kg: 63.0}
+      200kVA: {nodes.gen_1.generator.rating_W: 200000, nodes.gen_1.generator.mass_kg: 78.0}
+  idg_2:
+    description: IDG 2 likewise
+    choices:
+      90kVA: {nodes.gen_2.generator.rating_W: 90000, nodes.gen_2.generator.mass_kg: 45.0}
+      120kVA: {nodes.gen_2.generator.rating_W: 120000, nodes.gen_2.generator.mass_kg: 54.0}
+      150kVA: {nodes.gen_2.generator.rating_W: 150000, nodes.gen_2.generator.mass_kg: 63.0}
+      200kVA: {nodes.gen_2.generator.rating_W: 200000, nodes.gen_2.generator.mass_kg: 78.0}
 objectives:
   - {name: fuel_kg, fuel_kg: total}
   - {name: system_mass_kg, system_mass_kg: true}
@@ -76,4 +85,4 @@ constraints:
 # `powergraph size` does (ratings from its own peaks + 25 %, masses from the mass models); the
 # generators are the catalogue choice above
 size: {margin: 0.25, classes: [converter, compressor, actuator_drive, hydraulic_pump, motor_pump]}
-algorithm: {generations: 6, population: 12, seed: 1}
+algorithm: {generations: 10, population: 16, seed: 1}

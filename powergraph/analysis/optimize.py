@@ -405,8 +405,8 @@ class OptimizeResult:
                    label=f"evaluated ({len(feasible)} feasible)")
         front = sorted(self.front, key=lambda d: d.outcome.objectives[ix])
         ax.plot([d.outcome.objectives[ix] for d in front],
-                [d.outcome.objectives[iy] for d in front], "o-", color="C3",
-                label=f"Pareto front ({len(front)})")
+                [d.outcome.objectives[iy] for d in front], "o--", color="C3",
+                drawstyle="steps-post", label=f"Pareto front ({len(front)})")
         for i, d in enumerate(self.front):
             ax.annotate(str(i), (d.outcome.objectives[ix], d.outcome.objectives[iy]),
                         textcoords="offset points", xytext=(4, 4), fontsize=8)
