@@ -15,26 +15,18 @@ variables:
     choices:
       servo: {}
       eha:
-        nodes.primary_fcs.aileron_left: {type: a320e_aileron_eha, from: ac_bus_1, profile: {
-          position_rad: {flight_controls: {seed: 11}}, hinge_moment_Nm: {flight_controls: {seed: 11}}}}
-        nodes.primary_fcs.aileron_right: {type: a320e_aileron_eha, from: ac_bus_2, profile: {
-          position_rad: {flight_controls: {seed: 11, scale: -1}},
-          hinge_moment_Nm: {flight_controls: {seed: 11, scale: -1}}}}
+        nodes.primary_fcs.aileron_left: {type: a320e_aileron_eha, from: ac_bus_1}
+        nodes.primary_fcs.aileron_right: {type: a320e_aileron_eha, from: ac_bus_2}
       ema:
-        nodes.primary_fcs.aileron_left: {type: a320e_aileron_ema, from: ac_bus_1, profile: {
-          position_rad: {flight_controls: {seed: 11}}, hinge_moment_Nm: {flight_controls: {seed: 11}}}}
-        nodes.primary_fcs.aileron_right: {type: a320e_aileron_ema, from: ac_bus_2, profile: {
-          position_rad: {flight_controls: {seed: 11, scale: -1}},
-          hinge_moment_Nm: {flight_controls: {seed: 11, scale: -1}}}}
+        nodes.primary_fcs.aileron_left: {type: a320e_aileron_ema, from: ac_bus_1}
+        nodes.primary_fcs.aileron_right: {type: a320e_aileron_ema, from: ac_bus_2}
   elevators:
     description: both elevators on servo controls or EMAs
     choices:
       servo: {}
       ema:
-        nodes.primary_fcs.elevator_left: {type: a320e_elevator_ema, from: ac_bus_1, profile: {
-          position_rad: {flight_controls: {seed: 12}}, hinge_moment_Nm: {flight_controls: {seed: 12}}}}
-        nodes.primary_fcs.elevator_right: {type: a320e_elevator_ema, from: ac_bus_2, profile: {
-          position_rad: {flight_controls: {seed: 12}}, hinge_moment_Nm: {flight_controls: {seed: 12}}}}
+        nodes.primary_fcs.elevator_left: {type: a320e_elevator_ema, from: ac_bus_1}
+        nodes.primary_fcs.elevator_right: {type: a320e_elevator_ema, from: ac_bus_2}
   spoilers:
     description: the ten spoiler panels on servo controls or EMAs (the system instance exchanged)
     choices:

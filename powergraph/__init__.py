@@ -112,7 +112,7 @@ def solve(arch: Architecture, **options: _Any) -> Result:
         raise locate(arch, exc) from None
 
 
-def optimize(space: str | Path | Any, **options: Any) -> Any:
+def optimize(space: "str | _Path | _Any", **options: _Any) -> _Any:
     """NSGA-II over a design space (a ``powergraph-design-space/1`` file or a loaded one): see
     :func:`powergraph.analysis.optimize.optimize` (``generations``, ``population``, ``seed``,
     ``workers``, ``out``, ``resume``). Needs the ``optimize`` extra (pymoo)."""

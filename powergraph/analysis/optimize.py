@@ -469,6 +469,26 @@ class _Encoding:
         out[..., self.rounded] = np.round(out[..., self.rounded])
         return out
 
+    def baseline(self, arch: Any) -> np.ndarray:
+        """The genes of the base design: every choice's first option (list the base's own
+        first), every number at the base architecture's value (the range's middle when it has
+        none or it lies outside)."""
+        from powergraph.analysis.study import _split_path
+
+        data = arch.source.data if arch.source is not None else {}
+        genes = []
+        for var, low, high in zip(self.vars, self.low, self.high, strict=True):
+            if var.kind == "choice":
+                genes.append(0.0)
+                continue
+            value: Any = data
+            for key in _split_path(data, var.paths[0]):
+                value = value.get(key) if isinstance(value, dict) else None
+            ok = isinstance(value, (int, float)) and not isinstance(value, bool) \
+                and low <= float(value) <= high
+            genes.append(float(value) if ok else (low + high) / 2)
+        return self.repair(np.asarray(genes))
+
     def decode(self, genes: Sequence[float]) -> tuple[dict[str, Any], dict[str, Any]]:
         values: dict[str, Any] = {}
         settings: dict[str, Any] = {}
@@ -576,8 +596,13 @@ def optimize(space: DesignSpace | str | Path, *, generations: int | None = None,
         cache, order = state["cache"], state["order"]
         algorithm.termination = get_termination("n_gen", generations)
     else:
-        algorithm = NSGA2(pop_size=population, repair=_repair(encoding),
-                          eliminate_duplicates=True)
+        # the first generation: the base design and random ones (seeded)
+        rng = np.random.default_rng(seed)
+        start = encoding.low + rng.random((population, len(encoding.names))) * (
+            encoding.high - encoding.low)
+        start[0] = encoding.baseline(space.base)
+        algorithm = NSGA2(pop_size=population, sampling=encoding.repair(start),
+                          repair=_repair(encoding), eliminate_duplicates=True)
         algorithm.setup(problem, termination=get_termination("n_gen", generations), seed=seed,
                         verbose=False)
     base_file = str(Path(space.base.path).resolve())

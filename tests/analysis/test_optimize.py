@@ -87,7 +87,7 @@ def test_front_matches_the_closed_form(space, tmp_path):
 def test_a_constraint_cuts_the_front(space, write, tmp_path):
     text = SPACE.replace("algorithm:", "constraints:\n  - {limit: {node: gen, criterion: peak_W, "
                          "max: 6000}}\nalgorithm:")
-    result = pg.optimize(write(text, "space_limited.yaml"), generations=10)
+    result = pg.optimize(write(text, "space_limited.yaml"), generations=20)
     assert result.front
     for d in result.front:
         # generator input = P/η ≤ 6 kW (its criteria are on its input, the shaft power)
