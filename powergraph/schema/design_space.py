@@ -266,8 +266,6 @@ class DesignSpaceModel(Strict):
         if twice:
             raise ValueError(f"objective names must differ (twice: {', '.join(twice)}): "
                              "give 'name:'")
-        if len(self.objectives) > 1 and any(o.monte_carlo for o in self.objectives):
-            pass
         return self
 
 
@@ -375,8 +373,6 @@ def _check_paths(space: DesignSpace, data: dict[str, Any]) -> list[Problem]:
                 return  # a whole node, new or replacing one (its checks come with the design)
             if not any(".".join(parts[1:end]) in names for end in range(2, len(parts) + 1)):
                 word = parts[1] if len(parts) > 1 else ""
-                if len(parts) > 2 and f"{parts[1]}.{parts[2]}" not in names:
-                    pass
                 problems.append(space.problem(
                     f"no node '{'.'.join(parts[1:]) if len(parts) == 2 else word}' in "
                     f"{arch.path}{did_you_mean(word, names)}", loc, prefer_key=True))
