@@ -315,10 +315,13 @@ def _solve_json(arch: Any, result: Any, window_s: float) -> dict[str, Any]:
 @click.option("--violations", "violations", type=click.Choice(["summary", "all"]),
               default="summary", show_default=True,
               help="limits exceeded: one line per node and kind, or every interval")
+@click.option("--units", type=click.Choice(["auto", "SI", "k", "M"]), default="auto",
+              show_default=True, help="units of the text tables: a prefix per column from its "
+                                      "magnitudes, or W/J, kW/kJ, MW/MJ throughout")
 @progress_option
 @guarded
 def solve(file: str, window_s: float, as_json: bool, out: str | None, everything: bool,
-          violations: str) -> None:
+          violations: str, units: str) -> None:
     """Nominal inverse run: per-node criteria and fuel."""
     import powergraph as pg
     from powergraph.analysis.export import export
@@ -336,7 +339,7 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
     if as_json:
         click.echo(json.dumps(summary, indent=2))
     else:
-        click.echo(criteria_table(summary, result, violations))
+        click.echo(criteria_table(summary, result, violations, units))
 
 
 @main.command()
@@ -345,9 +348,13 @@ def solve(file: str, window_s: float, as_json: bool, out: str | None, everything
               help="window T of the moving-average peak power, s")
 @click.option("--json", "as_json", is_flag=True, help="print {\"runs\": [solve JSON, ...]}")
 @click.option("--nodes", "all_nodes", is_flag=True, help="show every node, not only the sources")
+@click.option("--units", type=click.Choice(["auto", "SI", "k", "M"]), default="auto",
+              show_default=True, help="units of the text tables: a prefix per column from its "
+                                      "magnitudes, or W/J, kW/kJ, MW/MJ throughout")
 @progress_option
 @guarded
-def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool) -> None:
+def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: bool,
+            units: str) -> None:
     """Solve several architectures and show them side by side."""
     import powergraph as pg
     from powergraph.analysis.report import comparison_table
@@ -359,7 +366,7 @@ def compare(files: tuple[str, ...], window_s: float, as_json: bool, all_nodes: b
     if as_json:
         click.echo(json.dumps({"runs": runs}, indent=2))
     else:
-        click.echo(comparison_table(runs, nodes=all_nodes))
+        click.echo(comparison_table(runs, nodes=all_nodes, units=units))
 
 
 def _need_matplotlib() -> None:
@@ -807,6 +814,42 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
         click.echo(json.dumps(summary, indent=2))
     else:
         click.echo(_montecarlo_table(summary, level))
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--fail", "failures", multiple=True, metavar="GEN[,GEN...]",
+              help="a failure case beyond each generator lost in turn (repeatable)")
+@click.option("--shed", "shed", default=None, metavar="NODE[,NODE...]",
+              help="loads shed in the failure cases (default: the file's ela.shed)")
+@click.option("--json", "as_json", is_flag=True, help="print the analysis as JSON")
+@click.option("--plot", "plot_file", type=click.Path(dir_okay=False),
+              help="write the generator loads per case as a figure (.png, .pdf, .svg)")
+@guarded
+def ela(file: str, failures: tuple[str, ...], shed: str | None, as_json: bool,
+        plot_file: str | None) -> None:
+    """Electrical load analysis: bus loads, generator margins, normal and failure cases."""
+    import powergraph as pg
+    from powergraph.analysis.ela import ela as analyse
+    from powergraph.analysis.ela import ela_figure
+
+    if plot_file:
+        _need_matplotlib()
+    arch = pg.load(file)
+    try:
+        with np.errstate(all="ignore"):
+            report = analyse(arch, failures=[f.split(",") for f in failures],
+                             shed=shed.split(",") if shed is not None else None)
+    except pg.ModelError as exc:
+        raise pg.locate(arch, exc) from None
+    if plot_file:
+        from powergraph.analysis import plots
+
+        click.echo(str(plots.save(ela_figure(report), Path(plot_file))), err=True)
+    if as_json:
+        click.echo(json.dumps(report.to_dict(), indent=2))
+    else:
+        click.echo(report.table())
 
 
 if __name__ == "__main__":  # pragma: no cover

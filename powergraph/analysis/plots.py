@@ -338,7 +338,10 @@ def power_by_domain(
     consumers = sorted((g for g in series if g not in losses),
                        key=lambda g: -float(np.trapezoid(series[g], t)))
     order = consumers + [g for g in losses if np.any(series[g] != 0)]
-    sources = sum((_series(result, result.power(n)) for n in result.sources), np.zeros(t.shape))
+    from powergraph.analysis.breakdown import domain_power
+
+    # the one account of the offtake: Σ of the sources' power (shaft + bleed) = total by domain
+    sources = _series(result, domain_power(result)["total"])
     unserved = sum((_series(result, u) for u in result.unserved_W.values()), np.zeros(t.shape))
 
     stack = np.cumsum(np.array([series[g] for g in order]), axis=0) if order else np.zeros((0, t.size))
@@ -684,14 +687,14 @@ def architecture_graph(result_or_arch: Result | ArchitectureBase,
                           "alpha": 0.85})
 
     real = [n for n in layout.layer_of if n in types]
-    eunit, escale = energy_unit(e_max)
     for n in real:
         ax.scatter([x[n]], [centre[n]], s=area(n), color=colours[types[n]], zorder=2,
                    edgecolors="white", linewidths=1.5, gid=f"node:{n}")
         radius_pt = np.sqrt(area(n)) / 2
         detail = types[n]
-        if energy is not None and n in energy:
-            detail += f" · {_fmt(float(energy[n]) / escale, eunit)}"
+        if energy is not None and n in energy:  # each node in its own unit: no "0.000 GJ"
+            nunit, nscale = energy_unit(abs(float(energy[n])))
+            detail += f" · {_fmt(float(energy[n]) / nscale, nunit)}"
         ax.annotate(f"$\\bf{{{_tex(n)}}}$\n{detail}", (x[n], centre[n]),
                     xytext=(0, -radius_pt - 3), textcoords="offset points", ha="center",
                     va="top", fontsize=8.5, color="#222222", zorder=4, linespacing=1.15,
@@ -834,6 +837,10 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
 
     unit, scale = energy_unit(max(value.values(), default=0.0))
     fuel = result.fuel_kg()
+    from powergraph.analysis.breakdown import domain_criteria, source_criteria
+
+    parts = {n: {"shaft_J": float(c["shaft_W"]["energy_J"]), "bleed_J": float(c["bleed_W"]["energy_J"])}
+             for n, c in source_criteria(result).items()}
     last = columns - 1
     for n in layout.layer_of:
         if n.startswith("~"):
@@ -842,10 +849,14 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
         colour = LOSS_COLOUR if is_loss else colours[types[n]]
         ax.add_patch(Rectangle((x[n], y[n]), bar, size[n], facecolor=colour, edgecolor="none",
                                zorder=2, gid=f"node:{n}"))
+        nunit, nscale = energy_unit(abs(value[n]))  # each bar in its own unit
         if is_loss:
-            label = f"losses {n[1:]}\n{_fmt(value[n] / scale, unit)}"
+            label = f"losses {n[1:]}\n{_fmt(value[n] / nscale, nunit)}"
         else:
-            label = f"$\\bf{{{_tex(n)}}}$\n{_fmt(value[n] / scale, unit)}"
+            label = f"$\\bf{{{_tex(n)}}}$\n{_fmt(value[n] / nscale, nunit)}"
+            if n in parts and parts[n]["bleed_J"] > 0:
+                label += (f"\nshaft {_fmt(parts[n]['shaft_J'] / nscale, nunit)}"
+                          f" + bleed {_fmt(parts[n]['bleed_J'] / nscale, nunit)}")
             if n in result.engines:
                 label += f"\nfuel +{_fuel(float(fuel[n]))}"
         right = layout.layer_of[n] == last or not layout.succ[n]
@@ -859,7 +870,8 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
     ax.set_xlim(-0.15, last + 0.85)
     ax.set_ylim(max(bottom, height) + 0.03, -0.03)
     ax.set_axis_off()
-    total = sum(value[n] for n in layout.layer_of if roles.get(n) == "source")
+    # the one account of the offtake (breakdown.domain_power): the sources' energies sum to it
+    total = float(domain_criteria(result)["total"]["energy_J"])
     ax.set_title(f"Energy flow over the flight — {result.architecture}\n"
                  f"sources deliver {_fmt(total / scale, unit)}, extra fuel {_fuel(float(fuel['total']))}"
                  f" · band width ∝ energy", fontsize=10.5)

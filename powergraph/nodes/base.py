@@ -89,6 +89,38 @@ class LazyVariables(Mapping[str, "Array"]):
         return name in self._names
 
 
+class WithVariables(Mapping[str, "Array"]):
+    """A node's variables with a few more (the solver's ``voltage_V``), without forming lazy
+    ones: the node's own take precedence."""
+
+    def __init__(self, variables: Mapping[str, Array], extra: Mapping[str, Array]):
+        self._variables = variables
+        self._extra = extra
+        self._names = [k for k in extra if k not in variables]
+
+    def __getitem__(self, name: str) -> Array:
+        if name in self._variables:
+            return self._variables[name]
+        if name not in self._names:
+            raise KeyError(name)
+        return self._extra[name]
+
+    def __iter__(self) -> Iterator[str]:
+        yield from self._variables
+        yield from self._names
+
+    def __len__(self) -> int:
+        return len(self._variables) + len(self._names)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._variables or name in self._names
+
+    @property
+    def _values(self) -> Any:
+        """The node's own lazy values, None while not formed (as LazyVariables)."""
+        return getattr(self._variables, "_values", None)
+
+
 @dataclass
 class Flow:
     """What the backward pass gives for one node.
@@ -107,6 +139,21 @@ class Flow:
     # demand the node cannot pass upstream (an open contactor): input = output + loss +
     # dissipated − unserved; reported as an "unserved" violation
     unserved_W: Array | float = 0.0
+    # AC: the reactive power drawn from the feeders [var] (lagging > 0); None: the node's own
+    # (from a ``power_factor`` parameter) plus what its consumers draw (buses pass it on)
+    reactive_var: Array | float | None = None
+
+
+def reactive_power(power_W: Array | float, power_factor: float | None,
+                   kind: str = "lagging") -> Array | float:
+    r"""Q = P·tan(acos(pf)), negative when leading [var]; 0.0 at unity power factor.
+
+    .. math:: Q = \pm P\,\frac{\sqrt{1 - \mathrm{pf}^2}}{\mathrm{pf}}
+    """
+    if power_factor is None or power_factor == 1.0:
+        return 0.0
+    tan_phi = math.sqrt(1.0 - power_factor * power_factor) / power_factor
+    return (tan_phi if kind == "lagging" else -tan_phi) * np.asarray(power_W)
 
 
 class Ambient(NamedTuple):
@@ -216,9 +263,12 @@ class Node:
     input_domain: ClassVar[str | tuple[str, ...] | None] = None
     output_domain: ClassVar[str | tuple[str, ...] | None] = None
     dynamic: ClassVar[bool] = False
-    # The variable that is "the power of the node" when it is not the power drawn (sources:
-    # delivered); e.g. an engine's shaft power offtake, its bleed being reported apart.
+    # The variable that is "the power of the node" when it is neither the power drawn nor, for a
+    # source, all it delivers (engines and APUs use none: their power is shaft + bleed).
     power_variable: ClassVar[str | None] = None
+    # Whether the effort it imposes depends on its own flow (a cable's voltage drop): the
+    # network's voltages are then solved (powergraph.solver.voltages), with the two methods below.
+    drops_voltage: ClassVar[bool] = False
 
     def __init__(self, name: str, params: NodeParams):
         self.name = name
@@ -262,6 +312,38 @@ class Node:
                          upstream: Effort) -> Flow:
         """As :meth:`backward`, with the draws split by output domain (engines: shaft, bleed)."""
         return self.backward(ctx, total_W, upstream)
+
+    def load_voltage(self, upstream: Effort, flow: Flow) -> Array:
+        """For ``drops_voltage`` nodes: the output voltage given the feeder's effort and the
+        node's last flow."""
+        raise NotImplementedError
+
+    def check_solution(self, ctx: SolveContext, output_W: Array, output_var: Array | float,
+                       upstream: Effort) -> None:
+        """For ``drops_voltage`` nodes: raise a located error where the solved point is not
+        physical (a voltage collapse)."""
+
+    # Whether its backward pass needs the reactive power its consumers draw (AC cables,
+    # contactors): the solver then calls backward_ac instead of backward.
+    uses_reactive: ClassVar[bool] = False
+
+    def backward_ac(self, ctx: SolveContext, output_W: Array, output_var: Array | float,
+                    upstream: Effort) -> Flow:
+        """As :meth:`backward`, knowing the reactive power the consumers draw [var]."""
+        raise NotImplementedError
+
+    def reactive_input(self, flow: Flow, output_var: Array | float) -> Array | float:
+        """Reactive power drawn from the feeders [var] (AC-fed nodes): the flow's, or the
+        node's own at its ``power_factor`` plus what its consumers draw."""
+        if flow.reactive_var is not None:
+            return flow.reactive_var
+        own = reactive_power(flow.input_W, getattr(self.params, "power_factor", None),
+                             getattr(self.params, "power_factor_type", "lagging"))
+        if isinstance(own, float) and own == 0.0:
+            return output_var
+        if isinstance(output_var, float) and output_var == 0.0:
+            return own
+        return own + output_var
 
     def rating_W(self) -> float | None:
         """Rated output power, if the node has one."""

@@ -7,6 +7,7 @@ from typing import Any, ClassVar, Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
+from powergraph.errors import ModelError
 from powergraph.nodes.base import (
     ELECTRICAL,
     Effort,
@@ -29,15 +30,22 @@ from powergraph.schema.signals import Signal
 
 
 class LoadProfile(Strict):
-    """Exactly one of ``power_W`` and ``current_A`` (current at the feeding voltage)."""
+    """Exactly one of ``power_W`` (constant power, I = P/V), ``current_A`` (constant current,
+    P = V·I at the voltage the load sees) and ``resistance_ohm`` (constant impedance,
+    P = V²/R)."""
 
-    power_W: Signal | None = None
-    current_A: Signal | None = None
+    power_W: Signal | None = Field(None, description="constant power, W (I = P/V)")
+    current_A: Signal | None = Field(
+        None, description="constant current, A (P = V·I at the solved supply voltage)")
+    resistance_ohm: Signal | None = Field(
+        None, description="constant impedance, Ω (P = V²/R at the solved supply voltage; for "
+                          "AC the resistance per phase, line-to-neutral)")
 
     @model_validator(mode="after")
     def _one(self) -> LoadProfile:
-        if (self.power_W is None) == (self.current_A is None):
-            raise ValueError("give exactly one of 'power_W' and 'current_A'")
+        given = [v is not None for v in (self.power_W, self.current_A, self.resistance_ohm)]
+        if sum(given) != 1:
+            raise ValueError("give exactly one of 'power_W', 'current_A' and 'resistance_ohm'")
         return self
 
 
@@ -60,7 +68,9 @@ class ElectricalConsumer(ElectricalInput, Node):
 
 @register
 class Load(ElectricalConsumer):
-    """P = profile power, or V_feed·I for a current profile. Uncertainty acts on the current."""
+    """P = profile power; V·I·pf for a current profile; V²/R for a resistance profile (V the
+    solved supply voltage, pf the power factor on AC). On AC it also draws Q = P·tan(acos(pf))
+    (lagging unless ``power_factor_type: leading``). Uncertainty acts on the current."""
 
     type_name = "load"
     Params = LoadParams
@@ -71,21 +81,37 @@ class Load(ElectricalConsumer):
         loc = (*self.loc, "profile")
         voltage = upstream.get("voltage_V")
         uncertain = ctx.has_flow_uncertainty(self.name)
+        # on AC the current is the apparent one: P = V·I·pf
+        pf = self.params.power_factor if "phases" in upstream else None
+        factor = 1.0 if pf is None else pf
         current: np.ndarray | None
         if profile.current_A is not None:
             voltage = voltage_of(self, upstream)
             current = ctx.uncertain_flow(
                 self.name, ctx.signal((*loc, "current_A"), profile.current_A).value)
             power = product(voltage, current)
+            if factor != 1.0:
+                power = power * factor
+        elif profile.resistance_ohm is not None:
+            voltage = voltage_of(self, upstream)
+            resistance = ctx.signal((*loc, "resistance_ohm"), profile.resistance_ohm).value
+            if np.any(np.asarray(resistance) <= 0):
+                raise ModelError("the resistance must be > 0 at every time",
+                                 (*loc, "resistance_ohm"))
+            current = ctx.uncertain_flow(self.name, np.asarray(voltage) / resistance)
+            power = product(voltage, current)  # the resistance's power: V·I at unity
         else:
             power = ctx.signal((*loc, "power_W"), profile.power_W).value
             if voltage is None:
                 return Flow(as_array(ctx, power))
             if not uncertain:  # the current is formed only when asked for
                 return Flow(as_array(ctx, power), variables=LazyVariables(
-                    ["current_A"], lambda: {"current_A": as_array(ctx, power / voltage)}))
-            current = ctx.uncertain_flow(self.name, power / voltage)
+                    ["current_A"],
+                    lambda: {"current_A": as_array(ctx, power / (voltage * factor))}))
+            current = ctx.uncertain_flow(self.name, power / (voltage * factor))
             power = product(voltage, current)
+            if factor != 1.0:
+                power = power * factor
         variables = {"current_A": as_array(ctx, current)} if current is not None else {}
         return Flow(as_array(ctx, power), variables=variables)
 

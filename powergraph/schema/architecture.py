@@ -87,6 +87,15 @@ class Aircraft(Strict):
 NodeName = Annotated[str, StringConstraints(pattern=QUALIFIED_NAME_PATTERN)]
 
 
+class ElaSpec(Strict):
+    """Electrical load analysis cases beyond each generator lost in turn."""
+
+    failures: list[list[str]] = Field(
+        default_factory=list, description="failure cases: each a list of generators lost together")
+    shed: list[str] = Field(
+        default_factory=list, description="loads shed in every failure case (e.g. the galleys)")
+
+
 class ArchitectureBase(Strict):
     """Top-level fields of an architecture file (``nodes`` is added per registered types)."""
 
@@ -100,6 +109,7 @@ class ArchitectureBase(Strict):
     mission: Mission | None = Field(
         None, description="flight phases (inline, or a mission file path relative to this file)")
     uncertain: bool = Field(False, description="turn every uncertainty block on")
+    ela: ElaSpec | None = Field(None, description="electrical load analysis cases (powergraph ela)")
     aircraft: Aircraft | None = Field(
         None, description="airframe figures pricing drag and system mass in fuel (lift_to_drag)")
 

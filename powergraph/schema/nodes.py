@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import ConfigDict, Field, NonNegativeFloat, PositiveFloat, field_validator
+from pydantic import ConfigDict, Field, NonNegativeFloat, PositiveFloat, field_validator, model_validator
 
 from powergraph.schema.base import Strict
 from powergraph.schema.signals import Signal
@@ -75,6 +75,25 @@ class FedParams(NodeParams):
         return dict(self.feeders)
 
 
+class VoltageLimits(Strict):
+    """Steady-state supply voltage limits [V]."""
+
+    low: PositiveFloat = Field(description="lowest acceptable supply voltage, V")
+    high: PositiveFloat = Field(description="highest acceptable supply voltage, V")
+
+    @model_validator(mode="after")
+    def _order(self) -> VoltageLimits:
+        if not self.low < self.high:
+            raise ValueError(f"low ({self.low:g} V) must be below high ({self.high:g} V)")
+        return self
+
+
+VOLTAGE_LIMITS_FIELD = Field(
+    None, description="steady-state supply voltage limits {low, high}, V, reported as "
+                      "power-quality violations (default: MIL-STD-704F normal limits of the "
+                      "28 VDC, 270 VDC and 115 VAC systems); 'none': not checked")
+
+
 class ElectricalInputParams(Strict):
     """Fields of a node fed with electrical power: what supply it takes (checked against its
     feeder by the graph checks)."""
@@ -82,6 +101,12 @@ class ElectricalInputParams(Strict):
     supply: Literal["ac", "dc", "any"] = Field("any", description="kind of current it takes")
     supply_voltage_V: PositiveFloat | None = Field(
         None, description="supply voltage it is rated for, V (checked against the feeder's)")
+    power_factor: float | None = Field(
+        None, gt=0, le=1, description="on an AC supply: P / S (default 1, unless the class "
+                                      "gives one); reactive power Q = P·tan(acos(pf))")
+    power_factor_type: Literal["lagging", "leading"] = Field(
+        "lagging", description="lagging (inductive, Q > 0) or leading (capacitive, Q < 0)")
+    voltage_limits_V: VoltageLimits | Literal["none"] | None = VOLTAGE_LIMITS_FIELD
 
 
 class ConsumerParams(FedParams):
