@@ -300,3 +300,35 @@ def test_a_monte_carlo_percentile_objective(write):
     assert nominal == pytest.approx(SFC * 4.0 / 0.9, rel=1e-9)
     assert robust / nominal == pytest.approx(1.09, abs=0.01)
     assert median / nominal == pytest.approx(1.0, abs=0.02)
+
+
+def test_a_voltage_limit(write):
+    """28 VDC through a 0.05 Ω cable to a constant-power load: V = (28 + √(28² − 4RP))/2, so
+    V ≥ 26 V while P ≤ 26·(28 − 26)/R = 1040 W; maximising P under the limit finds 1040 W."""
+    write("""\
+    format: powergraph/1
+    name: cable drop
+    time: {start_s: 0, stop_s: 10, step_s: 1}
+    nodes:
+      eng: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+      gen: {type: generator, from: eng, kind: dc, voltage_V: 28, efficiency: 0.9}
+      cable: {type: cable, from: gen, resistance_ohm: 0.05}
+      bus: {type: bus, from: cable}
+      heater: {type: load, from: bus, profile: {power_W: 500}}
+    """, "arch.yaml")
+    space = write("""\
+    format: powergraph-design-space/1
+    architecture: arch.yaml
+    variables:
+      power: {path: nodes.heater.profile.power_W, range: [100, 1500]}
+    objectives:
+      - {node: heater, criterion: average_W, sense: max}
+    constraints:
+      - {voltage: {node: bus, min_V: 26}}
+    algorithm: {generations: 12, population: 8}
+    """, "space.yaml")
+    result = pg.optimize(space)
+    (best,) = result.front
+    assert best.values["power"] == pytest.approx(1040, rel=0.02)
+    assert best.values["power"] <= 1040 * (1 + 1e-6)
+    assert any(not d.feasible and d.values["power"] > 1040 for d in result.designs)
