@@ -54,20 +54,82 @@ variables:
                        profile: {mass_flow_kg_per_s: 0.6}}
   idg_1:
     description: >
-      IDG 1 from a catalogue of ratings, its mass from the generator mass model
-      (library/mass_models.yaml: 18 kg + 0.30 kg/kW); the APU generator stays at 90 kVA
+      IDG 1 from a catalogue of ratings (continuous, 150 % for 5 min and 200 % for 5 s as the
+      idg_90kva preset), its mass from the generator mass model (library/mass_models.yaml:
+      18 kg + 0.30 kg/kW), with its feeder: one AWG 1/0 conductor per
+      phase up to 90 kVA (245 A, library/electrical.yaml ac_feeder_cable_awg0), two in parallel
+      up to 150 kVA (490 A: half the resistance, twice the copper), three for 200 kVA (735 A);
+      the APU generator stays at 90 kVA
     choices:
-      90kVA: {nodes.gen_1.generator.rating_W: 90000, nodes.gen_1.generator.mass_kg: 45.0}
-      120kVA: {nodes.gen_1.generator.rating_W: 120000, nodes.gen_1.generator.mass_kg: 54.0}
-      150kVA: {nodes.gen_1.generator.rating_W: 150000, nodes.gen_1.generator.mass_kg: 63.0}
-      200kVA: {nodes.gen_1.generator.rating_W: 200000, nodes.gen_1.generator.mass_kg: 78.0}
+      90kVA:
+        nodes.gen_1.generator.rating_W: 90000
+        nodes.gen_1.generator.rating_VA: 90000
+        nodes.gen_1.generator.ratings: [{power_VA: 90000}, {power_VA: 135000, duration_s: 300},
+                                {power_VA: 180000, duration_s: 5}]
+        nodes.gen_1.generator.mass_kg: 45.0
+      120kVA:
+        nodes.gen_1.generator.rating_W: 120000
+        nodes.gen_1.generator.rating_VA: 120000
+        nodes.gen_1.generator.ratings: [{power_VA: 120000}, {power_VA: 180000, duration_s: 300},
+                                {power_VA: 240000, duration_s: 5}]
+        nodes.gen_1.generator.mass_kg: 54.0
+        nodes.gen_1.feeder.resistance_ohm_per_m: 0.000161
+        nodes.gen_1.feeder.ratings: [{current_A: 490}]
+        nodes.gen_1.feeder.mass_kg: 74.6
+      150kVA:
+        nodes.gen_1.generator.rating_W: 150000
+        nodes.gen_1.generator.rating_VA: 150000
+        nodes.gen_1.generator.ratings: [{power_VA: 150000}, {power_VA: 225000, duration_s: 300},
+                                {power_VA: 300000, duration_s: 5}]
+        nodes.gen_1.generator.mass_kg: 63.0
+        nodes.gen_1.feeder.resistance_ohm_per_m: 0.000161
+        nodes.gen_1.feeder.ratings: [{current_A: 490}]
+        nodes.gen_1.feeder.mass_kg: 74.6
+      200kVA:
+        nodes.gen_1.generator.rating_W: 200000
+        nodes.gen_1.generator.rating_VA: 200000
+        nodes.gen_1.generator.ratings: [{power_VA: 200000}, {power_VA: 300000, duration_s: 300},
+                                {power_VA: 400000, duration_s: 5}]
+        nodes.gen_1.generator.mass_kg: 78.0
+        nodes.gen_1.feeder.resistance_ohm_per_m: 0.000107333
+        nodes.gen_1.feeder.ratings: [{current_A: 735}]
+        nodes.gen_1.feeder.mass_kg: 111.9
   idg_2:
     description: IDG 2 likewise
     choices:
-      90kVA: {nodes.gen_2.generator.rating_W: 90000, nodes.gen_2.generator.mass_kg: 45.0}
-      120kVA: {nodes.gen_2.generator.rating_W: 120000, nodes.gen_2.generator.mass_kg: 54.0}
-      150kVA: {nodes.gen_2.generator.rating_W: 150000, nodes.gen_2.generator.mass_kg: 63.0}
-      200kVA: {nodes.gen_2.generator.rating_W: 200000, nodes.gen_2.generator.mass_kg: 78.0}
+      90kVA:
+        nodes.gen_2.generator.rating_W: 90000
+        nodes.gen_2.generator.rating_VA: 90000
+        nodes.gen_2.generator.ratings: [{power_VA: 90000}, {power_VA: 135000, duration_s: 300},
+                                {power_VA: 180000, duration_s: 5}]
+        nodes.gen_2.generator.mass_kg: 45.0
+      120kVA:
+        nodes.gen_2.generator.rating_W: 120000
+        nodes.gen_2.generator.rating_VA: 120000
+        nodes.gen_2.generator.ratings: [{power_VA: 120000}, {power_VA: 180000, duration_s: 300},
+                                {power_VA: 240000, duration_s: 5}]
+        nodes.gen_2.generator.mass_kg: 54.0
+        nodes.gen_2.feeder.resistance_ohm_per_m: 0.000161
+        nodes.gen_2.feeder.ratings: [{current_A: 490}]
+        nodes.gen_2.feeder.mass_kg: 74.6
+      150kVA:
+        nodes.gen_2.generator.rating_W: 150000
+        nodes.gen_2.generator.rating_VA: 150000
+        nodes.gen_2.generator.ratings: [{power_VA: 150000}, {power_VA: 225000, duration_s: 300},
+                                {power_VA: 300000, duration_s: 5}]
+        nodes.gen_2.generator.mass_kg: 63.0
+        nodes.gen_2.feeder.resistance_ohm_per_m: 0.000161
+        nodes.gen_2.feeder.ratings: [{current_A: 490}]
+        nodes.gen_2.feeder.mass_kg: 74.6
+      200kVA:
+        nodes.gen_2.generator.rating_W: 200000
+        nodes.gen_2.generator.rating_VA: 200000
+        nodes.gen_2.generator.ratings: [{power_VA: 200000}, {power_VA: 300000, duration_s: 300},
+                                {power_VA: 400000, duration_s: 5}]
+        nodes.gen_2.generator.mass_kg: 78.0
+        nodes.gen_2.feeder.resistance_ohm_per_m: 0.000107333
+        nodes.gen_2.feeder.ratings: [{current_A: 735}]
+        nodes.gen_2.feeder.mass_kg: 111.9
 objectives:
   - {name: fuel_kg, fuel_kg: total}
   - {name: system_mass_kg, system_mass_kg: true}
