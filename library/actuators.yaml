@@ -16,6 +16,9 @@ presets:
     surface_inertia_kgm2: 2.0
     electronics_efficiency: 0.95
     regeneration: false
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.08}
+      delta: {dist: normal, mean: 0.0, std: 0.1}
     references:
       motor: >
         Engineering estimate scaled from the Modelica Standard Library DcPermanentMagnetData
@@ -24,6 +27,10 @@ presets:
       gear: engineering estimate (gearbox and ball screw as one rotary ratio)
       surface_inertia_kgm2: engineering estimate for a transport-aircraft aileron
       electronics_efficiency: engineering estimate for the motor drive
+      uncertainty: >
+        engineering estimate: gear and screw friction as one constant efficiency, motor
+        constants +/-5 % (data-sheet tolerance), modelled hinge moment: +/-16 % (2 sigma) on
+        the motor current; offset 0.1 A (1 sigma), the current-sensor offset of the drive
   msl_dcpm_ema:
     type: ema
     description: >
@@ -36,9 +43,15 @@ presets:
       inertia_kgm2: 0.15
     gear: {ratio: 1, efficiency: 1.0}
     electronics_efficiency: 1.0
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.02}
+      delta: {dist: normal, mean: 0.0, std: 0.5}
     references:
       motor: >
         Modelica.Electrical.Machines.Utilities.ParameterRecords.DcPermanentMagnetData defaults:
         Va 100 V, Ia 100 A, 1 425 rpm, Ra 0.05 ohm, La 1.5 mH, Jr 0.15 kg m2 (shared/REFERENCES.md)
       gear: "the MSL DCPM_Start example drives its load directly (ratio 1, lossless)"
       electronics_efficiency: "the MSL example feeds the armature from an ideal voltage source"
+      uncertainty: >
+        engineering estimate: the MSL machine's parameters are exact, only the operating
+        point is uncertain, +/-4 % (2 sigma); offset 0.5 A (1 sigma) on its 100 A rating

@@ -12,6 +12,7 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -21,6 +22,10 @@ presets:
       efficiency: >
         Engineering estimate, not a published map: constant-speed drive plus wound-field
         generator, efficiency falling at part load from no-load losses.
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %); the map itself is an estimate
   dc_generator_270v:
     type: generator
     description: 270 VDC generator (more-electric, e.g. with an active rectifier)
@@ -28,10 +33,15 @@ presets:
     voltage_V: 270
     rating_W: 40000
     efficiency: 0.9
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: 787 distribution includes +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate for a demonstrator channel
       efficiency: engineering estimate (generator and rectifier)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   tru_200a:
     type: converter
     description: transformer-rectifier unit, 115 VAC to 28 VDC, 200 A
@@ -40,10 +50,14 @@ presets:
     voltage_V: 28
     rating_W: 5600
     losses: {fixed_W: 150, proportional: 0.08}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       rating_W: A320 family type training material, three TRs of 200 A (shared/REFERENCES.md); 28 V x 200 A
       losses: engineering estimate (no-load magnetising loss and rectifier conduction loss)
       voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   dc_bus:
     type: bus
     description: DC distribution bus, lossless (cables modelled separately)
@@ -61,6 +75,7 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -68,6 +83,10 @@ presets:
         A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md); taken
         as 90 kW at unity power factor.
       efficiency: engineering estimate (wound-field synchronous generator without a CSD)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   emergency_generator_5kva:
     type: generator
     description: >
@@ -79,6 +98,7 @@ presets:
     frequency_Hz: 400
     rating_W: 5000
     efficiency: 0.85
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115/200 VAC 400 Hz; shared/REFERENCES.md)
@@ -86,6 +106,10 @@ presets:
         A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md);
         taken as 5 kW at unity power factor.
       efficiency: engineering estimate (generator only; the hydraulic motor is not included)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   vfsg_250kva:
     type: generator
     description: >
@@ -101,6 +125,7 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: >
@@ -110,6 +135,10 @@ presets:
         787: two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md);
         taken as 250 kW at unity power factor.
       efficiency: engineering estimate (directly driven wound-field synchronous generator)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   # ------------------------------------------------------------------ converters (more types)
   atru_787:
     type: converter
@@ -122,6 +151,7 @@ presets:
     voltage_V: 540
     rating_W: 150000
     losses: {fixed_W: 1000, proportional: 0.025}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       input: 787 235 VAC generation (Sinnett 2007; shared/REFERENCES.md)
       voltage_V: >
@@ -129,6 +159,9 @@ presets:
         540 V is the pole-to-pole voltage of the +/-270 VDC link.
       rating_W: engineering estimate (sized for one cabin-air compressor pair or starting)
       losses: engineering estimate (18-pulse autotransformer rectifier, ~97 % at rated power)
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   static_inverter_1kva:
     type: converter
     description: A320 static inverter, 28 VDC (hot battery bus) to 115 VAC 400 Hz single phase, 1 kVA
@@ -138,6 +171,7 @@ presets:
     frequency_Hz: 400
     rating_W: 1000
     efficiency: 0.85
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       rating_W: >
         A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md);
@@ -145,6 +179,9 @@ presets:
       voltage_V: A320 family type training material (115 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115 VAC 400 Hz; shared/REFERENCES.md)
       efficiency: engineering estimate
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   # ------------------------------------------------------------------ distribution
   ac_feeder_cable_awg0:
     type: cable

@@ -13,53 +13,80 @@ presets:
       serving
     supply: ac
     profile: {power_W: 10000}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       profile: engineering estimate (a few 2-3 kW ovens and boilers per galley)
+      uncertainty: >
+        engineering estimate: galley use depends on the service and the crew, +/-20 % (2
+        sigma) on the current; no offset (switched by the profile)
   avionics_28vdc:
     type: load
     description: Avionics and flight-deck equipment on the 28 VDC buses
     supply: dc
     supply_voltage_V: 28
     profile: {current_A: 60}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 1.0}
     references:
       supply_voltage_V: A320 family 28 VDC network (shared/REFERENCES.md)
       profile: engineering estimate (about 1.7 kW)
+      uncertainty: >
+        engineering estimate: equipment fit and option spread +/-10 % (2 sigma) on the
+        current; offset 1 A (1 sigma), always powered
   avionics_115vac:
     type: load
     description: Avionics, radar and instruments on the 115 VAC 400 Hz buses
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 1500}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 0.3}
     references:
       supply_voltage_V: A320 family 115 VAC network (shared/REFERENCES.md)
       profile: engineering estimate
+      uncertainty: >
+        engineering estimate: equipment fit and option spread +/-10 % (2 sigma); offset 0.3
+        A (1 sigma), always powered
   fuel_pump_115vac:
     type: load
     description: One fuel boost pump (three-phase AC induction motor), 115 VAC 400 Hz
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 1000}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.05}}
     references:
       supply_voltage_V: A320 family 115 VAC network (shared/REFERENCES.md)
       profile: engineering estimate (about 1 kW electrical per pump)
+      uncertainty: >
+        engineering estimate: pump operating point with fuel temperature and tank head,
+        +/-10 % (2 sigma); no offset (centre pumps are switched off)
   cabin_lights_115vac:
     type: load
     description: Cabin lighting of a single-aisle aircraft, 115 VAC
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 1500}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.05}}
     references:
       supply_voltage_V: A320 family 115 VAC network (shared/REFERENCES.md)
       profile: engineering estimate
+      uncertainty: >
+        engineering estimate: dimming scenes and fit, +/-10 % (2 sigma); no offset
   exterior_lights_28vdc:
     type: load
     description: Exterior lights (navigation, strobes, beacons; add landing lights on take-off and approach), 28 VDC
     supply: dc
     supply_voltage_V: 28
     profile: {current_A: 25}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.05}}
     references:
       supply_voltage_V: A320 family 28 VDC network (shared/REFERENCES.md)
       profile: engineering estimate (about 0.7 kW)
+      uncertainty: >
+        engineering estimate: lamp technology and fit (halogen or LED), +/-10 % (2 sigma);
+        no offset (switched by phase)
   cabin_air_compressor_787:
     type: ecs_compressor
     description: >
@@ -74,6 +101,7 @@ presets:
     min_cabin_pressure_Pa: 81200
     delivery_pressure_ratio: 1.4
     intake_recovery: 0.8
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.04}}
     references:
       supply_voltage_V: >
         787 +/-270 VDC distribution (Sinnett 2007; shared/REFERENCES.md), pole to pole
@@ -84,6 +112,9 @@ presets:
         maximum cabin altitude; not in shared/REFERENCES.md)
       delivery_pressure_ratio: engineering estimate (pack, ozone converter and duct losses)
       intake_recovery: engineering estimate (ram-air intake)
+      uncertainty: >
+        engineering estimate: compressor map and drive efficiency about 2 points each, +/-8
+        % (2 sigma) on the drive current; no offset
   wing_ice_protection_787:
     type: ice_protection
     description: >
@@ -96,12 +127,16 @@ presets:
     area_m2: 6
     cyclic: {zones: 6, heat_s: 10, period_s: 120}
     parting_strip: {power_density_W_per_m2: 20000, area_m2: 1}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.05}}
     references:
       supply_voltage_V: 787 235 VAC distribution (Sinnett 2007; shared/REFERENCES.md)
       power_density_W_per_m2: engineering estimate (electrothermal de-icing mats, 2-5 W/cm2)
       area_m2: engineering estimate (about 0.3 m wrap x 10 m span per wing)
       cyclic: engineering estimate
       parting_strip: engineering estimate
+      uncertainty: >
+        engineering estimate: heater-mat resistance tolerance +/-10 % (2 sigma) at a
+        regulated voltage; no offset (off outside icing)
   thermal_aileron_ema:
     type: thermal_ema
     description: >
@@ -123,6 +158,9 @@ presets:
       alpha_per_K: 0.00393
       reference_temperature_K: 293.15
       max_temperature_K: 453.15
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.08}
+      delta: {dist: normal, mean: 0.0, std: 0.1}
     references:
       motor: engineering estimate (as aileron_ema in library/actuators.yaml)
       gear: engineering estimate (as aileron_ema)
@@ -132,3 +170,5 @@ presets:
       thermal.capacity_J_per_K: engineering estimate (about 1 kg of copper at 385 J/(kg K))
       thermal.resistance_K_per_W: engineering estimate
       thermal.max_temperature_K: engineering estimate (class H insulation, 180 deg C)
+      uncertainty: >
+        engineering estimate, as aileron_ema (library/actuators.yaml)

@@ -15,6 +15,7 @@ presets:
     mechanical_efficiency: 0.88
     displacement_m3_per_rad: 6.5e-6
     max_speed_rad_per_s: 420
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       rating_W: >
@@ -28,6 +29,9 @@ presets:
         assumed pump speed of about 3 700 rpm (387 rad/s) needs 6.34e-6 m3/rad; 6.5e-6 m3/rad
         (2.5 in3/rev) leaves about 2.5 % margin.
       max_speed_rad_per_s: engineering estimate (about 4 000 rpm pump pad speed)
+      uncertainty: >
+        engineering estimate: pump volumetric and mechanical efficiencies known to about
+        +/-1.5 points each (2 sigma), about +/-20 % on the losses (sigma 10 %)
   a380_edp:
     type: engine_pump
     description: >
@@ -37,11 +41,15 @@ presets:
     volumetric_efficiency: 0.95
     mechanical_efficiency: 0.88
     displacement_m3_per_rad: 4.5e-6
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       pressure_Pa: A380 two systems at 5000 psi = 34.5 MPa, 8 engine-driven pumps (shared/REFERENCES.md)
       volumetric_efficiency: engineering estimate
       mechanical_efficiency: engineering estimate
       displacement_m3_per_rad: engineering estimate, not a published figure
+      uncertainty: >
+        engineering estimate: pump volumetric and mechanical efficiencies known to about
+        +/-1.5 points each (2 sigma), about +/-20 % on the losses (sigma 10 %)
   b767_acmp:
     type: motor_pump
     description: 767-class AC motor pump, 115 VAC three-phase, 3000 psi, 7 gpm
@@ -52,6 +60,7 @@ presets:
     volumetric_efficiency: 0.95
     mechanical_efficiency: 0.88
     motor_efficiency: 0.88
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       max_flow_m3_per_s: 767 AC motor pumps 7 gpm (shared/REFERENCES.md); 7 x 6.309e-5 m3/s
@@ -59,6 +68,9 @@ presets:
       volumetric_efficiency: engineering estimate
       mechanical_efficiency: engineering estimate
       motor_efficiency: engineering estimate (induction motor at rated load)
+      uncertainty: >
+        engineering estimate: pump volumetric and mechanical efficiencies known to about
+        +/-1.5 points each (2 sigma), about +/-20 % on the losses (sigma 10 %)
   a320_ptu:
     type: ptu
     description: >
@@ -68,9 +80,13 @@ presets:
       that: give the receiving system's share of the PTU over time.
     efficiency: 0.8
     pressure_Pa: 20.7e6
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.15, low: 0.5, high: 1.5}}
     references:
       pressure_Pa: A320 systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       efficiency: engineering estimate (motor and pump about 0.9 each)
+      uncertainty: >
+        engineering estimate: motor and pump efficiencies about 0.9 each, losses +/-30 % (2
+        sigma)
   a320_hydraulic_system:
     type: hydraulic_system
     description: >
@@ -88,11 +104,18 @@ presets:
     lever_arm_m: 0.1
     leakage_m3_per_s: 4.0e-6
     surface_inertia_kgm2: 2.0
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.1}
+      delta: {dist: normal, mean: 0.0, std: 8e-07}
     references:
       piston_area_m2: engineering estimate (44 mm bore, balanced rod)
       lever_arm_m: engineering estimate
       leakage_m3_per_s: engineering estimate (servo-valve quiescent flow about 0.25 l/min)
       surface_inertia_kgm2: engineering estimate for a transport-aircraft aileron (as aileron_ema)
+      uncertainty: >
+        engineering estimate: servo-valve flow gain and rod-speed model +/-20 % (2 sigma) on
+        the flow; offset 8e-7 m3/s (1 sigma), about 20 % of the quiescent leakage, which
+        grows with valve wear
   aileron_eha:
     type: eha
     description: >
@@ -108,6 +131,9 @@ presets:
     regeneration: false
     max_pressure_Pa: 34.5e6
     pump_displacement_m3_per_rad: 8.0e-8
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.08}
+      delta: {dist: normal, mean: 0.0, std: 0.1}
     references:
       piston_area_m2: engineering estimate (as aileron_servo)
       lever_arm_m: engineering estimate (as aileron_servo)
@@ -120,6 +146,9 @@ presets:
         engineering estimate: relief set at 5000 psi = 34.5 MPa, the A380 system pressure
         (shared/REFERENCES.md)
       pump_displacement_m3_per_rad: engineering estimate (about 0.5 cm3/rev)
+      uncertainty: >
+        engineering estimate: pump, motor and leakage models +/-16 % (2 sigma) on the motor
+        current; offset 0.1 A (1 sigma), the drive's current-sensor offset
   a320_landing_gear:
     type: landing_gear
     description: >
@@ -128,15 +157,25 @@ presets:
     swept_volume_m3: 0.012
     retraction_time_s: 10
     extension_time_s: 15
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       swept_volume_m3: engineering estimate (actuators, doors and locks of the three legs)
       retraction_time_s: engineering estimate
       extension_time_s: engineering estimate
+      uncertainty: >
+        engineering estimate: swept volume and movement times +/-20 % (2 sigma) on the flow;
+        no offset (no flow between movements)
   a320_wheel_brakes:
     type: brakes
     description: A320-class main-wheel brakes (four multi-piston brakes) on one brake circuit
     volume_m3: 6.0e-4
     leakage_m3_per_s: 2.0e-6
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.1}
+      delta: {dist: normal, mean: 0.0, std: 4e-07}
     references:
       volume_m3: engineering estimate (about 0.15 l per brake for a full application)
       leakage_m3_per_s: engineering estimate (brake servo-valve quiescent flow)
+      uncertainty: >
+        engineering estimate: brake volume +/-20 % (2 sigma); offset 4e-7 m3/s (1 sigma),
+        about 20 % of the quiescent leakage

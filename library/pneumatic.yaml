@@ -38,17 +38,30 @@ presets:
       mass_flow_kg_per_s by phase for a flight
     mass_flow_kg_per_s: 0.5
     min_supply_pressure_Pa: 180000
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.03}
+      delta: {dist: normal, mean: 0.0, std: 0.01}
     references:
       mass_flow_kg_per_s: >
         engineering estimate: A320-class pack flow about 0.4-0.6 kg/s per pack (two packs). Cross
         check: 14 CFR 25.831(a) asks at least 0.55 lb/min (0.0042 kg/s) of fresh air per
         occupant, i.e. about 0.35 kg/s per pack for 170 occupants and two packs
       min_supply_pressure_Pa: engineering estimate (pack inlet pressure the air cycle machine needs)
+      uncertainty: >
+        engineering estimate: the pack flow-control valve regulates to about +/-6 % (2
+        sigma) of its schedule; offset 0.01 kg/s (1 sigma) of its calibration (the packs run
+        the whole flight)
   a320_wing_anti_ice:
     type: wing_anti_ice
     description: >
       Hot-air wing anti-ice of an A320-class aircraft, both wings (piccolo tubes in the outer
       slats); give the switch `active` (e.g. by phase) in the architecture
     mass_flow_kg_per_s: 0.5
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 0.01}
     references:
       mass_flow_kg_per_s: engineering estimate (about 0.2-0.3 kg/s per wing, two wings)
+      uncertainty: >
+        engineering estimate: the anti-ice valve's regulated flow +/-10 % (2 sigma); offset
+        0.01 kg/s (1 sigma) while on

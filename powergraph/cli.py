@@ -370,6 +370,12 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
     if not (arch.uncertain if uncertain is None else uncertain):
         click.echo("note: the architecture is not uncertain (uncertain: false): every sample is "
                    "the nominal run; add --uncertain to turn the uncertainty blocks on", err=True)
+    else:
+        from powergraph.solver.sampling import uncertain_parameters
+
+        if not uncertain_parameters(arch):
+            click.echo("note: no node carries an uncertainty model (all switched off with "
+                       "'enabled: false'): every sample is the nominal run", err=True)
     bands: Any = None
     if band_file:
         bands = list(band_nodes) if band_nodes else "auto"

@@ -104,10 +104,14 @@ presets:
     swept_volume_m3: 0.008
     retraction_time_s: 35
     extension_time_s: 35
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       swept_volume_m3: engineering estimate (motor displacement x revolutions of a full travel)
       retraction_time_s: engineering estimate
       extension_time_s: engineering estimate
+      uncertainty: >
+        engineering estimate: PCU motor displacement and movement times +/-20 % (2 sigma) on
+        the flow; no offset
   # ------------------------------------------------------------------ airframe consumers
   a320_window_heat:
     type: electrical_load
@@ -115,9 +119,13 @@ presets:
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 3000}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       profile: engineering estimate (two windshields about 1 kW each, side windows and probes)
       supply_voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: the heat demand follows the outside air temperature, +/-20 %
+        (2 sigma); no offset
   a320_cabin_systems:
     type: electrical_load
     description: >
@@ -126,15 +134,27 @@ presets:
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 3000}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 0.3}
     references:
       profile: engineering estimate (two recirculation fans about 0.8 kW each plus about 1.4 kW)
       supply_voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: fit and use +/-10 % (2 sigma); offset 0.3 A (1 sigma), always
+        powered
   dc_loads_28vdc:
     type: electrical_load
     description: Miscellaneous 28 VDC consumers (battery charging, relays, cargo and cabin DC loads)
     supply: dc
     supply_voltage_V: 28
     profile: {current_A: 20}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 1.0}
     references:
       profile: engineering estimate (about 0.6 kW)
       supply_voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: fit and use +/-10 % (2 sigma); offset 1 A (1 sigma), always
+        powered

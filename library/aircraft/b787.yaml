@@ -46,6 +46,7 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
       frequency_Hz: engineering estimate (the APU turns at constant speed)
@@ -53,6 +54,10 @@ presets:
         787: two 225 kVA starter-generators on the APU (Sinnett 2007; shared/REFERENCES.md);
         taken as 225 kW at unity power factor
       efficiency: engineering estimate (as vfsg_250kva in library/electrical.yaml)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   b787_feeder_cable:
     type: cable
     description: >
@@ -77,10 +82,14 @@ presets:
     voltage_V: 28
     rating_W: 6720
     losses: {fixed_W: 150, proportional: 0.07}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       rating_W: engineering estimate (28 V x 240 A)
       losses: engineering estimate (as tru_200a, library/electrical.yaml, with a better rectifier)
       voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   b787_atu:
     type: converter
     description: >
@@ -91,10 +100,14 @@ presets:
     voltage_V: 115
     rating_W: 90000
     losses: {fixed_W: 300, proportional: 0.015}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: 787 distribution mostly at 115 VAC (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate
       losses: engineering estimate (auto-transformer, about 98 % at rated power)
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   # ------------------------------------------------------------------ hydraulics (5000 psi)
   b787_edp:
     type: a380_edp
@@ -229,9 +242,13 @@ presets:
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 12000}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       profile: engineering estimate (about 50 W per seat)
       supply_voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: in-flight entertainment use by the passengers, +/-20 % (2
+        sigma); no offset
   b787_cabin_systems:
     type: electrical_load
     description: >
@@ -240,15 +257,25 @@ presets:
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 10000}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 0.3}
     references:
       profile: engineering estimate (recirculation fans about 6 kW plus about 4 kW)
       supply_voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: fit and use +/-10 % (2 sigma); offset 0.3 A (1 sigma), always
+        powered
   b787_window_heat:
     type: electrical_load
     description: Flight-deck window and probe heating of a 787-class aircraft, 115 VAC
     supply: ac
     supply_voltage_V: 115
     profile: {power_W: 4000}
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       profile: engineering estimate
       supply_voltage_V: "787 distribution, mostly 115 VAC and 28 VDC with parts at 235 VAC and +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: heat demand follows the outside air temperature, +/-20 % (2
+        sigma); no offset

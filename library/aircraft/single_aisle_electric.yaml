@@ -20,10 +20,15 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.72, 0.84, 0.89, 0.90, 0.90]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: +/-270 VDC distribution as in the 787 (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate (sized so that the climb load with ice protection stays below half the installed power)
       efficiency: engineering estimate (vfsg_250kva's machine efficiency times a 98 % rectifier)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   hvdc_apu_generator:
     type: hvdc_starter_generator
     description: +/-270 VDC APU starter-generator, 125 kW (two on the APU)
@@ -47,10 +52,14 @@ presets:
     voltage_V: 28
     rating_W: 8000
     losses: {fixed_W: 100, proportional: 0.06}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       rating_W: engineering estimate
       losses: engineering estimate (about 93 % at rated power)
       voltage_V: "28 VDC bus of the A320 family (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   hvdc_inverter_115vac:
     type: converter
     description: Static inverter, +/-270 VDC to 115 VAC 400 Hz three-phase, 40 kVA, for legacy AC equipment and galleys
@@ -60,11 +69,15 @@ presets:
     frequency_Hz: 400
     rating_W: 40000
     losses: {fixed_W: 250, proportional: 0.035}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       rating_W: engineering estimate (taken as kW at unity power factor)
       losses: engineering estimate (about 96 % at rated power)
       voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
       frequency_Hz: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   li_ion_hvdc:
     type: battery
     description: >
@@ -163,8 +176,14 @@ presets:
       the total for the actuators on the bus
     supply: dc
     profile: {power_W: 30}
+    uncertainty:
+      alpha: {dist: normal, mean: 1.0, std: 0.05}
+      delta: {dist: normal, mean: 0.0, std: 0.2}
     references:
       profile: engineering estimate (30 W per actuator, drawn whether the surface moves or not)
+      uncertainty: >
+        engineering estimate: standby draw of the actuator control electronics, +/-10 % (2
+        sigma); offset 0.2 A (1 sigma), always powered
   # ------------------------------------------------------------------ electric landing gear, brakes, high lift
   electric_gear_drive:
     type: electrical_load
@@ -173,8 +192,12 @@ presets:
       doors, locks); give the power profile of the motions in the system
     supply: dc
     supply_voltage_V: 540
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       supply_voltage_V: +/-270 VDC actuation bus (pole to pole)
+      uncertainty: >
+        engineering estimate: drive efficiency and movement times +/-20 % (2 sigma); no
+        offset (no draw between movements)
   electric_brakes:
     type: electrical_load
     description: >
@@ -182,12 +205,19 @@ presets:
       wheels; give the power profile in the system
     supply: dc
     supply_voltage_V: 540
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       supply_voltage_V: +/-270 VDC actuation bus (pole to pole)
+      uncertainty: >
+        engineering estimate: brake actuator model +/-20 % (2 sigma); no offset
   electric_high_lift_drive:
     type: electrical_load
     description: One electric power drive unit motor of a slat or flap transmission; give the power profile in the system
     supply: dc
     supply_voltage_V: 540
+    uncertainty: {alpha: {dist: normal, mean: 1.0, std: 0.1}}
     references:
       supply_voltage_V: +/-270 VDC actuation bus (pole to pole)
+      uncertainty: >
+        engineering estimate: drive efficiency and movement times +/-20 % (2 sigma); no
+        offset

@@ -138,7 +138,10 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     alphas: dict[str, np.ndarray] = {}
     deltas: dict[str, np.ndarray] = {}
     for j, p in enumerate(parameters):
-        (alphas if p.kind == "alpha" else deltas)[p.node] = values[:, j:j + 1]
+        if p.kind == "loss":
+            ctx.set_loss_uncertainty(p.node, values[:, j:j + 1])
+        else:
+            (alphas if p.kind == "alpha" else deltas)[p.node] = values[:, j:j + 1]
     for consumer in sorted(set(alphas) | set(deltas)):
         ctx.set_flow_uncertainty(consumer, alphas.get(consumer, np.ones((size, 1))),
                                  deltas.get(consumer, np.zeros((size, 1))))

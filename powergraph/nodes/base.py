@@ -29,6 +29,7 @@ from powergraph.nodes.laws.atmosphere import (
 )
 from powergraph.nodes.signals import SignalValue, evaluate
 from powergraph.schema.nodes import NodeParams, register_params
+from powergraph.schema.uncertainty import Uncertainty
 
 Array = np.ndarray
 Effort = dict[str, Array]  # e.g. {"voltage_V": ...} or {"speed_rad_per_s": ...}
@@ -129,6 +130,7 @@ class SolveContext:
         self.shape = (*sample_shape, time_s.size)
         self.zero: Array = np.broadcast_to(0.0, self.shape)  # read-only: most losses, surpluses
         self._flow_scales: dict[str, tuple[Array, Array]] = {}
+        self._loss_factors: dict[str, Array] = {}
         # Signals are deterministic: Monte Carlo chunks of one run share their evaluations.
         # A single solve may rather not keep them (keep_signals=False): a node's profiles are
         # then freed once it is evaluated and their memory serves the next node.
@@ -191,6 +193,24 @@ class SolveContext:
         alpha, delta = scale
         return alpha * flow + delta
 
+    def set_loss_uncertainty(self, node: str, factor: Array) -> None:
+        """Per-sample factor λ on a converter's losses, shaped ``(*sample_shape, 1)``."""
+        self._loss_factors[node] = factor
+
+    def loss_factor(self, node: str) -> Array | None:
+        """λ of a converter with loss uncertainty, or None."""
+        return self._loss_factors.get(node)
+
+
+def flow_model(alpha_std: float, delta_std: float = 0.0) -> Uncertainty:
+    """A consumer class's default uncertainty: α ~ N(1, alpha_std²) and, when ``delta_std`` > 0,
+    ΔI ~ N(0, delta_std²) in the flow variable's unit (both centred: the nominal model is the
+    best estimate, the spread says how far it may be off)."""
+    from powergraph.schema.uncertainty import Normal
+
+    delta = Normal(dist="normal", mean=0.0, std=delta_std) if delta_std > 0 else None
+    return Uncertainty(alpha=Normal(dist="normal", mean=1.0, std=alpha_std), delta=delta)
+
 
 class Node:
     """Base of every node type."""
@@ -205,6 +225,12 @@ class Node:
     # The variable that is "the power of the node" when it is not the power drawn (sources:
     # delivered); e.g. an engine's shaft power offtake, its bleed being reported apart.
     power_variable: ClassVar[str | None] = None
+    # Consumers: the uncertainty model of the class, used where neither the preset nor the
+    # instance gives an ``uncertainty:`` block (α on the flow variable, ΔI in its unit), and
+    # why (shown by the docs; see docs/uncertainty.md).
+    default_uncertainty: ClassVar[Uncertainty | None] = None
+    uncertainty_reference: ClassVar[str] = ""
+    flow_variable: ClassVar[str] = ""  # the variable uncertainty acts on, with its unit
 
     def __init__(self, name: str, params: NodeParams):
         self.name = name

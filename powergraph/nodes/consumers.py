@@ -16,6 +16,7 @@ from powergraph.nodes.base import (
     Node,
     SolveContext,
     as_array,
+    flow_model,
     product,
     register,
     voltage_of,
@@ -64,6 +65,12 @@ class Load(ElectricalConsumer):
     type_name = "load"
     Params = LoadParams
     params: LoadParams
+    flow_variable = "current_A"
+    default_uncertainty = flow_model(0.05)
+    uncertainty_reference = (
+        "engineering estimate: an electrical-load analysis gives a typical draw per unit; units, "
+        "settings and operating points scatter about +/-10 % (2 sigma) around it. No offset: a "
+        "load switched off by its profile must not draw (or return) current")
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         profile = self.params.profile
@@ -139,6 +146,14 @@ class Ema(ElectricalConsumer):
     type_name = "ema"
     Params: ClassVar[type[NodeParams]] = EmaParams
     params: EmaParams
+    flow_variable = "current_A"
+    default_uncertainty = flow_model(0.08, 0.1)
+    uncertainty_reference = (
+        "engineering estimate: the inverse model takes the gear and screw friction as one "
+        "constant efficiency, the motor constants at their nominal (+/-5 % data-sheet tolerance "
+        "on k and R) and the hinge moment from a model: +/-16 % (2 sigma) on the motor current; "
+        "offset 0.1 A (1 sigma): the current-sensor offset of the drive's current loop (about "
+        "0.5 % of a 20 A range)")
 
     def _inputs(self, ctx: SolveContext) -> tuple[SignalValue, np.ndarray, dict[str, Any]]:
         p = self.params

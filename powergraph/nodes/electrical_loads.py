@@ -12,7 +12,15 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
 
-from powergraph.nodes.base import Effort, Flow, SolveContext, as_array, register, voltage_of
+from powergraph.nodes.base import (
+    Effort,
+    Flow,
+    SolveContext,
+    as_array,
+    flow_model,
+    register,
+    voltage_of,
+)
 from powergraph.nodes.consumers import ElectricalConsumer, ElectricalConsumerParams
 from powergraph.nodes.laws.ecs import (
     CABIN_8000FT_PA,
@@ -65,6 +73,12 @@ class EcsCompressor(ElectricalConsumer):
     type_name = "ecs_compressor"
     Params = EcsCompressorParams
     params: EcsCompressorParams
+    flow_variable = "current_A"
+    default_uncertainty = flow_model(0.04)
+    uncertainty_reference = (
+        "engineering estimate: compressor map and motor-drive efficiency scatter of about 2 "
+        "points each on 0.8 and 0.92 gives about +/-8 % (2 sigma) on the drive current; no "
+        "offset (a compressor off by its schedule draws nothing)")
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params
@@ -149,6 +163,11 @@ class IceProtection(ElectricalConsumer):
     type_name = "ice_protection"
     Params = IceProtectionParams
     params: IceProtectionParams
+    flow_variable = "current_A"
+    default_uncertainty = flow_model(0.05)
+    uncertainty_reference = (
+        "engineering estimate: heater-mat resistance tolerance about +/-10 % (2 sigma) at a "
+        "regulated voltage; no offset (off outside icing)")
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
         p = self.params

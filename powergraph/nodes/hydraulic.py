@@ -38,6 +38,7 @@ from powergraph.nodes.base import (
     Node,
     SolveContext,
     as_array,
+    flow_model,
     register,
 )
 from powergraph.nodes.consumers import (
@@ -62,7 +63,12 @@ from powergraph.nodes.laws.hydraulic import (
 from powergraph.nodes.losses import input_power
 from powergraph.schema.base import Strict
 from powergraph.schema.efficiency import EfficiencyParams
-from powergraph.schema.nodes import ConsumerParams, ElectricalInputParams, FedParams
+from powergraph.schema.nodes import (
+    ConsumerParams,
+    ElectricalInputParams,
+    FedParams,
+    LossUncertaintyParams,
+)
 from powergraph.schema.signals import Signal
 
 
@@ -100,7 +106,7 @@ def _flag(mask: Array) -> Array:
 # ---------------------------------------------------------------------------------------- pumps
 
 
-class _PumpParams(FedParams):
+class _PumpParams(FedParams, LossUncertaintyParams):
     pressure_Pa: Signal = Field(description="regulated outlet pressure, Pa (e.g. 20.7e6 = 3000 psi)")
     volumetric_efficiency: float = Field(
         gt=0, le=1, description="η_v: delivered / displaced flow (internal leakage), in (0, 1]")
@@ -318,6 +324,12 @@ class ServoActuator(Node):
 
     type_name = "servo_actuator"
     Params = ServoActuatorParams
+    flow_variable = "flow_m3_per_s"
+    default_uncertainty = flow_model(0.1, 8e-7)
+    uncertainty_reference = (
+        "engineering estimate: servo-valve flow gain and rod-speed model +/-20 % (2 sigma) on "
+        "the flow; offset 8e-7 m3/s (1 sigma): about 20 % of a servo valve's 4e-6 m3/s "
+        "quiescent leakage, which scatters with valve wear")
     role = "consumer"
     input_domain = HYDRAULIC
     params: ServoActuatorParams
@@ -377,6 +389,11 @@ class Eha(ElectricalConsumer):
 
     type_name = "eha"
     Params = EhaParams
+    flow_variable = "current_A"
+    default_uncertainty = flow_model(0.08, 0.1)
+    uncertainty_reference = (
+        "engineering estimate as for the ema: pump, motor and leakage models +/-16 % (2 sigma) "
+        "on the motor current; offset 0.1 A (1 sigma), the drive's current-sensor offset")
     params: EhaParams
 
     def backward(self, ctx: SolveContext, output_W: np.ndarray, upstream: Effort) -> Flow:
@@ -462,6 +479,11 @@ class LandingGear(Node):
 
     type_name = "landing_gear"
     Params = LandingGearParams
+    flow_variable = "flow_m3_per_s"
+    default_uncertainty = flow_model(0.1)
+    uncertainty_reference = (
+        "engineering estimate: swept volume and extension/retraction time +/-20 % (2 sigma) "
+        "on the flow; no offset (no flow between the movements)")
     role = "consumer"
     input_domain = HYDRAULIC
     params: LandingGearParams
@@ -507,6 +529,11 @@ class Brakes(Node):
 
     type_name = "brakes"
     Params = BrakesParams
+    flow_variable = "flow_m3_per_s"
+    default_uncertainty = flow_model(0.1, 4e-7)
+    uncertainty_reference = (
+        "engineering estimate: brake volume +/-20 % (2 sigma); offset 4e-7 m3/s (1 sigma), "
+        "about 20 % of the brake servo-valve's quiescent leakage")
     role = "consumer"
     input_domain = HYDRAULIC
     params: BrakesParams

@@ -47,6 +47,7 @@ from powergraph.nodes.base import (
     Node,
     SolveContext,
     as_array,
+    flow_model,
     register,
 )
 from powergraph.nodes.laws.pneumatic import (
@@ -300,6 +301,11 @@ class EcsPack(PneumaticConsumer):
     type_name = "ecs_pack"
     Params = EcsPackParams
     params: EcsPackParams
+    flow_variable = "mass_flow_kg_per_s"
+    default_uncertainty = flow_model(0.03)
+    uncertainty_reference = (
+        "engineering estimate: the pack flow-control valve regulates the flow to about +/-6 % "
+        "(2 sigma) of its schedule; no offset (a pack shut by its schedule takes no air)")
 
     def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
         flow = self.scheduled_flow(ctx, "mass_flow_kg_per_s", self.params.mass_flow_kg_per_s)
@@ -329,6 +335,11 @@ class WingAntiIce(PneumaticConsumer):
     type_name = "wing_anti_ice"
     Params = WingAntiIceParams
     params: WingAntiIceParams
+    flow_variable = "mass_flow_kg_per_s"
+    default_uncertainty = flow_model(0.05, 0.01)
+    uncertainty_reference = (
+        "engineering estimate: the anti-ice valve's regulated flow +/-10 % (2 sigma); offset "
+        "0.01 kg/s (1 sigma) while on (the valve shut, no air flows whatever the offset)")
 
     def backward(self, ctx: SolveContext, output_W: Array, upstream: Effort) -> Flow:
         p = self.params

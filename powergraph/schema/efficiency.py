@@ -5,6 +5,7 @@ from __future__ import annotations
 from pydantic import Field, PositiveFloat, field_validator, model_validator
 
 from powergraph.schema.base import Strict
+from powergraph.schema.nodes import LossUncertaintyParams
 
 
 class EfficiencyMapSpec(Strict):
@@ -44,7 +45,7 @@ class Losses(Strict):
     quadratic_per_W: float = Field(0.0, ge=0)
 
 
-class EfficiencyParams(Strict):
+class EfficiencyParams(LossUncertaintyParams):
     """Mix-in for nodes that turn an output power into an input power with losses.
 
     Exactly one of ``efficiency`` (constant or map) and ``losses`` must be given.

@@ -12,7 +12,7 @@ from pydantic import ConfigDict, Field, PositiveFloat, field_validator
 
 from powergraph.schema.base import Strict
 from powergraph.schema.signals import Signal
-from powergraph.schema.uncertainty import Uncertainty
+from powergraph.schema.uncertainty import LossUncertainty, Uncertainty
 
 NODE_NAME_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*$"
 # Nodes of system instances are named <instance>.<node> (possibly nested).
@@ -82,6 +82,12 @@ class ConsumerParams(FedParams):
     """A consumer: may carry an uncertainty block on its flow variable."""
 
     uncertainty: Uncertainty | None = None
+
+
+class LossUncertaintyParams(Strict):
+    """A converter: may carry an uncertainty block on its losses (``{loss: DIST}``)."""
+
+    uncertainty: LossUncertainty | None = None
 
 
 def register_params(type_name: str, model: type[NodeParams]) -> None:

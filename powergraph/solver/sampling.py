@@ -1,7 +1,9 @@
 """Uncertain parameters of an architecture and their seeded sample designs.
 
-Every consumer with an ``uncertainty:`` block contributes two parameters, α (multiplicative, 1 when
-not given) and ΔI (additive, 0 when not given), drawn once per Monte Carlo sample. Sample ``i`` is
+Every consumer contributes up to two parameters, α (multiplicative, 1 when not given) and ΔI
+(additive, 0 when not given), from its ``uncertainty:`` block or, without one, from its node
+class's default; every converter with a ``{loss: DIST}`` block contributes λ (its losses' factor).
+All are drawn once per Monte Carlo sample. Sample ``i`` is
 a pure function of ``(seed, i)`` for the plain random sampler, and of ``(seed, i, samples)`` for
 the space-filling ones (Latin hypercube, Sobol): whatever the chunking, worker count or scheduler,
 sample ``i`` has the same values.
@@ -18,7 +20,16 @@ from scipy import stats
 from scipy.stats import qmc
 
 from powergraph.schema.architecture import ArchitectureBase
-from powergraph.schema.uncertainty import Distribution, LogNormal, Normal, TruncNormal, Uniform
+from powergraph.schema.nodes import NodeParams
+from powergraph.schema.uncertainty import (
+    Distribution,
+    LogNormal,
+    LossUncertainty,
+    Normal,
+    TruncNormal,
+    Uncertainty,
+    Uniform,
+)
 
 Sampler = Literal["random", "lhs", "sobol", "saltelli"]
 SAMPLERS: tuple[str, ...] = ("random", "lhs", "sobol", "saltelli")
@@ -31,10 +42,11 @@ def saltelli_base(samples: int, dimensions: int) -> int:
 
 @dataclass(frozen=True)
 class Parameter:
-    """One uncertain scalar: ``kind`` is "alpha" (×) or "delta" (+, in the flow variable's unit)."""
+    """One uncertain scalar: ``kind`` is "alpha" (×) or "delta" (+, in the flow variable's unit)
+    of a consumer, or "loss" (× on the losses) of a converter."""
 
     node: str
-    kind: Literal["alpha", "delta"]
+    kind: Literal["alpha", "delta", "loss"]
     distribution: Distribution
 
     @property
@@ -42,17 +54,32 @@ class Parameter:
         return f"{self.node}.{self.kind}"
 
 
+def uncertainty_model(node: NodeParams) -> Uncertainty | LossUncertainty | None:
+    """The uncertainty model in force for a node: its own (merged over its preset's) block, or
+    its class default for a consumer; None when there is none or it is switched off."""
+    block = getattr(node, "uncertainty", None)
+    if block is None:
+        from powergraph.nodes.base import NODE_TYPES
+
+        cls = NODE_TYPES.get(node.type)
+        block = cls.default_uncertainty if cls is not None else None
+    if block is None or not block.enabled:
+        return None
+    return block
+
+
 def uncertain_parameters(arch: ArchitectureBase) -> list[Parameter]:
-    """The uncertain parameters of every consumer carrying an uncertainty block, in file order."""
+    """The uncertain parameters of the architecture's nodes, in file order."""
     out: list[Parameter] = []
     for name, node in arch.nodes.items():
-        block = getattr(node, "uncertainty", None)
-        if block is None:
-            continue
-        if block.alpha is not None:
-            out.append(Parameter(name, "alpha", block.alpha))
-        if block.delta is not None:
-            out.append(Parameter(name, "delta", block.delta))
+        block = uncertainty_model(node)
+        if isinstance(block, Uncertainty):
+            if block.alpha is not None:
+                out.append(Parameter(name, "alpha", block.alpha))
+            if block.delta is not None:
+                out.append(Parameter(name, "delta", block.delta))
+        elif isinstance(block, LossUncertainty) and block.loss is not None:
+            out.append(Parameter(name, "loss", block.loss))
     return out
 
 

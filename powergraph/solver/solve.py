@@ -123,6 +123,9 @@ class Network:
                     flow = node.backward_domains(ctx, outputs, output, received[name])
             except ValueError as exc:  # a law refusing its inputs: say which node
                 raise ModelError(str(exc), node.loc) from exc
+            factor = ctx.loss_factor(name)
+            if factor is not None:
+                flow = _scaled_losses(flow, factor)
             # consumers come first: the first node found not finite is where it starts
             if not all_finite(flow.input_W):
                 raise ModelError("the power of this node is not finite (an overflow: check its "
@@ -185,6 +188,15 @@ class _Pass:
         else:
             sums[domain] = np.add(total, power)
             self._owned.add((feeder, domain))
+
+
+def _scaled_losses(flow: Flow, factor: Array) -> Flow:
+    """The flow of a converter whose losses are λ times its law's: P_in + (λ − 1)·P_loss (the
+    balance input = output + loss + dissipated keeps holding)."""
+    loss = flow.loss_W
+    extra = (factor - 1.0) * loss
+    return Flow(flow.input_W + extra, loss + extra, flow.dissipated_W, flow.variables,
+                flow.supply_ratio, flow.unserved_W)
 
 
 def _total(arrays: list[Array], zero: Array) -> Array:
