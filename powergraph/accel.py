@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "affine_sum",
     "available",
     "breakpoint_states",
     "ema_input_power_uniform",
@@ -161,9 +162,29 @@ def _compile() -> dict[str, Any]:
             y = uk - 2.0 * sj / omega + (ey + omega * ew * dt) * decay
         return a_out, b_out
 
+    @njit(cache=True, nogil=True)
+    def affine_sum(coefs, basis, offset, out):  # pragma: no cover (compiled)
+        samples, terms = coefs.shape
+        n = basis.shape[1]
+        block = 2048
+        for t0 in range(0, n, block):
+            t1 = min(n, t0 + block)
+            for s in range(samples):
+                c0 = coefs[s, 0]
+                for t in range(t0, t1):
+                    out[s, t] = c0 * basis[0, t]
+                for k in range(1, terms):
+                    ck = coefs[s, k]
+                    for t in range(t0, t1):
+                        out[s, t] += ck * basis[k, t]
+                o = offset[s]
+                for t in range(t0, t1):
+                    out[s, t] += o
+        return out
+
     return {"ema": ema, "pieces_value": pieces_value, "pieces_derivatives": pieces_derivatives,
             "sine_parts": sine_parts, "filtered_linear": filtered_linear,
-            "breakpoint_states": breakpoint_states}
+            "breakpoint_states": breakpoint_states, "affine_sum": affine_sum}
 
 
 def _inputs(*arrays: np.ndarray) -> list[np.ndarray]:
@@ -195,6 +216,16 @@ def ema_input_power_uniform(dphi: np.ndarray, ddphi: np.ndarray, tau: np.ndarray
                     float(c_acc), float(c_rate), float(scaled_step_s), float(resistance),
                     float(back_emf), float(eta), bool(regeneration), out)
     return np.asarray(result)
+
+
+def affine_sum(coefs: np.ndarray, basis: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """out[s, t] = ((c[s, 0]·B[0, t] + c[s, 1]·B[1, t]) + ...) + o[s] for coefficients (S, K),
+    basis histories (K, T) and offsets (S,), K ≥ 1, in time blocks that keep B in the cache: the
+    operations and order of :meth:`powergraph.solver.affine.Affine.materialise`'s numpy path,
+    bitwise."""
+    coefs, basis, offset = _inputs(coefs, basis, offset)
+    out = np.empty((coefs.shape[0], basis.shape[1]))
+    return np.asarray(_kernel("affine_sum")(coefs, basis, offset, out))
 
 
 def piecewise_cubic(t: np.ndarray, counts: np.ndarray, origin: np.ndarray,

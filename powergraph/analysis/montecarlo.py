@@ -28,11 +28,12 @@ from typing import Any
 import numpy as np
 
 from powergraph.analysis.criteria import CRITERIA, node_criteria
-from powergraph.errors import PowergraphError, SolverError
-from powergraph.nodes.base import SolveContext
+from powergraph.errors import ModelError, PowergraphError, SolverError
+from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
-from powergraph.solver.solve import Network, solve_network
+from powergraph.solver.solve import RATIO_TOLERANCE, Network, solve_network
 
 TARGET_CHUNK_ELEMENTS = 1 << 17  # samples × points per array: keeps a chunk's arrays in cache
 
@@ -48,6 +49,7 @@ class Plan:
     chunk_size: int = 32
     band_nodes: tuple[str, ...] = ()
     uncertain: bool = True
+    reference: bool = False  # the reference path: a whole solve per chunk (see run_chunk)
     token: str = field(default_factory=lambda: uuid.uuid4().hex)  # worker-side cache key
 
     @property
@@ -113,31 +115,44 @@ class Chunk:
 # ----------------------------------------------------------------------------- one chunk
 
 
-_WORKER: dict[str, Any] = {}  # per-process cache: plan token → (network, signals, parameters)
+_WORKER: dict[str, Any] = {}  # per-process cache: plan token → _Prepared
 _WORKER_ARCH: dict[str, ArchitectureBase] = {}  # the architecture a worker process was started with
 
 
-def _prepared(arch: ArchitectureBase, plan: Plan) -> tuple[Network, dict[Any, Any], list[Parameter]]:
+@dataclass
+class _Prepared:
+    """What every chunk of a run shares in one process: the network, the signal values, the
+    parameters and, for the affine path, the flight conditions, the efforts of the forward pass,
+    the affine consumers' basis histories and their criteria."""
+
+    network: Network
+    signals: dict[Any, Any]
+    parameters: list[Parameter]
+    ambient: Any = None
+    received: Any = None
+    models: dict[str, Any] = field(default_factory=dict)
+    basis_criteria: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+
+
+def _prepared(arch: ArchitectureBase, plan: Plan) -> _Prepared:
     cached = _WORKER.get(plan.token)
     if cached is None:
         _WORKER.clear()
         parameters = uncertain_parameters(arch) if plan.uncertain else []
-        cached = (Network(arch), {}, parameters)
+        cached = _Prepared(Network(arch), {}, parameters)
         _WORKER[plan.token] = cached
     return cached
 
 
-def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
-    """Solve samples of chunk ``index`` at once and reduce them to criteria (a pure function)."""
-    network, signals, parameters = _prepared(arch, plan)
-    start, stop = plan.bounds(index)
+def _context(arch: ArchitectureBase, plan: Plan, prep: _Prepared, start: int,
+             stop: int) -> tuple[SolveContext, np.ndarray]:
+    """The chunk's solve context with each parameter's values set, and those values."""
     size = stop - start
-    values = sample_values(parameters, plan.sampler, plan.seed, plan.samples, start, stop)
-    time_s = arch.time.grid()
-    ctx = SolveContext(time_s, (size,), signal_cache=signals, mission=arch.mission)
+    values = sample_values(prep.parameters, plan.sampler, plan.seed, plan.samples, start, stop)
+    ctx = SolveContext(arch.time.grid(), (size,), signal_cache=prep.signals, mission=arch.mission)
     alphas: dict[str, np.ndarray] = {}
     deltas: dict[str, np.ndarray] = {}
-    for j, p in enumerate(parameters):
+    for j, p in enumerate(prep.parameters):
         if p.kind == "loss":
             ctx.set_loss_uncertainty(p.node, values[:, j:j + 1])
         else:
@@ -145,6 +160,32 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     for consumer in sorted(set(alphas) | set(deltas)):
         ctx.set_flow_uncertainty(consumer, alphas.get(consumer, np.ones((size, 1))),
                                  deltas.get(consumer, np.zeros((size, 1))))
+    return ctx, values
+
+
+def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
+    """Solve samples of chunk ``index`` at once and reduce them to criteria (a pure function).
+
+    ``plan.reference`` selects the reference path (a whole solve of the chunk, then the criteria
+    of every node); otherwise the affine path (:mod:`powergraph.solver.affine`): each affine
+    consumer's model evaluated once per run, nodes reduced to criteria as the backward pass
+    reaches them. Both give the same numbers to round-off; each gives the same numbers whatever
+    the chunking, worker count or scheduler.
+    """
+    prep = _prepared(arch, plan)
+    start, stop = plan.bounds(index)
+    ctx, values = _context(arch, plan, prep, start, stop)
+    if plan.reference:
+        return _reference_chunk(arch, plan, prep, ctx, index, values)
+    return _affine_chunk(plan, prep, ctx, index, values)
+
+
+def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: SolveContext,
+                     index: int, values: np.ndarray) -> Chunk:
+    start, stop = plan.bounds(index)
+    size = stop - start
+    time_s = ctx.time_s
+    network = prep.network
     result = solve_network(network, ctx)
     shape = (size, time_s.size)
     criteria = {}
@@ -161,6 +202,91 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     bands = {name: np.broadcast_to(result.power(name), shape).astype(np.float32)
              for name in plan.band_nodes}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, bands)
+
+
+class _Reducer:
+    """The sink of an affine backward pass: each node's criteria, fuel, rating and band, taken
+    as the pass reaches it (its histories are then freed)."""
+
+    def __init__(self, plan: Plan, prep: _Prepared, ctx: SolveContext):
+        self.plan, self.prep, self.ctx = plan, prep, ctx
+        self.criteria: dict[str, dict[str, np.ndarray]] = {}
+        self.fuel: dict[str, np.ndarray] = {}
+        self.exceeded: dict[str, np.ndarray] = {}
+        self.bands: dict[str, np.ndarray] = {}
+
+    def __call__(self, name: str, flow: Flow, output: np.ndarray) -> None:
+        from powergraph.solver.affine import Affine, materialised
+
+        plan, ctx = self.plan, self.ctx
+        node = self.prep.network.nodes[name]
+        t = ctx.time_s
+        size = ctx.sample_shape[0]
+        shape = ctx.shape
+        power: Any = (flow.variables[node.power_variable] if node.power_variable is not None
+                      else flow.input_W)
+        table: dict[str, Any] | None = None
+        if isinstance(power, Affine):
+            single = power.single() if name not in plan.band_nodes else None
+            if single is not None:
+                alpha, basis, offset = single
+                base = self.prep.basis_criteria.get(name)
+                if base is None:
+                    base = self.prep.basis_criteria[name] = node_criteria(t, basis, plan.window_s)
+                duration = t[-1] - t[0]
+                table = {k: alpha * base[k] + (offset * duration if k == "energy_J" else offset)
+                         for k in CRITERIA}
+            else:
+                power = power.materialise()
+        if table is None:
+            power = np.broadcast_to(power, shape)
+            table = node_criteria(t, power, plan.window_s)
+        self.criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
+        if node.role == "source" and "fuel_kg_per_s" in flow.variables:
+            rate = np.broadcast_to(np.asarray(flow.variables["fuel_kg_per_s"]), shape)
+            burnt = np.trapezoid(rate, t, axis=-1)
+            if not all_finite(burnt):
+                raise ModelError("the fuel burnt by this engine overflows: check its fuel "
+                                 "sensitivities", ("nodes", name))
+            self.fuel[name] = burnt
+        rating = node.rating_W()
+        if rating is not None:
+            out = np.broadcast_to(materialised(output), shape)
+            self.exceeded[name] = np.asarray((out > rating).any(axis=-1))
+        if name in plan.band_nodes:
+            self.bands[name] = np.broadcast_to(materialised(power), shape).astype(np.float32)
+
+
+def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
+                  values: np.ndarray) -> Chunk:
+    start, stop = plan.bounds(index)
+    size = stop - start
+    network = prep.network
+    keep_freed_memory()
+    with np.errstate(all="ignore"):
+        if prep.ambient is None:
+            prep.ambient = ctx.ambient()
+        ctx._ambient = prep.ambient
+        network.evaluate_shares(ctx)
+        if prep.received is None:
+            prep.received = network.efforts(ctx)
+        reducer = _Reducer(plan, prep, ctx)
+        first = network.backward(ctx, prep.received, {}, True, sink=reducer, models=prep.models)
+        limits = {name: flow.supply_ratio for name, flow in first.flows.items()
+                  if flow.supply_ratio is not None and network.nodes[name].role == "source"
+                  and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
+        if limits:  # a dynamic source at its limit: the final pass with its delivery fixed
+            reducer = _Reducer(plan, prep, ctx)
+            network.backward(ctx, prep.received, limits, False, sink=reducer, models=prep.models)
+    fuel: dict[str, np.ndarray] = {}
+    for name in network.order:  # the order of Result.fuel_kg
+        if name in reducer.fuel:
+            fuel[name] = reducer.fuel[name]
+    total = sum((np.asarray(v) for v in fuel.values()), np.asarray(0.0))
+    fuel["total"] = np.broadcast_to(total, (size,)).copy()
+    criteria = {name: reducer.criteria[name] for name in network.order}
+    exceeded = {name: reducer.exceeded[name] for name in network.nodes if name in reducer.exceeded}
+    return Chunk(index, start, stop, values, criteria, fuel, exceeded, reducer.bands)
 
 
 # ----------------------------------------------------------------------------- executors

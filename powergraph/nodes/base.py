@@ -231,6 +231,9 @@ class Node:
     default_uncertainty: ClassVar[Uncertainty | None] = None
     uncertainty_reference: ClassVar[str] = ""
     flow_variable: ClassVar[str] = ""  # the variable uncertainty acts on, with its unit
+    # Whether the power drawn is affine in the uncertain flow (P = effort·I'): a Monte Carlo run
+    # then evaluates the model once and forms each sample's power as α·P_α + ΔI·P_Δ + P_0.
+    affine_in_flow: ClassVar[bool] = False
 
     def __init__(self, name: str, params: NodeParams):
         self.name = name

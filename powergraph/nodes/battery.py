@@ -117,12 +117,18 @@ class Battery(Node):
             return soc_rate_per_s(current, q_As)
 
         max_step = p.max_step_s or 10.0 * float(t[1] - t[0])
-        soc0 = np.full(demand.shape[0], p.soc_initial)
-        sol = solve_ivp(rhs, (float(t[0]), float(t[-1])), soc0, t_eval=t, max_step=max_step,
-                        rtol=1e-8, atol=1e-10)
-        if not sol.success:
-            raise SolverError(f"battery '{self.name}': the SOC integration failed: {sol.message}")
-        soc_ode = sol.y
+        rows = []
+        whole = demand
+        for i in range(whole.shape[0]):  # sample by sample: steps chosen for each alone, so a
+            demand = whole[i:i + 1]      # sample's SOC does not depend on its Monte Carlo chunk
+            sol = solve_ivp(rhs, (float(t[0]), float(t[-1])), np.full(1, p.soc_initial),
+                            t_eval=t, max_step=max_step, rtol=1e-8, atol=1e-10)
+            if not sol.success:
+                raise SolverError(f"battery '{self.name}': the SOC integration failed: "
+                                  f"{sol.message}")
+            rows.append(sol.y)
+        demand = whole
+        soc_ode = np.vstack(rows)
         delivered = self._allowed(demand, soc_ode) if limit else demand
         ocv = self._ocv(soc_ode)
         current, saturated = battery_current(delivered, ocv, r)

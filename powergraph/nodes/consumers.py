@@ -66,6 +66,7 @@ class Load(ElectricalConsumer):
     Params = LoadParams
     params: LoadParams
     flow_variable = "current_A"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.05)
     uncertainty_reference = (
         "engineering estimate: an electrical-load analysis gives a typical draw per unit; units, "

@@ -74,6 +74,7 @@ class EcsCompressor(ElectricalConsumer):
     Params = EcsCompressorParams
     params: EcsCompressorParams
     flow_variable = "current_A"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.04)
     uncertainty_reference = (
         "engineering estimate: compressor map and motor-drive efficiency scatter of about 2 "
@@ -164,6 +165,7 @@ class IceProtection(ElectricalConsumer):
     Params = IceProtectionParams
     params: IceProtectionParams
     flow_variable = "current_A"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.05)
     uncertainty_reference = (
         "engineering estimate: heater-mat resistance tolerance about +/-10 % (2 sigma) at a "

@@ -325,6 +325,7 @@ class ServoActuator(Node):
     type_name = "servo_actuator"
     Params = ServoActuatorParams
     flow_variable = "flow_m3_per_s"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.1, 8e-7)
     uncertainty_reference = (
         "engineering estimate: servo-valve flow gain and rod-speed model +/-20 % (2 sigma) on "
@@ -390,6 +391,7 @@ class Eha(ElectricalConsumer):
     type_name = "eha"
     Params = EhaParams
     flow_variable = "current_A"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.08, 0.1)
     uncertainty_reference = (
         "engineering estimate as for the ema: pump, motor and leakage models +/-16 % (2 sigma) "
@@ -480,6 +482,7 @@ class LandingGear(Node):
     type_name = "landing_gear"
     Params = LandingGearParams
     flow_variable = "flow_m3_per_s"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.1)
     uncertainty_reference = (
         "engineering estimate: swept volume and extension/retraction time +/-20 % (2 sigma) "
@@ -530,6 +533,7 @@ class Brakes(Node):
     type_name = "brakes"
     Params = BrakesParams
     flow_variable = "flow_m3_per_s"
+    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
     default_uncertainty = flow_model(0.1, 4e-7)
     uncertainty_reference = (
         "engineering estimate: brake volume +/-20 % (2 sigma); offset 4e-7 m3/s (1 sigma), "

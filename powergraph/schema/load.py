@@ -99,6 +99,8 @@ def _replaces(key: Any, old: Any, new: Any) -> bool:
     """True when ``new`` must replace ``old`` whole instead of merging into it."""
     if key == "from":
         return True
+    if "dist" in new and new.get("dist") != old.get("dist"):  # another distribution: whole
+        return True
     forms_new = SIGNAL_FORMS & set(new)
     return bool(forms_new) and forms_new != SIGNAL_FORMS & set(old)
 

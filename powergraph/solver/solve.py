@@ -9,6 +9,7 @@ is then run a second time with its delivery fixed.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -16,6 +17,7 @@ import numpy as np
 from powergraph.errors import ModelError
 from powergraph.nodes.base import Effort, Flow, Node, SolveContext, all_finite, as_array
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.affine import Affine, consumer_power
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.result import NodeResult, Result, Violation
@@ -24,6 +26,7 @@ if TYPE_CHECKING:
     import networkx as nx
 
 Array = np.ndarray
+Sink = Callable[[str, Flow, Array], None]
 RATIO_TOLERANCE = 1e-12
 SHARE_TOLERANCE = 1e-6
 
@@ -109,15 +112,28 @@ class Network:
         return received
 
     def backward(self, ctx: SolveContext, received: dict[str, Effort],
-                 limits: dict[str, Array], first_pass: bool) -> _Pass:
+                 limits: dict[str, Array], first_pass: bool, sink: Sink | None = None,
+                 models: dict[str, Any] | None = None) -> _Pass:
+        """One backward pass. With ``sink`` (Monte Carlo chunks), each node's flow is handed to
+        ``sink(name, flow, output)`` and not kept, and affine consumers (``affine_in_flow``) are
+        evaluated once per run (their basis kept in ``models``): see :mod:`powergraph.solver.affine`."""
         out = _Pass()
         for name in self.backward_order:
             node = self.nodes[name]
             outputs = out.draws.pop(name, {})
+            affine = out.affine.pop(name, None)
+            if affine:  # the affine consumers' draws, formed once here and added to the others
+                for domain, form in affine.items():
+                    rest = outputs.get(domain)
+                    outputs[domain] = (form.materialise() if rest is None
+                                       else np.add(form.materialise(), rest))
             output = _total(list(outputs.values()), ctx.zero)
+            flow: Flow
             try:
-                if node.dynamic:
-                    flow: Flow = node.integrate(  # type: ignore[attr-defined]
+                if sink is not None and models is not None and node.affine_in_flow:
+                    flow = Flow(consumer_power(node, ctx, received[name], models))  # type: ignore[arg-type]
+                elif node.dynamic:
+                    flow = node.integrate(  # type: ignore[attr-defined]
                         ctx, output, received[name], limit=first_pass)
                 else:
                     flow = node.backward_domains(ctx, outputs, output, received[name])
@@ -127,17 +143,23 @@ class Network:
             if factor is not None:
                 flow = _scaled_losses(flow, factor)
             # consumers come first: the first node found not finite is where it starts
-            if not all_finite(flow.input_W):
+            if not (flow.input_W.finite() if isinstance(flow.input_W, Affine)
+                    else all_finite(flow.input_W)):
                 raise ModelError("the power of this node is not finite (an overflow: check its "
                                  "numbers and those of its consumers)", node.loc)
-            out.flows[name] = flow
-            out.outputs[name] = output
+            if sink is None:
+                out.flows[name] = flow
+                out.outputs[name] = output
+            else:
+                sink(name, flow, output)
+                out.flows[name] = Flow(ctx.zero, supply_ratio=flow.supply_ratio)
             unserved = flow.unserved_W
             if not (isinstance(unserved, float) and unserved == 0.0) and np.any(unserved != 0):
                 out.unserved[name] = np.broadcast_to(unserved, ctx.shape)
             self._split(name, flow.input_W, limits, out)
             for feeder in self.feeders[name]:  # into the feeders' running sums, while hot
-                out.draw(feeder, self.edge_domain[(feeder, name)], out.edges[(feeder, name)])
+                edge = out.edges.pop((feeder, name)) if sink else out.edges[(feeder, name)]
+                out.draw(feeder, self.edge_domain[(feeder, name)], edge)
         return out
 
     def _split(self, name: str, input_W: Array, limits: dict[str, Array], out: _Pass) -> None:
@@ -145,6 +167,13 @@ class Network:
         if not shares:
             return
         limited = [f for f in shares if f in limits]
+        if isinstance(input_W, Affine):
+            if not limited:
+                for feeder, share in shares.items():
+                    out.edges[(feeder, name)] = (input_W if isinstance(share, float)
+                                                 and share == 1.0 else input_W.scaled(share))
+                return
+            input_W = input_W.materialise()
         if not limited:
             for feeder, share in shares.items():
                 out.edges[(feeder, name)] = (input_W if isinstance(share, float) and share == 1.0
@@ -176,9 +205,15 @@ class _Pass:
         # per feeder and output domain: the running sum of its consumers' draws so far
         self.draws: dict[str, dict[str, Array]] = {}
         self._owned: set[tuple[str, str]] = set()  # sums that are arrays of their own
+        self.affine: dict[str, dict[str, Affine]] = {}  # per feeder: its affine draws' sum
 
     def draw(self, feeder: str, domain: str, power: Array) -> None:
         """Add a consumer's draw to the feeder's running sum of ``domain``."""
+        if isinstance(power, Affine):  # summed as a form, formed by the feeder
+            forms = self.affine.setdefault(feeder, {})
+            form = forms.get(domain)
+            forms[domain] = power if form is None else form + power
+            return
         sums = self.draws.setdefault(feeder, {})
         total = sums.get(domain)
         if total is None:

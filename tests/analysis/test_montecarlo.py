@@ -206,3 +206,54 @@ def test_sobol_indices_match_closed_form(write):
     assert "sensitivity" in mc.summary()
     with pytest.raises(pg.ModelError, match="saltelli"):
         pg.monte_carlo(arch, samples=10, seed=1).sobol_indices("l1")
+
+
+AFFINE = """\
+format: powergraph/1
+name: affine
+time: {start_s: 0, stop_s: 20, step_s: 0.1}
+uncertain: true
+nodes:
+  eng: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
+  gen: {type: idg_90kva, from: eng}
+  apu: {type: aps3200_class}
+  apu_gen: {type: apu_generator_90kva, from: apu}
+  bus:
+    type: bus
+    from: {gen: {sine: {amplitude: 0.5, frequency_Hz: 0.05, offset: 0.5}},
+           apu_gen: {sine: {amplitude: -0.5, frequency_Hz: 0.05, offset: 0.5}}}
+  tru: {type: tru_200a, from: bus}
+  dc: {type: dc_bus, from: tru}
+  avionics: {type: avionics_28vdc, from: dc}
+  lights: {type: exterior_lights_28vdc, from: dc, profile: {current_A: {sine: {amplitude: 5, frequency_Hz: 0.3, offset: 20}}}}
+  galley: {type: galley, from: bus, supply_voltage_V: 115, profile: {power_W: {table: {time_s: [0, 10, 20], value: [1000, 6000, 2000]}}}}
+  aileron: {type: aileron_ema, from: dc, supply_voltage_V: 28,
+            profile: {position_rad: {sine: {amplitude: 0.1, frequency_Hz: 0.5}}, hinge_moment_Nm: 200}}
+"""
+
+
+def test_affine_path_equals_the_reference_path(write):
+    """The affine path (consumers once per run, closed-form consumer criteria, feeders forming
+    the sums) gives the reference path's numbers to round-off, and its own numbers bitwise
+    whatever the chunking."""
+    arch = pg.load(write(AFFINE))
+    bands = ("eng", "bus", "galley")
+    plan = dict(samples=12, seed=3, band_nodes=bands)
+    ref = mc_module.run(arch, mc_module.Plan(chunk_size=12, reference=True, **plan))
+    fast = mc_module.run(arch, mc_module.Plan(chunk_size=12, **plan))
+    split = mc_module.run(arch, mc_module.Plan(chunk_size=5, **plan))
+    assert len(fast.parameters) >= 8
+    for node, table in ref.criteria.items():
+        for key, value in table.items():
+            np.testing.assert_allclose(fast.criteria[node][key], value, rtol=1e-12, atol=1e-9,
+                                       err_msg=f"{node}.{key}")
+            np.testing.assert_array_equal(split.criteria[node][key], fast.criteria[node][key])
+    for key, value in ref.fuel_kg.items():
+        np.testing.assert_allclose(fast.fuel_kg[key], value, rtol=1e-12)
+    for name in bands:
+        np.testing.assert_allclose(fast.bands[name], ref.bands[name], rtol=1e-6)
+    assert fast.exceeded.keys() == ref.exceeded.keys()
+    for key, value in ref.exceeded.items():
+        np.testing.assert_array_equal(fast.exceeded[key], value)
+    # the spread is real: the sampled consumers move the engine's fuel
+    assert np.std(fast.fuel_kg["total"]) > 0

@@ -88,6 +88,7 @@ nodes:
   quiet: {type: avionics_28vdc, from: tru, uncertainty: {enabled: false}}
   tight: {type: avionics_28vdc, from: tru, uncertainty: {alpha: {dist: normal, mean: 1, std: 0.01}}}
   removed: {type: avionics_28vdc, from: tru, uncertainty: null}
+  other: {type: avionics_28vdc, from: tru, uncertainty: {delta: {dist: uniform, low: -2, high: 2}}}
 """
 
 
@@ -104,6 +105,10 @@ def test_overrides_switches_and_class_defaults(write):
     assert tight.delta is not None and tight.delta.std == 1.0
     # null removes the preset's block: the class default applies
     assert uncertainty_model(arch.nodes["removed"]) == NODE_TYPES["load"].default_uncertainty
+    # another distribution replaces the preset's whole (no mixed fields)
+    other = uncertainty_model(arch.nodes["other"])
+    assert isinstance(other, Uncertainty) and other.delta.dist == "uniform"
+    assert other.alpha.std == 0.05
     assert isinstance(uncertainty_model(arch.nodes["gen"]), LossUncertainty)
     assert uncertainty_model(arch.nodes["eng"]) is None
 
