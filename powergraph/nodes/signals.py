@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Callable, Iterator
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -344,6 +345,7 @@ def _flight_controls(signal: FlightControlSignal, t: np.ndarray) -> SignalValue:
     from powergraph.nodes.laws.flight_controls import (
         dynamic_pressure_Pa,
         hinge_moment,
+        hinge_moment_value,
         surface_history,
     )
 
@@ -356,10 +358,26 @@ def _flight_controls(signal: FlightControlSignal, t: np.ndarray) -> SignalValue:
     angle = surface_history(t, phases, spec.surface, spec.seed, spec.scale, spec.side)
     if spec.output == "position_rad":
         return SignalValue(*angle)
-    q = dynamic_pressure_Pa(isa_pressure_Pa(mission.profile("altitude_m", t, signal.start_s)),
-                            mission.profile("mach", t, signal.start_s))
-    return SignalValue(*hinge_moment(angle, q, spec.hinge_stiffness_Nm_per_rad,
-                                     spec.hinge_bias_Nm, t))
+    from powergraph.nodes.laws.grid import per_grid
+
+    def pressure() -> tuple[Any, np.ndarray]:
+        q = dynamic_pressure_Pa(isa_pressure_Pa(mission.profile("altitude_m", t, signal.start_s)),
+                                mission.profile("mach", t, signal.start_s))
+        q.flags.writeable = False
+        return mission, q
+
+    # one dynamic-pressure history per mission and grid, shared by every hinge moment (the
+    # mission is kept with it: an id is not reused while its object lives)
+    owner, q = per_grid(t, ("dynamic_pressure_Pa", id(mission), signal.start_s), pressure)
+    if owner is not mission:
+        q = pressure()[1]
+    value = hinge_moment_value(angle[0], q, spec.hinge_stiffness_Nm_per_rad, spec.hinge_bias_Nm)
+
+    def derivatives() -> tuple[np.ndarray, np.ndarray]:  # the inverse models rarely ask
+        _, d1, d2 = hinge_moment(angle, q, spec.hinge_stiffness_Nm_per_rad, spec.hinge_bias_Nm, t)
+        return d1, d2
+
+    return SignalValue(value, later=derivatives)
 
 
 def _by_phase(signal: PhaseSignal, t: np.ndarray) -> SignalValue:
@@ -375,23 +393,44 @@ def _by_phase(signal: PhaseSignal, t: np.ndarray) -> SignalValue:
         values = signal.values()
     except ValueError as exc:
         raise ModelError(str(exc), loc=("phase",)) from None
-    value = np.full(t.shape, values[0])
-    d1 = np.zeros(t.shape)
-    d2 = np.zeros(t.shape)
     width = signal.transition_s
-    for (_, start, _), before, after in zip(signal.phases[1:], values, values[1:], strict=False):
-        jump = after - before
-        if jump == 0:
-            continue
+    steps = [(start, after - before) for (_, start, _), before, after
+             in zip(signal.phases[1:], values, values[1:], strict=False) if after != before]
+    # Each smoothstep is 0 before its transition and exactly 1 after it (x clipped to [0, 1],
+    # S(1) = 1): it is evaluated on the grid points near its transition only (t is sorted),
+    # the same operations there as on the whole grid, so the values are the same bitwise.
+    spans = []
+    for start, jump in steps:
         if width == 0:
-            value += jump * (t >= start)
+            i0 = i1 = int(np.searchsorted(t, start, side="left"))
+        else:
+            margin = 1e-9 * width + 1e-12 * abs(start)
+            i0 = int(np.searchsorted(t, start - 0.5 * width - margin, side="left"))
+            i1 = int(np.searchsorted(t, start + 0.5 * width + margin, side="right"))
+        spans.append((start, jump, i0, i1))
+
+    value = np.full(t.shape, values[0])
+    for start, jump, i0, i1 in spans:
+        if width == 0:
+            value[i0:] += jump
             continue
-        x = np.clip((t - start) / width + 0.5, 0.0, 1.0)
-        inside = (x > 0) & (x < 1)
-        value += jump * x**3 * (x * (6 * x - 15) + 10)
-        d1 += np.where(inside, jump * 30 * x**2 * (x - 1) ** 2 / width, 0.0)
-        d2 += np.where(inside, jump * 60 * x * (x - 1) * (2 * x - 1) / width**2, 0.0)
-    return SignalValue(value, d1, d2)
+        x = np.clip((t[i0:i1] - start) / width + 0.5, 0.0, 1.0)
+        value[i0:i1] += jump * x**3 * (x * (6 * x - 15) + 10)
+        value[i1:] += jump
+
+    def derivatives() -> tuple[np.ndarray, np.ndarray]:
+        d1 = np.zeros(t.shape)
+        d2 = np.zeros(t.shape)
+        if width == 0:
+            return d1, d2
+        for start, jump, i0, i1 in spans:
+            x = np.clip((t[i0:i1] - start) / width + 0.5, 0.0, 1.0)
+            inside = (x > 0) & (x < 1)
+            d1[i0:i1] += np.where(inside, jump * 30 * x**2 * (x - 1) ** 2 / width, 0.0)
+            d2[i0:i1] += np.where(inside, jump * 60 * x * (x - 1) * (2 * x - 1) / width**2, 0.0)
+        return d1, d2
+
+    return SignalValue(value, later=derivatives)
 
 
 def _sine(signal: SineSignal, t: np.ndarray) -> SignalValue:

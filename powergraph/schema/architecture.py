@@ -29,6 +29,7 @@ class TimeGrid(Strict):
     start_s: float = 0.0
     stop_s: float | None = Field(None, description="end of the flight, s (default: the mission's end)")
     step_s: PositiveFloat
+    _grid: tuple[tuple[float, float, float], np.ndarray] | None = PrivateAttr(None)
 
     @model_validator(mode="after")
     def _check(self) -> TimeGrid:
@@ -60,9 +61,16 @@ class TimeGrid(Strict):
         return round((self.stop - self.start_s) / self.step_s) + 1
 
     def grid(self) -> np.ndarray:
-        """The time grid, s (read-only: shared by every node of a solve)."""
+        """The time grid, s (read-only: shared by every node of a solve, and by the solves of
+        this grid, so that facts computed about it, e.g. generated flight-control histories,
+        serve them all)."""
+        key = (self.start_s, self.stop, self.step_s)
+        cached = self._grid
+        if cached is not None and cached[0] == key:
+            return cached[1]
         grid = self.start_s + self.step_s * np.arange(self.points, dtype=float)
         grid.flags.writeable = False
+        self._grid = (key, grid)
         return grid
 
 

@@ -102,7 +102,10 @@ class Affine:
         return out
 
     def single(self) -> tuple[Array, Array, Array] | None:
-        """(α (S,), P_α (T,), offset (S,)) when one non-constant term with α ≥ 0 remains."""
+        """(α (S,), P_α (T,), offset (S,)) when at most one non-constant term remains, with
+        α ≥ 0 (none: α = 0 and P_α = 0, a power constant in time)."""
+        if not self.basis:
+            return np.zeros_like(self.offset), np.broadcast_to(0.0, (self.size,)), self.offset
         if len(self.basis) == 1 and bool(np.all(self.coefs[0] >= 0)):
             return self.coefs[0], self.basis[0], self.offset
         return None

@@ -461,3 +461,42 @@ def test_not_a_knot_spline_is_scipys(points):
     got = signals_module.not_a_knot_spline(x, y)
     want = CubicSpline(x, y, bc_type="not-a-knot").c
     np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-12 * np.abs(want).max())
+
+
+def _phase_reference(signal, t):
+    """The smoothstep sum evaluated on the whole grid for every transition."""
+    values = signal.values()
+    value, d1, d2 = np.full(t.shape, values[0]), np.zeros(t.shape), np.zeros(t.shape)
+    width = signal.transition_s
+    for (_, start, _), before, after in zip(signal.phases[1:], values, values[1:], strict=False):
+        jump = after - before
+        if jump == 0:
+            continue
+        if width == 0:
+            value += jump * (t >= start)
+            continue
+        x = np.clip((t - start) / width + 0.5, 0.0, 1.0)
+        inside = (x > 0) & (x < 1)
+        value += jump * x**3 * (x * (6 * x - 15) + 10)
+        d1 += np.where(inside, jump * 30 * x**2 * (x - 1) ** 2 / width, 0.0)
+        d2 += np.where(inside, jump * 60 * x * (x - 1) * (2 * x - 1) / width**2, 0.0)
+    return value, d1, d2
+
+
+@pytest.mark.parametrize("width", [0.0, 0.7, 10.0, 45.0])
+@pytest.mark.parametrize("step", [0.1, 0.3])
+def test_phase_signal_local_evaluation_is_the_whole_grid_one_bitwise(width, step):
+    from powergraph.nodes.signals import evaluate
+    from powergraph.schema.signals import PhaseSignal
+
+    signal = PhaseSignal(phase={"a": 0.0, "b": 2.5, "c": -1.0, "d": -1.0, "e": 7.0},
+                         transition_s=width)
+    # phases of 40 s, 30 s (overlapping transitions for the widest), 0.35 s, 50 s, 40 s
+    signal.bind([("a", 0.0, 40.0), ("b", 40.0, 70.0), ("c", 70.0, 70.35), ("d", 70.35, 120.4),
+                 ("e", 120.4, 160.0)])
+    t = np.arange(0.0, 160.0 + step / 2, step)
+    value = evaluate(signal, t)
+    expected = _phase_reference(signal, t)
+    np.testing.assert_array_equal(value.value, expected[0])
+    np.testing.assert_array_equal(value.d1, expected[1])
+    np.testing.assert_array_equal(value.d2, expected[2])

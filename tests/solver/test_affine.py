@@ -62,3 +62,8 @@ def test_single_term_for_closed_form_criteria():
     np.testing.assert_array_equal(single[2], [2.0, 0.4])
     negative = Affine.of_terms([(np.array([-1.0, 2.0]), b)], 2, 11)
     assert negative.single() is None  # max and min swap: formed, not in closed form
+    constant = Affine.of_terms([(np.array([2.0, 3.0]), np.broadcast_to(4.0, (11,)))], 2, 11)
+    alpha, basis, offset = constant.single()
+    np.testing.assert_array_equal(alpha, 0.0)
+    np.testing.assert_array_equal(offset, [8.0, 12.0])
+    np.testing.assert_array_equal(basis, 0.0)

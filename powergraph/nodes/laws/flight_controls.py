@@ -220,6 +220,13 @@ def dynamic_pressure_Pa(pressure_Pa: np.ndarray, mach: np.ndarray) -> np.ndarray
     return 0.7 * np.asarray(pressure_Pa) * np.asarray(mach) ** 2
 
 
+def hinge_moment_value(phi: np.ndarray, q_Pa: np.ndarray, stiffness_Nm_per_rad: float,
+                       bias_Nm: float = 0.0) -> np.ndarray:
+    """τ = (q/q_ref)·(k_h·φ + τ_0), N·m: the value of :func:`hinge_moment` alone."""
+    ratio = np.asarray(q_Pa) / Q_REF_PA
+    return ratio * (stiffness_Nm_per_rad * phi + bias_Nm)
+
+
 def hinge_moment(angle: tuple[np.ndarray, np.ndarray, np.ndarray], q_Pa: np.ndarray,
                  stiffness_Nm_per_rad: float, bias_Nm: float = 0.0,
                  time_s: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -235,7 +242,7 @@ def hinge_moment(angle: tuple[np.ndarray, np.ndarray, np.ndarray], q_Pa: np.ndar
     else:
         dratio = ddratio = np.zeros_like(ratio)
     k = stiffness_Nm_per_rad
-    value = ratio * (k * phi + bias_Nm)
+    value = hinge_moment_value(phi, q_Pa, k, bias_Nm)
     d1 = dratio * (k * phi + bias_Nm) + ratio * k * dphi
     d2 = ddratio * (k * phi + bias_Nm) + 2 * dratio * k * dphi + ratio * k * ddphi
     return value, d1, d2
