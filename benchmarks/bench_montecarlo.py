@@ -87,6 +87,9 @@ def loop_of_solves(path: Path, samples: int, seed: int) -> float:
         ctx = SolveContext(arch.time.grid(), mission=arch.mission)
         by_node: dict[str, list[float]] = {}
         for j, p in enumerate(parameters):
+            if p.kind == "loss":  # the converter presets' loss factors
+                ctx.set_loss_uncertainty(p.node, np.asarray(values[i, j]))
+                continue
             by_node.setdefault(p.node, [1.0, 0.0])[0 if p.kind == "alpha" else 1] = values[i, j]
         for node, (alpha, delta) in by_node.items():
             ctx.set_flow_uncertainty(node, np.asarray(alpha), np.asarray(delta))

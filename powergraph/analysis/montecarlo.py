@@ -16,6 +16,7 @@ import hashlib
 import json
 import multiprocessing
 import os
+import socket
 import sys
 import time
 import uuid
@@ -35,7 +36,9 @@ from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
 from powergraph.solver.solve import RATIO_TOLERANCE, Network, solve_network
 
-TARGET_CHUNK_ELEMENTS = 1 << 17  # samples × points per array: keeps a chunk's arrays in cache
+# samples × points per array of a chunk (8 MiB): enough samples per chunk that the per-node
+# Python work is shared by many, few enough that a chunk's live arrays stay a few hundred MB
+TARGET_CHUNK_ELEMENTS = 1 << 20
 
 
 @dataclass(frozen=True)
@@ -62,7 +65,7 @@ class Plan:
 
 
 def default_chunk_size(points: int) -> int:
-    """Samples per chunk for a grid of ``points``: about 10⁵ elements per array, 1 to 256."""
+    """Samples per chunk for a grid of ``points``: about 10⁶ elements per array, 1 to 256."""
     return int(np.clip(TARGET_CHUNK_ELEMENTS // max(points, 1), 1, 256))
 
 
@@ -78,6 +81,8 @@ class Chunk:
     fuel_kg: dict[str, np.ndarray]  # engine (and "total") → (S,)
     exceeded: dict[str, np.ndarray]  # rated node → (S,) bool
     bands: dict[str, np.ndarray]  # node → (S, points) float32
+    elapsed_s: float = 0.0  # wall time of the chunk where it ran (not saved)
+    worker: str = ""  # host:pid of the process that ran it (not saved)
 
     def save(self, path: Path) -> None:
         arrays: dict[str, np.ndarray] = {"values": self.values,
@@ -172,12 +177,17 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     reaches them. Both give the same numbers to round-off; each gives the same numbers whatever
     the chunking, worker count or scheduler.
     """
+    started = time.perf_counter()
     prep = _prepared(arch, plan)
     start, stop = plan.bounds(index)
     ctx, values = _context(arch, plan, prep, start, stop)
     if plan.reference:
-        return _reference_chunk(arch, plan, prep, ctx, index, values)
-    return _affine_chunk(plan, prep, ctx, index, values)
+        chunk = _reference_chunk(arch, plan, prep, ctx, index, values)
+    else:
+        chunk = _affine_chunk(plan, prep, ctx, index, values)
+    chunk.elapsed_s = time.perf_counter() - started
+    chunk.worker = f"{socket.gethostname()}:{os.getpid()}"
+    return chunk
 
 
 def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: SolveContext,

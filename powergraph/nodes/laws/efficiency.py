@@ -186,6 +186,8 @@ def loss_polynomial(
     b = _non_negative(proportional, "proportional")
     c = _non_negative(quadratic_per_W, "quadratic_per_W")
     p_out = np.asarray(output_W, dtype=float)
+    if a.ndim == b.ndim == c.ndim == 0 and p_out.size and _all_forward(p_out):
+        return _forward_losses(p_out, float(a), float(b), float(c))
     p_out, a, b, c = np.broadcast_arrays(p_out, a, b, c)
     bidir = np.asarray(bidirectional, dtype=bool)
     passes = (p_out >= 0.0) | bidir
@@ -197,6 +199,33 @@ def loss_polynomial(
         np.asarray(loss, dtype=float),
         np.asarray(dissipated, dtype=float),
     )
+
+
+def _all_forward(p_out: FloatArray) -> bool:
+    """Whether every P_out is ≥ 0 and finite (a broadcast constant is looked at once)."""
+    a = p_out
+    if 0 in a.strides:
+        a = a[tuple(slice(0, 1) if st == 0 else slice(None) for st in a.strides)]
+    low, high = float(a.min()), float(a.max())
+    return low >= 0.0 and high < np.inf
+
+
+def _forward_losses(p_out: FloatArray, a: float, b: float, c: float) -> PowerFlow:
+    """:func:`loss_polynomial` where every P_out ≥ 0 (the common case), in place in two arrays:
+    the same operations as the general path, (a + b·|P|) + (c·P)·P, so the same values bitwise
+    (a term with a zero coefficient adds +0 there, and is left out here)."""
+    loss = np.abs(p_out)
+    if b != 0.0:
+        loss *= b
+        loss += a
+    else:
+        loss[...] = a
+    if c != 0.0:
+        square = np.multiply(p_out, c)
+        square *= p_out
+        loss += square
+    p_in = np.add(p_out, loss)
+    return PowerFlow(p_in, loss, np.broadcast_to(0.0, p_in.shape))
 
 
 def efficiency_map(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from powergraph.nodes.laws.efficiency import (
@@ -175,3 +175,15 @@ def test_energy_identity_and_signs(law, out, eta, a, b, c, bidir):
     else:
         assert np.all(f.input_W[~fwd] == 0)
         np.testing.assert_array_equal(f.dissipated_W[~fwd], -out[~fwd])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(0, 1e7, allow_subnormal=False), min_size=1, max_size=50),
+       st.sampled_from([0.0, 150.0]), st.sampled_from([0.0, 0.01, 0.3]),
+       st.sampled_from([0.0, 1e-6]))
+def test_loss_polynomial_forward_path_is_the_general_one_bitwise(values, a, b, c):
+    p = np.array(values)
+    fast = loss_polynomial(p, a, b, c)
+    general = loss_polynomial(p, np.array([a]), np.array([b]), np.array([c]))  # arrays: general
+    for x, y in zip(fast, general, strict=True):
+        np.testing.assert_array_equal(np.broadcast_to(x, p.shape), y)

@@ -1,0 +1,257 @@
+"""Monte Carlo on the shipped A320 with its library uncertainty models (the real workload).
+
+Prints, without asserting anything:
+
+1. the nominal solve: ``pg.load``, ``pg.solve`` (first call in the process and best of three,
+   wall and CPU), and ``powergraph solve --json`` from the command line;
+2. the cost of one Monte Carlo chunk in this process (the first, which evaluates every
+   consumer's model once, and the following ones), per chunk and per sample;
+3. a Python loop of ``pg.solve`` over sampled variants in one process (the same samples, the
+   same criteria and fuel), timed on ``--loop-samples`` samples and scaled;
+4. ``powergraph montecarlo architectures/a320_conventional.yaml --samples N --seed 1 --workers K
+   --uncertain --json`` from the command line (start-up included) with K = 2 and K = 1, whether
+   their statistics are identical, and the ratios;
+5. the same run on a Dask LocalCluster of 2 workers (``--dask-samples``): wall time, how the
+   chunks divided between the workers and their busy time, equality with the process pool, and
+   from the measured per-chunk costs what 10⁵ samples cost on N workers;
+6. ``powergraph report`` of the three shipped aircraft: wall time and peak memory.
+
+The machine is shared: the load average is printed with the figures; CPU times are less
+affected by other processes than wall times.
+
+    python benchmarks/bench_montecarlo_a320.py [--samples 1000] [--loop-samples 10]
+        [--dask-samples 200] [--no-dask] [--no-report] [--no-cli]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+A320 = ROOT / "architectures" / "a320_conventional.yaml"
+AIRCRAFT = [ROOT / "architectures" / f"{n}.yaml"
+            for n in ("a320_conventional", "more_electric", "all_electric")]
+
+
+def _load() -> str:
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.1f} (1 min), {five:.1f} (5 min) on {os.cpu_count()} CPUs"
+
+
+def _cli(*args: str) -> tuple[float, subprocess.CompletedProcess[str]]:
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    started = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "powergraph.cli", *args], capture_output=True,
+                          text=True, cwd=ROOT, env=env, check=False)
+    elapsed = time.perf_counter() - started
+    if proc.returncode != 0:
+        print(proc.stderr)
+        raise SystemExit(f"failed: powergraph {' '.join(args)}")
+    return elapsed, proc
+
+
+def nominal() -> None:
+    import powergraph as pg
+
+    started = time.perf_counter()
+    arch = pg.load(A320)
+    load_s = time.perf_counter() - started
+    walls, cpus = [], []
+    for _ in range(4):
+        w, c = time.perf_counter(), time.process_time()
+        pg.solve(arch)
+        walls.append(time.perf_counter() - w)
+        cpus.append(time.process_time() - c)
+    cli_s, _ = _cli("solve", str(A320), "--json")
+    print("1. nominal A320 (78 nodes x 79 201 points)")
+    print(f"   pg.load                         {load_s:7.3f} s")
+    print(f"   pg.solve, first in the process  {walls[0]:7.3f} s wall, {cpus[0]:.3f} s CPU")
+    print(f"   pg.solve, best of 3 after       {min(walls[1:]):7.3f} s wall, "
+          f"{min(cpus[1:]):.3f} s CPU")
+    print(f"   CLI solve --json                {cli_s:7.3f} s wall (start-up included)")
+
+
+def _sampled_context(arch, parameters, row):  # type: ignore[no-untyped-def]
+    from powergraph.nodes.base import SolveContext
+
+    ctx = SolveContext(arch.time.grid(), mission=arch.mission)
+    by_node: dict[str, list[float]] = {}
+    for j, p in enumerate(parameters):
+        if p.kind == "loss":
+            ctx.set_loss_uncertainty(p.node, np.asarray(row[j]))
+        else:
+            by_node.setdefault(p.node, [1.0, 0.0])[0 if p.kind == "alpha" else 1] = row[j]
+    for node, (alpha, delta) in by_node.items():
+        ctx.set_flow_uncertainty(node, np.asarray(alpha), np.asarray(delta))
+    return ctx
+
+
+def in_process(samples: int, loop_samples: int) -> dict[str, float]:
+    import powergraph as pg
+    from powergraph.analysis import montecarlo as mc
+    from powergraph.solver.sampling import sample_values, uncertain_parameters
+
+    arch = pg.load(A320)
+    parameters = uncertain_parameters(arch)
+    size = mc.default_chunk_size(arch.time.points)
+    plan = mc.Plan(samples=samples, seed=1, chunk_size=size, uncertain=True)
+    costs, cpus = [], []
+    for index in range(min(4, plan.chunks)):
+        w, c = time.perf_counter(), time.process_time()
+        mc.run_chunk(arch, plan, index)
+        costs.append(time.perf_counter() - w)
+        cpus.append(time.process_time() - c)
+    steady = statistics.median(costs[1:]) if len(costs) > 1 else costs[0]
+    steady_cpu = statistics.median(cpus[1:]) if len(cpus) > 1 else cpus[0]
+    print(f"2. one Monte Carlo chunk in this process ({len(parameters)} uncertain parameters, "
+          f"{size} samples per chunk)")
+    print(f"   first chunk (consumer models evaluated once)  {costs[0]:7.3f} s wall, "
+          f"{cpus[0]:.3f} s CPU")
+    print(f"   next chunks (median)                          {steady:7.3f} s wall, "
+          f"{steady_cpu:.3f} s CPU = {1e3 * steady / size:.1f} ms wall, "
+          f"{1e3 * steady_cpu / size:.1f} ms CPU per sample")
+    values = sample_values(parameters, "random", 1, samples, 0, loop_samples)
+    w, c = time.perf_counter(), time.process_time()
+    for i in range(loop_samples):
+        result = pg.solve(arch, context=_sampled_context(arch, parameters, values[i]))
+        result.criteria(1.0)
+        result.fuel_kg()
+    loop = (time.perf_counter() - w) / loop_samples
+    loop_cpu = (time.process_time() - c) / loop_samples
+    print(f"3. loop of pg.solve over sampled variants: {loop:.3f} s wall, {loop_cpu:.3f} s CPU "
+          f"per sample (timed on {loop_samples}) -> {samples} samples: {loop * samples:.1f} s "
+          f"wall, {loop_cpu * samples:.1f} s CPU")
+    return {"loop_s": loop * samples, "loop_cpu_s": loop_cpu * samples,
+            "first_chunk_s": costs[0], "chunk_s": steady, "chunk_size": size,
+            "per_sample_s": steady / size, "per_sample_cpu_s": steady_cpu / size}
+
+
+def cli_runs(samples: int, figures: dict[str, float]) -> dict[str, float]:
+    common = ["montecarlo", str(A320), "--samples", str(samples), "--seed", "1", "--uncertain",
+              "--json"]
+    two, proc2 = _cli(*common, "--workers", "2")
+    one, proc1 = _cli(*common, "--workers", "1")
+    same = json.loads(proc1.stdout) == json.loads(proc2.stdout)
+    summary = json.loads(proc2.stdout)
+    fuel = summary["fuel_kg"]["total"]
+    print(f"4. CLI montecarlo, {samples} samples ({_load()})")
+    print(f"   --workers 2 (start-up included)   {two:7.2f} s")
+    print(f"   --workers 1 (start-up included)   {one:7.2f} s   -> two workers {one / two:.2f}x "
+          "one worker")
+    print(f"   statistics identical for 1 and 2 workers: {same}")
+    print(f"   over the loop of pg.solve ({figures['loop_s']:.1f} s): {figures['loop_s'] / two:.1f}x "
+          f"(2 workers), {figures['loop_s'] / one:.1f}x (1 worker)")
+    print(f"   offtake fuel: mean {fuel['mean']:.2f} kg, std {fuel['std']:.2f} kg, 95 % "
+          f"[{fuel['p2_5']:.2f}, {fuel['p97_5']:.2f}] kg")
+    return {"cli_2_s": two, "cli_1_s": one}
+
+
+def dask_run(samples: int, figures: dict[str, float]) -> None:
+    try:
+        import dask.distributed  # noqa: F401
+    except ImportError:
+        print("5. Dask: dask[distributed] is not installed (extra 'distributed'); skipped")
+        return
+    import powergraph as pg
+    from powergraph.analysis import montecarlo as mc
+
+    arch = pg.load(A320)
+    plan = mc.Plan(samples=samples, seed=1, chunk_size=int(figures["chunk_size"]),
+                   uncertain=True)
+    chunks: list[mc.Chunk] = []
+    started = time.perf_counter()
+    dask = mc.run(arch, plan, workers=2, scheduler="local", on_chunk=chunks.append,
+                  progress=False)
+    wall = time.perf_counter() - started
+    pool = mc.run(arch, plan, workers=2, progress=False)
+    same = all(np.array_equal(dask.criteria[n][k], pool.criteria[n][k])
+               for n in pool.criteria for k in pool.criteria[n])
+    same = same and all(np.array_equal(dask.fuel_kg[k], pool.fuel_kg[k]) for k in pool.fuel_kg)
+    by_worker: dict[str, list[mc.Chunk]] = defaultdict(list)
+    for chunk in chunks:
+        by_worker[chunk.worker].append(chunk)
+    print(f"5. Dask LocalCluster, 2 workers, {samples} samples in {plan.chunks} chunks of "
+          f"{plan.chunk_size}: {wall:.2f} s wall (cluster start included); same numbers as the "
+          f"process pool: {same}")
+    busy_total = 0.0
+    for worker, done in sorted(by_worker.items()):
+        busy = sum(c.elapsed_s for c in done)
+        busy_total += busy
+        first = max(c.elapsed_s for c in done)
+        print(f"   worker {worker}: {len(done)} chunks, {sum(c.stop - c.start for c in done)} "
+              f"samples, busy {busy:.2f} s (its first chunk {first:.2f} s)")
+    steady = sorted(c.elapsed_s for c in chunks)[: max(1, len(chunks) - len(by_worker))]
+    per_chunk = statistics.median(steady)
+    per_sample = per_chunk / plan.chunk_size
+    setup = statistics.median(max(c.elapsed_s for c in done) for done in by_worker.values()) \
+        - per_chunk
+    overhead = max(0.0, (wall * len(by_worker) - busy_total) / len(by_worker))
+    print(f"   measured: {per_chunk:.3f} s per chunk = {1e3 * per_sample:.1f} ms per sample, "
+          f"{setup:.2f} s set-up per worker, {overhead:.2f} s per worker outside chunks "
+          "(cluster start, scatter, gathering)")
+    print("   10^5 samples on N workers (each a core of this machine's speed), "
+          "T = start + set-up + 10^5 x per-sample / N:")
+    for n in (1, 2, 8, 32, 128):
+        estimate = overhead + setup + 1e5 * per_sample / n
+        print(f"     N = {n:3d}: {estimate:8.1f} s ({estimate / 60:.1f} min)")
+
+
+def report() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "report.html"
+        code = ("import resource, subprocess, sys; "
+                f"subprocess.run([sys.executable, '-m', 'powergraph.cli', 'report', "
+                f"{', '.join(repr(str(p)) for p in AIRCRAFT)}, '-o', {str(out)!r}], check=True); "
+                "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+        env = dict(os.environ, PYTHONPATH=str(ROOT))
+        started = time.perf_counter()
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              cwd=ROOT, env=env, check=False)
+        wall = time.perf_counter() - started
+        if proc.returncode != 0:
+            print(proc.stderr)
+            return
+        peak_mb = int(proc.stdout.split()[-1]) / 1024
+        print(f"6. powergraph report of the three aircraft: {wall:.2f} s wall, peak memory "
+              f"{peak_mb:.0f} MB")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument("--samples", type=int, default=1000)
+    parser.add_argument("--loop-samples", type=int, default=10)
+    parser.add_argument("--dask-samples", type=int, default=200)
+    parser.add_argument("--no-dask", action="store_true")
+    parser.add_argument("--no-report", action="store_true")
+    parser.add_argument("--no-cli", action="store_true")
+    args = parser.parse_args()
+    from powergraph import accel
+
+    print(f"powergraph Monte Carlo benchmark on {A320.relative_to(ROOT)} "
+          f"(compiled loops: {accel.available()}; {_load()})")
+    nominal()
+    figures = in_process(args.samples, args.loop_samples)
+    if not args.no_cli:
+        figures |= cli_runs(args.samples, figures)
+    if not args.no_dask:
+        dask_run(args.dask_samples, figures)
+    if not args.no_report:
+        report()
+    print(f"({_load()} at the end)")
+
+
+if __name__ == "__main__":
+    main()
