@@ -6,6 +6,7 @@ voltage it presents); behind it an open-circuit voltage OCV(SOC) in series with 
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 import numpy as np
@@ -16,7 +17,6 @@ from powergraph.nodes.base import ELECTRICAL_DC, Effort, Flow, Node, SolveContex
 from powergraph.nodes.laws.battery import (
     battery_current,
     open_circuit_voltage,
-    soc_rate_per_s,
     terminal_voltage,
 )
 from powergraph.schema.base import Strict
@@ -104,30 +104,43 @@ class Battery(Node):
         q_As = p.capacity_Ah * 3600.0
         r = p.resistance_ohm
 
-        def power_at(time: float) -> np.ndarray:
+        max_step = p.max_step_s or 10.0 * float(t[1] - t[0])
+        ocv_map = p.open_circuit_voltage_V
+        ocv_table = ((np.asarray(ocv_map.soc, dtype=float), np.asarray(ocv_map.voltage_V, float))
+                     if isinstance(ocv_map, OcvMap) else None)
+        if ocv_table is not None:
+            open_circuit_voltage(0.5, *ocv_table)  # checks the table once
+        ocv_constant = None if ocv_table is not None else float(ocv_map)  # type: ignore[arg-type]
+
+        def rhs_one(time: float, soc: np.ndarray) -> np.ndarray:
+            """rhs for one sample, in floats: the same operations as the array laws."""
             k = int(np.clip(np.searchsorted(t, time, side="right"), 1, t.size - 1))
             w = (time - t[k - 1]) / (t[k] - t[k - 1])
-            return demand[:, k - 1] * (1.0 - w) + demand[:, k] * w
+            power = float(row[k - 1] * (1.0 - w) + row[k] * w)
+            level = float(soc[0])
+            if limit and ((level <= p.soc_min and power > 0) or (level >= p.soc_max and power < 0)):
+                power = 0.0
+            v = (float(np.interp(level, *ocv_table)) if ocv_table is not None
+                 else ocv_constant)
+            assert v is not None
+            if not (math.isfinite(v) and v > 0.0):
+                raise ValueError("ocv_V must be finite and > 0")
+            if 4.0 * r * power > v * v:
+                current = v / (2.0 * (r if r > 0.0 else 1.0))
+            else:
+                current = 2.0 * power / (v + math.sqrt(max(v * v - 4.0 * r * power, 0.0)))
+            return np.array([-current / q_As])
 
-        def rhs(time: float, soc: np.ndarray) -> np.ndarray:
-            power = power_at(time)
-            if limit:
-                power = self._allowed(power, soc)
-            current, _ = battery_current(power, self._ocv(soc), r)
-            return soc_rate_per_s(current, q_As)
-
-        max_step = p.max_step_s or 10.0 * float(t[1] - t[0])
         rows = []
         whole = demand
         for i in range(whole.shape[0]):  # sample by sample: steps chosen for each alone, so a
-            demand = whole[i:i + 1]      # sample's SOC does not depend on its Monte Carlo chunk
-            sol = solve_ivp(rhs, (float(t[0]), float(t[-1])), np.full(1, p.soc_initial),
+            row = whole[i]               # sample's SOC does not depend on its Monte Carlo chunk
+            sol = solve_ivp(rhs_one, (float(t[0]), float(t[-1])), np.full(1, p.soc_initial),
                             t_eval=t, max_step=max_step, rtol=1e-8, atol=1e-10)
             if not sol.success:
                 raise SolverError(f"battery '{self.name}': the SOC integration failed: "
                                   f"{sol.message}")
             rows.append(sol.y)
-        demand = whole
         soc_ode = np.vstack(rows)
         delivered = self._allowed(demand, soc_ode) if limit else demand
         ocv = self._ocv(soc_ode)
