@@ -160,7 +160,7 @@ def cli_runs(samples: int, figures: dict[str, float]) -> dict[str, float]:
 
 def dask_run(samples: int, figures: dict[str, float]) -> None:
     try:
-        import dask.distributed  # noqa: F401
+        import dask.distributed
     except ImportError:
         print("5. Dask: dask[distributed] is not installed (extra 'distributed'); skipped")
         return

@@ -44,8 +44,8 @@ presets:
     rating_W: 225000
     efficiency:
       map:
-        load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
-        efficiency: [0.75, 0.86, 0.91, 0.92, 0.92]
+        load_fraction: [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]
+        efficiency: [0.62, 0.75, 0.86, 0.91, 0.92, 0.92]
     uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       voltage_V: 787 electrical system, 235 VAC (Sinnett 2007; shared/REFERENCES.md)
@@ -53,7 +53,7 @@ presets:
       rating_W: >
         787: two 225 kVA starter-generators on the APU (Sinnett 2007; shared/REFERENCES.md);
         taken as 225 kW at unity power factor
-      efficiency: engineering estimate (as vfsg_250kva in library/electrical.yaml)
+      efficiency: engineering estimate (as vfsg_250kva in library/electrical.yaml, 5 % point included)
       uncertainty: >
         engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
         sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
