@@ -97,6 +97,7 @@ def main() -> None:
         lower, median, upper = (b / 1e3 for b in r["band"])
         ax.fill_between(hours, lower, upper, color="tab:orange", alpha=0.35, lw=0,
                         label="95 % band")
+        ax.plot(hours, median, color="tab:red", lw=0.5, ls="--", label="median")
         ax.plot(hours, r["nominal_total"] / 1e3, color="k", lw=0.6, label="nominal")
         ax.set_ylabel("total offtake, kW")
         ax.set_title(label, fontsize=10)
