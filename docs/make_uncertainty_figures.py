@@ -35,8 +35,8 @@ def spreads(name: str, samples: int, workers: int) -> dict:
     from powergraph.solver.solve import Network
 
     nominal = pg.solve(arch)
-    sources = set(nominal.sources)
-    # the total offtake: what the nodes fed by the sources draw (shaft and bleed alike)
+    sources = set(nominal.engines)  # engines and APUs (a battery is storage, not offtake)
+    # the total offtake: what the nodes fed by the engines draw (shaft and bleed alike)
     network = Network(arch)
     direct = [n for n, feeders in network.feeders.items() if set(feeders) & sources]
     assert all(set(network.feeders[n]) <= sources for n in direct), "mixed feeders"
