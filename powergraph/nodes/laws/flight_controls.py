@@ -112,8 +112,6 @@ def _manoeuvres(t: np.ndarray, phases: list[tuple[str, float, float]], table: di
 def _turbulence(t: np.ndarray, phases: list[tuple[str, float, float]], table: dict[str, Activity],
                 rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A uniform cubic B-spline (C2, local support) with seeded Gaussian coefficients."""
-    from scipy.interpolate import BSpline
-
     h = 1.0 / TURBULENCE_KNOT_HZ
     start, stop = float(t[0]), float(t[-1])
     knots = start + h * np.arange(-3, int(np.ceil((stop - start) / h)) + 4)
@@ -123,8 +121,32 @@ def _turbulence(t: np.ndarray, phases: list[tuple[str, float, float]], table: di
         level[(centres >= p0) & (centres < p1)] = table[phase_kind(name)].turbulence_deg * DEG
     # Neighbouring cubic B-splines overlap; 1/0.48 restores the coefficients' standard deviation.
     coefficients = level * rng.standard_normal(centres.size) / 0.48
-    spline = BSpline(knots, coefficients[: knots.size - 4], 3, extrapolate=False)
-    return (np.nan_to_num(spline(t)), np.nan_to_num(spline(t, 1)), np.nan_to_num(spline(t, 2)))
+    return uniform_cubic_bspline(t, start, h, coefficients[: knots.size - 4])
+
+
+def uniform_cubic_bspline(t: np.ndarray, start: float, step: float, coefficients: np.ndarray
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Value and first two derivatives of the cubic B-spline with uniform knots
+    ``start + step·(j − 3)`` and ``coefficients`` c_j, on ``t`` within its base interval.
+
+    On the knot interval i (u = (t − knot_i)/step in [0, 1)) the four non-zero uniform basis
+    functions give s = Σ_r c_{i−3+r}·B_r(u), B_0 = (1 − u)³/6, B_1 = (3u³ − 6u² + 4)/6,
+    B_2 = (−3u³ + 3u² + 3u + 1)/6, B_3 = u³/6; s' and s'' from B_r' / step and B_r'' / step²
+    (scipy's BSpline gives the same to round-off, without its import cost).
+    """
+    c = np.asarray(coefficients, dtype=float)
+    x = (np.asarray(t, dtype=float) - start) / step
+    cell = np.clip(np.floor(x).astype(np.intp), 0, c.size - 4)
+    u = x - cell
+    c0, c1, c2, c3 = c[cell], c[cell + 1], c[cell + 2], c[cell + 3]
+    v = 1.0 - u
+    u2 = u * u
+    u3 = u2 * u
+    value = (c0 * v**3 + c1 * (3 * u3 - 6 * u2 + 4) + c2 * (-3 * u3 + 3 * u2 + 3 * u + 1)
+             + c3 * u3) / 6.0
+    d1 = (-c0 * v * v + c1 * (3 * u2 - 4 * u) + c2 * (-3 * u2 + 2 * u + 1) + c3 * u2) / (2 * step)
+    d2 = (c0 * v + c1 * (3 * u - 2) + c2 * (1 - 3 * u) + c3 * u) / step**2
+    return value, d1, d2
 
 
 def surface_history(time_s: np.ndarray, phases: list[tuple[str, float, float]], surface: str,

@@ -92,3 +92,19 @@ def test_roll_spoilers_rise_on_the_wing_whose_aileron_goes_up(phases):
     assert np.all(right[a < band - 1.01 * DEG] == 0)
     np.testing.assert_allclose(left + right, both, atol=1e-12)  # each roll raises one wing
     assert left.min() < -2 * DEG and right.min() < -2 * DEG  # both wings do roll, in turn
+
+
+def test_uniform_cubic_bspline_is_scipys():
+    from scipy.interpolate import BSpline
+
+    from powergraph.nodes.laws.flight_controls import uniform_cubic_bspline
+
+    rng = np.random.default_rng(4)
+    h, start, stop = 2.5, 10.0, 203.0
+    knots = start + h * np.arange(-3, int(np.ceil((stop - start) / h)) + 4)
+    c = rng.standard_normal(knots.size - 4)
+    t = np.linspace(start, stop, 5001)
+    spline = BSpline(knots, c, 3, extrapolate=False)
+    ours = uniform_cubic_bspline(t, float(knots[0]) + 3 * h, h, c)
+    for k in range(3):
+        np.testing.assert_allclose(ours[k], spline(t, k), rtol=1e-10, atol=1e-10 * h**-k)
