@@ -191,20 +191,24 @@ def dask_run(samples: int, figures: dict[str, float]) -> None:
         busy_total += busy
         first = max(c.elapsed_s for c in done)
         print(f"   worker {worker}: {len(done)} chunks, {sum(c.stop - c.start for c in done)} "
-              f"samples, busy {busy:.2f} s (its first chunk {first:.2f} s)")
-    steady = sorted(c.elapsed_s for c in chunks)[: max(1, len(chunks) - len(by_worker))]
-    per_chunk = statistics.median(steady)
-    per_sample = per_chunk / plan.chunk_size
-    setup = statistics.median(max(c.elapsed_s for c in done) for done in by_worker.values()) \
-        - per_chunk
+              f"samples, busy {busy:.2f} s wall, {sum(c.cpu_s for c in done):.2f} s CPU (its "
+              f"first chunk {first:.2f} s)")
+    # per-chunk costs without each worker's first chunk (which evaluates the consumer models)
+    firsts = {id(max(done, key=lambda c: c.elapsed_s)) for done in by_worker.values()}
+    steady = [c for c in chunks if id(c) not in firsts] or chunks
+    per_sample = statistics.median(c.elapsed_s for c in steady) / plan.chunk_size
+    per_sample_cpu = statistics.median(c.cpu_s for c in steady) / plan.chunk_size
+    setup_cpu = statistics.median(max(c.cpu_s for c in done) for done in by_worker.values()) \
+        - per_sample_cpu * plan.chunk_size
     overhead = max(0.0, (wall * len(by_worker) - busy_total) / len(by_worker))
-    print(f"   measured: {per_chunk:.3f} s per chunk = {1e3 * per_sample:.1f} ms per sample, "
-          f"{setup:.2f} s set-up per worker, {overhead:.2f} s per worker outside chunks "
-          "(cluster start, scatter, gathering)")
-    print("   10^5 samples on N workers (each a core of this machine's speed), "
-          "T = start + set-up + 10^5 x per-sample / N:")
+    print(f"   measured per sample: {1e3 * per_sample:.1f} ms wall, {1e3 * per_sample_cpu:.1f} ms "
+          f"CPU; set-up per worker (first chunk beyond a steady one) {setup_cpu:.2f} s CPU; "
+          f"{overhead:.2f} s wall per worker outside chunks (cluster start, scatter, gathering)")
+    print("   10^5 samples on N workers, each an idle core as fast as this one's CPU time "
+          "(T = outside + set-up + 10^5 x CPU per sample / N; the cluster's own start-up and "
+          "data transfer of 10^5 samples' criteria, a few MB, not included):")
     for n in (1, 2, 8, 32, 128):
-        estimate = overhead + setup + 1e5 * per_sample / n
+        estimate = overhead + setup_cpu + 1e5 * per_sample_cpu / n
         print(f"     N = {n:3d}: {estimate:8.1f} s ({estimate / 60:.1f} min)")
 
 
@@ -237,11 +241,18 @@ def main() -> None:
     parser.add_argument("--no-dask", action="store_true")
     parser.add_argument("--no-report", action="store_true")
     parser.add_argument("--no-cli", action="store_true")
+    parser.add_argument("--only-dask", action="store_true", help="sections 2 (chunk size) and 5")
     args = parser.parse_args()
     from powergraph import accel
 
     print(f"powergraph Monte Carlo benchmark on {A320.relative_to(ROOT)} "
           f"(compiled loops: {accel.available()}; {_load()})")
+    if args.only_dask:
+        from powergraph.analysis import montecarlo as mc
+
+        points = 79201
+        dask_run(args.dask_samples, {"chunk_size": mc.default_chunk_size(points)})
+        return
     nominal()
     figures = in_process(args.samples, args.loop_samples)
     if not args.no_cli:

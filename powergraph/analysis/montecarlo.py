@@ -82,6 +82,7 @@ class Chunk:
     exceeded: dict[str, np.ndarray]  # rated node → (S,) bool
     bands: dict[str, np.ndarray]  # node → (S, points) float32
     elapsed_s: float = 0.0  # wall time of the chunk where it ran (not saved)
+    cpu_s: float = 0.0  # CPU time of the process that ran it, for the chunk (not saved)
     worker: str = ""  # host:pid of the process that ran it (not saved)
 
     def save(self, path: Path) -> None:
@@ -177,7 +178,7 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     reaches them. Both give the same numbers to round-off; each gives the same numbers whatever
     the chunking, worker count or scheduler.
     """
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), time.process_time()
     prep = _prepared(arch, plan)
     start, stop = plan.bounds(index)
     ctx, values = _context(arch, plan, prep, start, stop)
@@ -186,6 +187,7 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     else:
         chunk = _affine_chunk(plan, prep, ctx, index, values)
     chunk.elapsed_s = time.perf_counter() - started
+    chunk.cpu_s = time.process_time() - cpu
     chunk.worker = f"{socket.gethostname()}:{os.getpid()}"
     return chunk
 
