@@ -205,8 +205,8 @@ def dask_run(samples: int, figures: dict[str, float]) -> None:
           f"CPU; set-up per worker (first chunk beyond a steady one) {setup_cpu:.2f} s CPU; "
           f"{overhead:.2f} s wall per worker outside chunks (cluster start, scatter, gathering)")
     print("   10^5 samples on N workers, each an idle core as fast as this one's CPU time "
-          "(T = outside + set-up + 10^5 x CPU per sample / N; the cluster's own start-up and "
-          "data transfer of 10^5 samples' criteria, a few MB, not included):")
+          "(T = time outside chunks as measured + set-up + 10^5 x CPU per sample / N; the "
+          "gathering of 10^5 samples' criteria, a few MB, as measured for these):")
     for n in (1, 2, 8, 32, 128):
         estimate = overhead + setup_cpu + 1e5 * per_sample_cpu / n
         print(f"     N = {n:3d}: {estimate:8.1f} s ({estimate / 60:.1f} min)")
