@@ -6,6 +6,7 @@ description: >
 presets:
   b767_edp:
     type: engine_pump
+    mass_kg: 17.6
     description: >
       767-class engine-driven pump, pressure-compensated variable displacement, 3000 psi,
       37 gpm at take-off power (about 48 kW hydraulic)
@@ -17,6 +18,7 @@ presets:
     max_speed_rad_per_s: 420
     uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
+      mass_kg: "mass model 'hydraulic_pump' of library/mass_models.yaml at the rating: 3 kg + 0.3 kg/kW (engineering estimate, ±35 %)"
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       rating_W: >
         767 engine-driven pump 37 gpm at 3000 psi, about 48 kW hydraulic (shared/REFERENCES.md);
@@ -52,6 +54,7 @@ presets:
         +/-1.5 points each (2 sigma), about +/-20 % on the losses (sigma 10 %)
   b767_acmp:
     type: motor_pump
+    mass_kg: 20.6
     description: 767-class AC motor pump, 115 VAC three-phase, 3000 psi, 7 gpm
     supply: ac
     pressure_Pa: 20.7e6
@@ -62,6 +65,7 @@ presets:
     motor_efficiency: 0.88
     uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
+      mass_kg: "mass model 'motor_pump' of library/mass_models.yaml at the rating: 6 kg + 1.6 kg/kW (engineering estimate, ±35 %)"
       pressure_Pa: 767 hydraulic systems at 3000 psi = 20.7 MPa (shared/REFERENCES.md)
       max_flow_m3_per_s: 767 AC motor pumps 7 gpm (shared/REFERENCES.md); 7 x 6.309e-5 m3/s
       rating_W: 7 gpm at 3000 psi = 9.1 kW hydraulic (derived from shared/REFERENCES.md)

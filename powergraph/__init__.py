@@ -9,27 +9,30 @@ profile back to engine shaft power, bleed and fuel.
 >>> result.criteria(window_s=1.0)["gen"]["peak_W"]  # doctest: +SKIP
 """
 
-from __future__ import annotations
-
-from pathlib import Path
-from typing import Any
+# No `from __future__ import annotations` and no bare imported names here: `dir(pg)` is the
+# public API (__all__), the subpackages and dunder names (tests/test_namespace.py).
+from pathlib import Path as _Path
+from typing import Any as _Any
 
 from powergraph import nodes as _nodes  # noqa: F401  (registers the node types)
+from powergraph.analysis.sizing import size
 from powergraph.analysis.study import sweep, variant
 from powergraph.errors import (
     GraphError,
     InputError,
     ModelError,
     PowergraphError,
+    PowergraphWarning,
     Problem,
     SchemaError,
     SignalError,
     SolverError,
     YamlError,
 )
+from powergraph.progress import stage as _stage
 from powergraph.schema.architecture import ArchitectureBase as Architecture
-from powergraph.schema.load import load_architecture
-from powergraph.solver.graph import check_graph
+from powergraph.schema.load import load_architecture as _load_architecture
+from powergraph.solver.graph import check_graph as _check_graph
 from powergraph.solver.result import Result
 from powergraph.solver.solve import solve as _solve
 
@@ -41,6 +44,7 @@ __all__ = [
     "InputError",
     "ModelError",
     "PowergraphError",
+    "PowergraphWarning",
     "Problem",
     "Result",
     "SchemaError",
@@ -48,14 +52,16 @@ __all__ = [
     "SolverError",
     "YamlError",
     "load",
+    "locate",
     "monte_carlo",
+    "size",
     "solve",
     "sweep",
     "variant",
 ]
 
 
-def load(path: str | Path) -> Architecture:
+def load(path: str | _Path) -> Architecture:
     """Read, validate and check an architecture file.
 
     Raises
@@ -63,10 +69,28 @@ def load(path: str | Path) -> Architecture:
     InputError
         With one located :class:`Problem` per issue (YAML, schema, signals, graph).
     """
-    arch = load_architecture(path)
-    problems = check_graph(arch)
+    with _stage(f"loading {path}"):
+        arch = _load_architecture(path)
+        problems = _check_graph(arch)
     if problems:
         raise GraphError(problems)
+    return checked(arch)
+
+
+def checked(arch: Architecture, known: list[Problem] | None = None) -> Architecture:
+    """``arch`` after the checks that need its signals on the grid (time-varying shares: an error)
+    and the warnings (attached as ``arch.warnings``, each issued as a :class:`PowergraphWarning`
+    unless it is in ``known``)."""
+    from powergraph.errors import warn
+    from powergraph.schema.checks import architecture_warnings
+    from powergraph.solver.solve import check_shares
+
+    errors = check_shares(arch)
+    if errors:
+        raise GraphError([locate(arch, e).problems[0] for e in errors])
+    arch._warnings = architecture_warnings(arch)
+    seen = {(p.loc, p.message) for p in known or []}
+    warn([p for p in arch._warnings if (p.loc, p.message) not in seen], stacklevel=4)
     return arch
 
 
@@ -78,10 +102,11 @@ def locate(arch: Architecture, error: ModelError) -> InputError:
     return InputError([source.problem(error.message, error.loc)])
 
 
-def solve(arch: Architecture, **options: Any) -> Result:
+def solve(arch: Architecture, **options: _Any) -> Result:
     """The nominal inverse run of ``arch`` (see :func:`powergraph.solver.solve`)."""
     try:
-        return _solve(arch, **options)
+        with _stage(f"solving {arch.name} ({len(arch.nodes)} nodes, {arch.time.points:,} points)"):
+            return _solve(arch, **options)
     except ModelError as exc:
         raise locate(arch, exc) from None
 
@@ -96,13 +121,13 @@ def monte_carlo(
     sampler: str = "random",
     window_s: float = 1.0,
     level: float = 0.95,
-    bands: Any = "auto",
+    bands: _Any = "auto",
     chunk_size: int | None = None,
-    checkpoint: str | Path | None = None,
+    checkpoint: str | _Path | None = None,
     resume: bool = False,
     uncertain: bool | None = None,
     progress: bool | None = False,
-) -> Any:
+) -> _Any:
     """Monte Carlo of the uncertain consumers: distributions of the criteria and bands over time.
 
     Parameters
@@ -151,14 +176,20 @@ def monte_carlo(
 
         d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
             else 0
-        samples = saltelli_base(samples, d) * (d + 2) if d else samples
+        used = saltelli_base(samples, d) * (d + 2) if d else samples
+        if used != samples:
+            from powergraph.errors import warn
+
+            warn([Problem(f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
+                          f"parameters: {used} instead of {samples}", ("samples",))])
+        samples = used
     plan = Plan(samples=samples, seed=seed, sampler=sampler, window_s=window_s,
                 chunk_size=chunk_size or default_chunk_size(arch.time.points),
                 band_nodes=tuple(band_nodes),
                 uncertain=arch.uncertain if uncertain is None else uncertain)
     try:
         result = run_chunks(arch, plan, workers=workers, scheduler=scheduler,
-                            checkpoint=Path(checkpoint) if checkpoint else None, resume=resume,
+                            checkpoint=_Path(checkpoint) if checkpoint else None, resume=resume,
                             progress=progress)
     except ModelError as exc:
         raise locate(arch, exc) from None

@@ -64,6 +64,11 @@ class Plan:
         return start, min(self.samples, start + self.chunk_size)
 
 
+CAUSE_PREFIX = "cause:"
+"""Key prefix of the fuel by cause (``cause:shaft``...) beside the engines' fuel in a chunk
+(no node name holds a colon)."""
+
+
 def default_chunk_size(points: int) -> int:
     """Samples per chunk for a grid of ``points``: about 10⁶ elements per array, 1 to 256."""
     return int(np.clip(TARGET_CHUNK_ELEMENTS // max(points, 1), 1, 256))
@@ -78,7 +83,7 @@ class Chunk:
     stop: int
     values: np.ndarray  # (S, parameters)
     criteria: dict[str, dict[str, np.ndarray]]  # node → criterion → (S,)
-    fuel_kg: dict[str, np.ndarray]  # engine (and "total") → (S,)
+    fuel_kg: dict[str, np.ndarray]  # engine (and "total"), CAUSE_PREFIX + cause → (S,)
     exceeded: dict[str, np.ndarray]  # rated node → (S,) bool
     bands: dict[str, np.ndarray]  # node → (S, points) float32
     elapsed_s: float = 0.0  # wall time of the chunk where it ran (not saved)
@@ -205,6 +210,8 @@ def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: S
         table = node_criteria(time_s, np.broadcast_to(result.power(name), shape), plan.window_s)
         criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
     fuel = {k: np.broadcast_to(v, (size,)).copy() for k, v in result.fuel_kg().items()}
+    fuel |= {f"{CAUSE_PREFIX}{k}": np.broadcast_to(v, (size,)).copy()
+             for k, v in result.fuel_penalty_kg().items()}
     exceeded = {}
     for name, node in network.nodes.items():
         rating = node.rating_W()
@@ -388,7 +395,11 @@ def _dask(arch: ArchitectureBase, plan: Plan, todo: list[int], scheduler: str,
                                dashboard_address=None)
         client = Client(cluster)
     else:
-        client = Client(scheduler)
+        try:  # fail fast on an address that does not answer (distributed waits 30 s by default)
+            client = Client(scheduler, timeout=10)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise PowergraphError(f"cannot reach a Dask scheduler at {scheduler!r} within 10 s "
+                                  f"({exc}): start one (dask scheduler) or check the address") from None
     try:
         arch_future = client.scatter(arch, broadcast=True)
         futures = {client.submit(_dask_task, arch_future, plan, i, pure=False): i for i in todo}

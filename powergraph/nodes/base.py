@@ -13,6 +13,7 @@ Arrays have time on the last axis; leading axes are Monte Carlo samples (``ctx.s
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
@@ -26,6 +27,7 @@ from powergraph.nodes.laws.atmosphere import (
     isa_temperature_K,
     total_pressure_Pa,
     total_temperature_K,
+    true_airspeed_m_per_s,
 )
 from powergraph.nodes.limits import LimitCheck, rating_check
 from powergraph.nodes.losses import efficiency_map_checks
@@ -113,10 +115,11 @@ class Ambient(NamedTuple):
 
     altitude_m: Array
     mach: Array
-    temperature_K: Array  # ISA static
+    temperature_K: Array  # ISA static (+ the mission's isa_offset_K)
     pressure_Pa: Array  # ISA static
     total_temperature_K: Array
     total_pressure_Pa: Array
+    true_airspeed_m_per_s: Array  # M·√(γ·R·T)
 
 
 class SolveContext:
@@ -174,11 +177,20 @@ class SolveContext:
                 mach = self.mission.profile("mach", t, float(t[0]))
             else:
                 altitude, mach = np.zeros(t.shape), np.zeros(t.shape)
-            temperature, pressure = isa_temperature_K(altitude), isa_pressure_Pa(altitude)
+            offset = self.mission.isa_offset_K if self.mission is not None else 0.0
+            temperature = isa_temperature_K(altitude) + offset
+            pressure = isa_pressure_Pa(altitude)
             self._ambient = Ambient(altitude, mach, temperature, pressure,
                                     total_temperature_K(temperature, mach),
-                                    total_pressure_Pa(pressure, mach))
+                                    total_pressure_Pa(pressure, mach),
+                                    true_airspeed_m_per_s(temperature, mach))
         return self._ambient
+
+    def icing(self) -> Array:
+        """The mission's exposure to icing conditions over time, 0/1 (0 without a mission)."""
+        if self.mission is None:
+            return np.zeros(self.time_s.shape)
+        return self.mission.icing_exposure(self.time_s, float(self.time_s[0]))
 
     def set_flow_uncertainty(self, node: str, alpha: Array, delta: Array) -> None:
         """Per-sample α and ΔI for a consumer's flow variable, shaped ``(*sample_shape, 1)``."""
@@ -321,9 +333,31 @@ class ElectricalInput:
 NODE_TYPES: dict[str, type[Node]] = {}
 
 
+def _domain_text(domain: str | tuple[str, ...] | None) -> str:
+    if domain == ELECTRICAL:
+        return "electrical"
+    if domain == SAME_AS_INPUT:
+        return "same"
+    if isinstance(domain, tuple):
+        return " + ".join(_domain_text(d) for d in domain)
+    return {ELECTRICAL_AC: "AC", ELECTRICAL_DC: "DC"}.get(str(domain), str(domain))
+
+
+def ports_text(cls: type[Node]) -> str:
+    """``mechanical → AC + DC``, ``electrical consumer``, ``source → DC (dynamic)``."""
+    if cls.role == "consumer":
+        text = f"{_domain_text(cls.input_domain)} consumer"
+    elif cls.role == "source":
+        text = f"source → {_domain_text(cls.output_domain)}"
+    else:
+        text = f"{_domain_text(cls.input_domain)} → {_domain_text(cls.output_domain)}"
+    return text + (" (dynamic)" if cls.dynamic else "")
+
+
 def register(cls: type[Node]) -> type[Node]:
     """Class decorator: make ``cls`` the node type ``cls.type_name``."""
-    register_params(cls.type_name, cls.Params)
+    register_params(cls.type_name, cls.Params,
+                    {"ports": ports_text(cls), "doc": inspect.cleandoc(cls.__doc__ or "")})
     NODE_TYPES[cls.type_name] = cls
     return cls
 
