@@ -231,6 +231,7 @@ class _Reducer:
         self.plan, self.prep, self.ctx = plan, prep, ctx
         self.criteria: dict[str, dict[str, np.ndarray]] = {}
         self.fuel: dict[str, np.ndarray] = {}
+        self.causes: dict[str, dict[str, Any]] = {}
         self.exceeded: dict[str, np.ndarray] = {}
         self.bands: dict[str, np.ndarray] = {}
 
@@ -268,12 +269,30 @@ class _Reducer:
                 raise ModelError("the fuel burnt by this engine overflows: check its fuel "
                                  "sensitivities", ("nodes", name))
             self.fuel[name] = burnt
+            self.causes[name] = _causes(name, node.type_name, flow.variables, t, shape)
         rating = node.rating_W()
         if rating is not None:
             out = np.broadcast_to(materialised(output), shape)
             self.exceeded[name] = np.asarray((out > rating).any(axis=-1))
         if name in plan.band_nodes:
             self.bands[name] = np.broadcast_to(materialised(power), shape).astype(np.float32)
+
+
+def _causes(name: str, type_name: str, variables: Any, t: np.ndarray,
+            shape: tuple[int, ...]) -> dict[str, Any]:
+    """An engine's (or APU's) fuel by cause over the flight, as Result.fuel_penalty_by_engine
+    computes it from the same variables."""
+    from types import SimpleNamespace
+
+    from powergraph.solver.penalties import CAUSES, cause_flows
+
+    view = SimpleNamespace(nodes={name: SimpleNamespace(type=type_name, variables=variables)})
+    flows = cause_flows(view, name)  # type: ignore[arg-type]
+    table: dict[str, Any] = {
+        c: np.trapezoid(np.broadcast_to(np.asarray(flows[c], dtype=float), shape), t, axis=-1)
+        if c in flows else 0.0 for c in CAUSES}
+    table["total"] = sum((np.asarray(v) for v in table.values()), np.asarray(0.0))
+    return table
 
 
 def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
@@ -303,6 +322,12 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
             fuel[name] = reducer.fuel[name]
     total = sum((np.asarray(v) for v in fuel.values()), np.asarray(0.0))
     fuel["total"] = np.broadcast_to(total, (size,)).copy()
+    from powergraph.solver.penalties import CAUSES
+
+    engines = [reducer.causes[name] for name in network.order if name in reducer.causes]
+    for cause in (*CAUSES, "total"):  # as Result.fuel_penalty_kg sums them
+        value = sum((np.asarray(table[cause]) for table in engines), np.asarray(0.0))
+        fuel[f"{CAUSE_PREFIX}{cause}"] = np.broadcast_to(value, (size,)).copy()
     criteria = {name: reducer.criteria[name] for name in network.order}
     exceeded = {name: reducer.exceeded[name] for name in network.nodes if name in reducer.exceeded}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, reducer.bands)
