@@ -611,9 +611,10 @@ def _check_uncertain_model(arch: Any) -> None:
     from powergraph.solver.sampling import uncertain_parameters
 
     if not uncertain_parameters(arch):
-        raise option_error("--uncertain", f"{arch.name!r} has no 'uncertainty:' block on any node: "
-                                          "every sample would be the nominal run; add "
-                                          "uncertainty: {alpha: ..., delta: ...} to consumers")
+        raise option_error("--uncertain", f"{arch.name!r} has no uncertainty model in force on "
+                                          "any node (every one switched off with 'enabled: "
+                                          "false', or no consumer): every sample would be the "
+                                          "nominal run")
 
 
 def _saltelli_samples(arch: Any, samples: int, sampler: str, uncertain: bool | None) -> int:

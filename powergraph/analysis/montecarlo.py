@@ -24,6 +24,7 @@ from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -232,6 +233,7 @@ class _Reducer:
         self.criteria: dict[str, dict[str, np.ndarray]] = {}
         self.fuel: dict[str, np.ndarray] = {}
         self.causes: dict[str, dict[str, Any]] = {}
+        self.kept: dict[str, Any] = {}  # engines and ram-drag reporters: type, variables
         self.exceeded: dict[str, np.ndarray] = {}
         self.bands: dict[str, np.ndarray] = {}
 
@@ -262,14 +264,10 @@ class _Reducer:
             power = np.broadcast_to(power, shape)
             table = node_criteria(t, power, plan.window_s)
         self.criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
-        if node.role == "source" and "fuel_kg_per_s" in flow.variables:
-            rate = np.broadcast_to(np.asarray(flow.variables["fuel_kg_per_s"]), shape)
-            burnt = np.trapezoid(rate, t, axis=-1)
-            if not all_finite(burnt):
-                raise ModelError("the fuel burnt by this engine overflows: check its fuel "
-                                 "sensitivities", ("nodes", name))
-            self.fuel[name] = burnt
-            self.causes[name] = _causes(name, node.type_name, flow.variables, t, shape)
+        if (node.role == "source" and "fuel_kg_per_s" in flow.variables) \
+                or "ram_drag_N" in flow.variables:  # the fuel once the pass is over
+            self.kept[name] = SimpleNamespace(type=node.type_name, role=node.role,
+                                              variables=flow.variables)
         rating = node.rating_W()
         if rating is not None:
             out = np.broadcast_to(materialised(output), shape)
@@ -282,8 +280,6 @@ def _causes(name: str, type_name: str, variables: Any, t: np.ndarray,
             shape: tuple[int, ...]) -> dict[str, Any]:
     """An engine's (or APU's) fuel by cause over the flight, as Result.fuel_penalty_by_engine
     computes it from the same variables."""
-    from types import SimpleNamespace
-
     from powergraph.solver.penalties import CAUSES, cause_flows
 
     view = SimpleNamespace(nodes={name: SimpleNamespace(type=type_name, variables=variables)})
@@ -316,6 +312,23 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
         if limits:  # a dynamic source at its limit: the final pass with its delivery fixed
             reducer = _Reducer(plan, prep, ctx)
             network.backward(ctx, prep.received, limits, False, sink=reducer, models=prep.models)
+    # the drag and mass penalties on the engines' fuel flows, as solve_network adds them
+    from powergraph.solver.penalties import apply_fuel_penalties
+
+    view = SimpleNamespace(nodes={n: reducer.kept[n] for n in network.order if n in reducer.kept},
+                           notes=[], system_mass_kg=0.0)
+    apply_fuel_penalties(network, ctx, view)  # type: ignore[arg-type]
+    t, shape = ctx.time_s, ctx.shape
+    for name, kept in view.nodes.items():
+        if kept.role != "source" or "fuel_kg_per_s" not in kept.variables:
+            continue
+        rate = np.broadcast_to(np.asarray(kept.variables["fuel_kg_per_s"]), shape)
+        burnt = np.trapezoid(rate, t, axis=-1)
+        if not all_finite(burnt):
+            raise ModelError("the fuel burnt by this engine overflows: check its fuel "
+                             "sensitivities", ("nodes", name))
+        reducer.fuel[name] = burnt
+        reducer.causes[name] = _causes(name, kept.type, kept.variables, t, shape)
     fuel: dict[str, np.ndarray] = {}
     for name in network.order:  # the order of Result.fuel_kg
         if name in reducer.fuel:

@@ -33,6 +33,7 @@ from powergraph.nodes.base import (
     Flow,
     SolveContext,
     as_array,
+    flow_model,
     product,
     register,
     voltage_of,
@@ -434,6 +435,11 @@ class Fmu(ElectricalConsumer):
     type_name = "fmu"
     Params = FmuParams
     params: FmuParams
+    flow_variable = "current_A"
+    default_uncertainty = flow_model(0.1)
+    uncertainty_reference = (
+        "engineering estimate: an imported model of unknown fidelity, +/-20 % (2 sigma) on its "
+        "current; no offset (its output may switch off)")
 
     def history(self, ctx: SolveContext) -> np.ndarray:
         """The FMU's demand output on the grid (computed once per grid and settings)."""

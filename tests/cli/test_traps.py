@@ -187,7 +187,11 @@ def test_window_problems_located_at_the_option(write):
 
 
 def test_uncertain_flag_without_a_model_refused(write):
-    code, _, err = run("montecarlo", write(BASIC), "--samples", "3", "--seed", "1", "--uncertain")
+    # every consumer class has a default model (issue 12): only switched off is there none
+    text = BASIC.replace("profile: {power_W: 1000}}",
+                         "profile: {power_W: 1000}, uncertainty: {enabled: false}}")
+    assert text != BASIC
+    code, _, err = run("montecarlo", write(text), "--samples", "3", "--seed", "1", "--uncertain")
     (line,) = lines(err)
     assert code == 1 and line.startswith("--uncertain:1:1: error: --uncertain: ")
     assert "nominal run" in line
@@ -200,15 +204,16 @@ def test_montecarlo_on_a_nominal_file_warns_at_the_switch():
 
 
 def test_saltelli_rounding_warned():
-    code, _, err = run("montecarlo", DEMO, "--samples", "10", "--seed", "1", "--uncertain",
+    # d = 3 (the aileron's alpha and delta, the generator preset's loss factor): N·(d + 2) = 2·5
+    code, _, err = run("montecarlo", DEMO, "--samples", "12", "--seed", "1", "--uncertain",
                        "--sampler", "saltelli", "--level", "0.5", "--json")
     (line,) = lines(err)
     assert code == 0 and line.startswith("--samples:1:1: warning: --samples: ")
-    assert "8 instead of 10" in line  # d = 2: N·(d + 2) = 2·4
-    with pytest.warns(pg.PowergraphWarning, match="8 instead of 10"):
-        mc = pg.monte_carlo(pg.load(DEMO), samples=10, seed=1, sampler="saltelli", uncertain=True)
-    assert mc.samples == 8
-    code, _, err = run("montecarlo", DEMO, "--samples", "8", "--seed", "1", "--uncertain",
+    assert "10 instead of 12" in line
+    with pytest.warns(pg.PowergraphWarning, match="10 instead of 12"):
+        mc = pg.monte_carlo(pg.load(DEMO), samples=12, seed=1, sampler="saltelli", uncertain=True)
+    assert mc.samples == 10
+    code, _, err = run("montecarlo", DEMO, "--samples", "10", "--seed", "1", "--uncertain",
                        "--sampler", "saltelli", "--level", "0.5", "--json")
     assert code == 0 and err == ""
 
@@ -351,7 +356,9 @@ def test_set_breaking_a_check_on_its_parent_located_at_set(write):
 
 def test_report_uncertain_without_a_model_refused(write, tmp_path):
     pytest.importorskip("matplotlib")
-    code, _, err = run("report", write(BASIC), "-o", tmp_path / "r.html", "--samples", "2",
+    text = BASIC.replace("profile: {power_W: 1000}}",
+                         "profile: {power_W: 1000}, uncertainty: {enabled: false}}")
+    code, _, err = run("report", write(text), "-o", tmp_path / "r.html", "--samples", "2",
                        "--uncertain")
     assert code == 1 and err.startswith("--uncertain:1:1: error: --uncertain: ")
     assert not (tmp_path / "r.html").exists()
