@@ -86,7 +86,7 @@ def main() -> None:
         lo, hi = np.percentile(r["fuel"], [2.5, 97.5])
         ax.axvspan(lo, hi, color="tab:orange", alpha=0.15, label="95 %")
         ax.set_title(label)
-        ax.set_xlabel("offtake fuel, kg")
+        ax.set_xlabel("systems fuel (all causes), kg")
         ax.legend(fontsize=8)
     axes[0].set_ylabel(f"samples (of {args.samples})")
     fig.savefig(images / "montecarlo_fuel.png", dpi=110)
@@ -105,7 +105,7 @@ def main() -> None:
     axes[-1].set_xlabel("time, h")
     fig.savefig(images / "montecarlo_offtake_band.png", dpi=110)
 
-    print("| aircraft | parameters | offtake fuel mean ± std, kg | 95 % interval, kg | "
+    print("| aircraft | parameters | fuel mean ± std, kg | 95 % interval, kg | "
           "nominal, kg | total peak mean ± std, kW | 95 % interval, kW | nominal, kW |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for label, r in results.items():

@@ -80,7 +80,7 @@ class EcsCompressor(ElectricalConsumer):
     Params = EcsCompressorParams
     params: EcsCompressorParams
     flow_variable = "current_A"
-    affine_in_flow = True  # P = effort·(α·I + ΔI): one model evaluation per run
+    # not affine_in_flow: it reports ram_drag_N (a fuel penalty), which a sample block needs
     default_uncertainty = flow_model(0.04)
     uncertainty_reference = (
         "engineering estimate: compressor map and motor-drive efficiency scatter of about 2 "

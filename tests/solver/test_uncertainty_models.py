@@ -139,8 +139,16 @@ def test_loss_factor_scales_the_losses_exactly(write):
         assert np.max(np.abs(result.energy_balance_W())) < 1e-6
 
 
-def test_aircraft_monte_carlo_has_a_spread():
-    arch = pg.load(ROOT / "architectures" / "a320_conventional.yaml")
+@pytest.mark.parametrize("name", ["a320_conventional", "more_electric"])
+def test_aircraft_monte_carlo_has_a_spread(name):
+    from powergraph.analysis import montecarlo as mc_module
+
+    arch = pg.load(ROOT / "architectures" / f"{name}.yaml")
+    plan = dict(samples=2, seed=1, chunk_size=2, uncertain=True)
+    ref = mc_module.run(arch, mc_module.Plan(reference=True, **plan), progress=False)
+    fast = mc_module.run(arch, mc_module.Plan(**plan), progress=False)
+    for key, value in ref.fuel_kg.items():  # every cause, ram drag and mass included
+        np.testing.assert_allclose(fast.fuel_kg[key], value, rtol=1e-9, err_msg=key)
     mc = pg.monte_carlo(arch, samples=6, seed=1, uncertain=True, bands=None)
     fuel = mc.fuel_kg()
     assert np.std(fuel) > 0.1
