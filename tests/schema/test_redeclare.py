@@ -53,7 +53,8 @@ def test_extends_swap_with_its_own_profile_replaces_it_whole(write):
     new = pg.load(child).nodes["aileron"]
     assert new.profile.hinge_moment_Nm == 10  # not merged into the CSV signal
     assert new.profile.position_rad.sine.frequency_Hz == 0.5
-    assert new.uncertainty is None
+    # the base's block is dropped; what remains is the new preset's own model (issue 12)
+    assert new.uncertainty is not None and new.uncertainty.alpha.std == 0.02
     assert new.feeders == "bus"  # from: still kept
 
 
