@@ -16,6 +16,7 @@ import hashlib
 import json
 import multiprocessing
 import os
+import socket
 import sys
 import time
 import uuid
@@ -23,18 +24,22 @@ from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 
 from powergraph.analysis.criteria import CRITERIA, node_criteria
-from powergraph.errors import PowergraphError, SolverError
-from powergraph.nodes.base import SolveContext
+from powergraph.errors import ModelError, PowergraphError, SolverError
+from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
-from powergraph.solver.solve import Network, solve_network
+from powergraph.solver.solve import RATIO_TOLERANCE, Network, solve_network
 
-TARGET_CHUNK_ELEMENTS = 1 << 17  # samples × points per array: keeps a chunk's arrays in cache
+# samples × points per array of a chunk (8 MiB): enough samples per chunk that the per-node
+# Python work is shared by many, few enough that a chunk's live arrays stay a few hundred MB
+TARGET_CHUNK_ELEMENTS = 1 << 20
 
 
 @dataclass(frozen=True)
@@ -48,6 +53,7 @@ class Plan:
     chunk_size: int = 32
     band_nodes: tuple[str, ...] = ()
     uncertain: bool = True
+    reference: bool = False  # the reference path: a whole solve per chunk (see run_chunk)
     token: str = field(default_factory=lambda: uuid.uuid4().hex)  # worker-side cache key
 
     @property
@@ -65,7 +71,7 @@ CAUSE_PREFIX = "cause:"
 
 
 def default_chunk_size(points: int) -> int:
-    """Samples per chunk for a grid of ``points``: about 10⁵ elements per array, 1 to 256."""
+    """Samples per chunk for a grid of ``points``: about 10⁶ elements per array, 1 to 256."""
     return int(np.clip(TARGET_CHUNK_ELEMENTS // max(points, 1), 1, 256))
 
 
@@ -81,6 +87,9 @@ class Chunk:
     fuel_kg: dict[str, np.ndarray]  # engine (and "total"), CAUSE_PREFIX + cause → (S,)
     exceeded: dict[str, np.ndarray]  # rated node → (S,) bool
     bands: dict[str, np.ndarray]  # node → (S, points) float32
+    elapsed_s: float = 0.0  # wall time of the chunk where it ran (not saved)
+    cpu_s: float = 0.0  # CPU time of the process that ran it, for the chunk (not saved)
+    worker: str = ""  # host:pid of the process that ran it (not saved)
 
     def save(self, path: Path) -> None:
         arrays: dict[str, np.ndarray] = {"values": self.values,
@@ -118,35 +127,83 @@ class Chunk:
 # ----------------------------------------------------------------------------- one chunk
 
 
-_WORKER: dict[str, Any] = {}  # per-process cache: plan token → (network, signals, parameters)
+_WORKER: dict[str, Any] = {}  # per-process cache: plan token → _Prepared
 _WORKER_ARCH: dict[str, ArchitectureBase] = {}  # the architecture a worker process was started with
 
 
-def _prepared(arch: ArchitectureBase, plan: Plan) -> tuple[Network, dict[Any, Any], list[Parameter]]:
+@dataclass
+class _Prepared:
+    """What every chunk of a run shares in one process: the network, the signal values, the
+    parameters and, for the affine path, the flight conditions, the efforts of the forward pass,
+    the affine consumers' basis histories and their criteria."""
+
+    network: Network
+    signals: dict[Any, Any]
+    parameters: list[Parameter]
+    ambient: Any = None
+    received: Any = None
+    models: dict[str, Any] = field(default_factory=dict)
+    basis_criteria: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+
+
+def _prepared(arch: ArchitectureBase, plan: Plan) -> _Prepared:
     cached = _WORKER.get(plan.token)
     if cached is None:
         _WORKER.clear()
         parameters = uncertain_parameters(arch) if plan.uncertain else []
-        cached = (Network(arch), {}, parameters)
+        cached = _Prepared(Network(arch), {}, parameters)
         _WORKER[plan.token] = cached
     return cached
 
 
-def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
-    """Solve samples of chunk ``index`` at once and reduce them to criteria (a pure function)."""
-    network, signals, parameters = _prepared(arch, plan)
-    start, stop = plan.bounds(index)
+def _context(arch: ArchitectureBase, plan: Plan, prep: _Prepared, start: int,
+             stop: int) -> tuple[SolveContext, np.ndarray]:
+    """The chunk's solve context with each parameter's values set, and those values."""
     size = stop - start
-    values = sample_values(parameters, plan.sampler, plan.seed, plan.samples, start, stop)
-    time_s = arch.time.grid()
-    ctx = SolveContext(time_s, (size,), signal_cache=signals, mission=arch.mission)
+    values = sample_values(prep.parameters, plan.sampler, plan.seed, plan.samples, start, stop)
+    ctx = SolveContext(arch.time.grid(), (size,), signal_cache=prep.signals, mission=arch.mission)
     alphas: dict[str, np.ndarray] = {}
     deltas: dict[str, np.ndarray] = {}
-    for j, p in enumerate(parameters):
-        (alphas if p.kind == "alpha" else deltas)[p.node] = values[:, j:j + 1]
+    for j, p in enumerate(prep.parameters):
+        if p.kind == "loss":
+            ctx.set_loss_uncertainty(p.node, values[:, j:j + 1])
+        else:
+            (alphas if p.kind == "alpha" else deltas)[p.node] = values[:, j:j + 1]
     for consumer in sorted(set(alphas) | set(deltas)):
         ctx.set_flow_uncertainty(consumer, alphas.get(consumer, np.ones((size, 1))),
                                  deltas.get(consumer, np.zeros((size, 1))))
+    return ctx, values
+
+
+def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
+    """Solve samples of chunk ``index`` at once and reduce them to criteria (a pure function).
+
+    ``plan.reference`` selects the reference path (a whole solve of the chunk, then the criteria
+    of every node); otherwise the affine path (:mod:`powergraph.solver.affine`): each affine
+    consumer's model evaluated once per run, nodes reduced to criteria as the backward pass
+    reaches them. Both give the same numbers to round-off; each gives the same numbers whatever
+    the chunking, worker count or scheduler.
+    """
+    started, cpu = time.perf_counter(), time.process_time()
+    prep = _prepared(arch, plan)
+    start, stop = plan.bounds(index)
+    ctx, values = _context(arch, plan, prep, start, stop)
+    if plan.reference:
+        chunk = _reference_chunk(arch, plan, prep, ctx, index, values)
+    else:
+        chunk = _affine_chunk(plan, prep, ctx, index, values)
+    chunk.elapsed_s = time.perf_counter() - started
+    chunk.cpu_s = time.process_time() - cpu
+    chunk.worker = f"{socket.gethostname()}:{os.getpid()}"
+    return chunk
+
+
+def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: SolveContext,
+                     index: int, values: np.ndarray) -> Chunk:
+    start, stop = plan.bounds(index)
+    size = stop - start
+    time_s = ctx.time_s
+    network = prep.network
     result = solve_network(network, ctx)
     shape = (size, time_s.size)
     criteria = {}
@@ -165,6 +222,147 @@ def run_chunk(arch: ArchitectureBase, plan: Plan, index: int) -> Chunk:
     bands = {name: np.broadcast_to(result.power(name), shape).astype(np.float32)
              for name in plan.band_nodes}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, bands)
+
+
+class _Reducer:
+    """The sink of an affine backward pass: each node's criteria, fuel, rating and band, taken
+    as the pass reaches it (its histories are then freed)."""
+
+    def __init__(self, plan: Plan, prep: _Prepared, ctx: SolveContext):
+        self.plan, self.prep, self.ctx = plan, prep, ctx
+        self.criteria: dict[str, dict[str, np.ndarray]] = {}
+        self.fuel: dict[str, np.ndarray] = {}
+        self.causes: dict[str, dict[str, Any]] = {}
+        self.kept: dict[str, Any] = {}  # engines and ram-drag reporters: type, variables
+        self.exceeded: dict[str, np.ndarray] = {}
+        self.bands: dict[str, np.ndarray] = {}
+
+    def __call__(self, name: str, flow: Flow, output: np.ndarray) -> None:
+        from powergraph.solver.affine import Affine, materialised
+
+        plan, ctx = self.plan, self.ctx
+        node = self.prep.network.nodes[name]
+        t = ctx.time_s
+        size = ctx.sample_shape[0]
+        shape = ctx.shape
+        power: Any = (flow.variables[node.power_variable] if node.power_variable is not None
+                      else flow.input_W)
+        table: dict[str, Any] | None = None
+        if isinstance(power, Affine):
+            single = power.single() if name not in plan.band_nodes else None
+            if single is not None:
+                alpha, basis, offset = single
+                base = self.prep.basis_criteria.get(name)
+                if base is None:
+                    base = self.prep.basis_criteria[name] = node_criteria(t, basis, plan.window_s)
+                duration = t[-1] - t[0]
+                table = {k: alpha * base[k] + (offset * duration if k == "energy_J" else offset)
+                         for k in CRITERIA}
+            else:
+                power = power.materialise()
+        if table is None:
+            power = np.broadcast_to(power, shape)
+            table = node_criteria(t, power, plan.window_s)
+        self.criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
+        if (node.role == "source" and "fuel_kg_per_s" in flow.variables) \
+                or "ram_drag_N" in flow.variables:  # the fuel once the pass is over
+            self.kept[name] = SimpleNamespace(type=node.type_name, role=node.role,
+                                              variables=flow.variables)
+        rating = node.rating_W()
+        if rating is not None:
+            out = np.broadcast_to(materialised(output), shape)
+            self.exceeded[name] = np.asarray((out > rating).any(axis=-1))
+        if name in plan.band_nodes:
+            self.bands[name] = np.broadcast_to(materialised(power), shape).astype(np.float32)
+
+
+def _causes(name: str, type_name: str, variables: Any, t: np.ndarray,
+            shape: tuple[int, ...]) -> dict[str, Any]:
+    """An engine's (or APU's) fuel by cause over the flight, as Result.fuel_penalty_by_engine
+    computes it from the same variables."""
+    from powergraph.solver.penalties import CAUSES, cause_flows
+
+    view = SimpleNamespace(nodes={name: SimpleNamespace(type=type_name, variables=variables)})
+    flows = cause_flows(view, name)  # type: ignore[arg-type]
+    table: dict[str, Any] = {
+        c: np.trapezoid(np.broadcast_to(np.asarray(flows[c], dtype=float), shape), t, axis=-1)
+        if c in flows else 0.0 for c in CAUSES}
+    table["total"] = sum((np.asarray(v) for v in table.values()), np.asarray(0.0))
+    return table
+
+
+def _nominal_efforts(network: Any, ctx: SolveContext, prep: _Prepared) -> dict[str, Any]:
+    """The efforts every node receives, for the affine path: the forward pass's, and where the
+    network has cables, the voltages solved for the nominal run (each sample's own voltages are
+    not re-solved: the sweeps would need every node's flow, which the affine pass does not keep;
+    the difference is of second order in the drops, ~1e-7 relative on the shipped aircraft's fuel,
+    and the reference path, ``Plan(reference=True)``, solves them per sample)."""
+    received = network.efforts(ctx)
+    if network.voltage_plan is None:
+        return received
+    from powergraph.solver.voltages import solve_voltages
+
+    nominal = SolveContext(ctx.time_s, signal_cache=prep.signals, mission=network.arch.mission)
+    nominal._ambient = prep.ambient
+    received = network.efforts(nominal)
+    first = network.backward(nominal, received, {}, first_pass=True)
+    solve_voltages(network, nominal, network.voltage_plan, received, network.imposed, first)
+    return received
+
+
+def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
+                  values: np.ndarray) -> Chunk:
+    start, stop = plan.bounds(index)
+    size = stop - start
+    network = prep.network
+    keep_freed_memory()
+    with np.errstate(all="ignore"):
+        if prep.ambient is None:
+            prep.ambient = ctx.ambient()
+        ctx._ambient = prep.ambient
+        network.evaluate_shares(ctx)
+        if prep.received is None:
+            prep.received = _nominal_efforts(network, ctx, prep)
+        reducer = _Reducer(plan, prep, ctx)
+        first = network.backward(ctx, prep.received, {}, True, sink=reducer, models=prep.models)
+        limits = {name: flow.supply_ratio for name, flow in first.flows.items()
+                  if flow.supply_ratio is not None and network.nodes[name].role == "source"
+                  and np.any(flow.supply_ratio < 1.0 - RATIO_TOLERANCE)}
+        if limits:  # a dynamic source at its limit: the final pass with its delivery fixed
+            reducer = _Reducer(plan, prep, ctx)
+            network.backward(ctx, prep.received, limits, False, sink=reducer, models=prep.models)
+    # the drag and mass penalties on the engines' fuel flows, as solve_network adds them
+    from powergraph.solver.penalties import apply_fuel_penalties
+
+    view = SimpleNamespace(nodes={n: reducer.kept[n] for n in network.order if n in reducer.kept},
+                           notes=[], system_mass_kg=0.0)
+    apply_fuel_penalties(network, ctx, view)  # type: ignore[arg-type]
+    t, shape = ctx.time_s, ctx.shape
+    for name, kept in view.nodes.items():
+        if kept.role != "source" or "fuel_kg_per_s" not in kept.variables:
+            continue
+        rate = np.broadcast_to(np.asarray(kept.variables["fuel_kg_per_s"]), shape)
+        burnt = np.trapezoid(rate, t, axis=-1)
+        if not all_finite(burnt):
+            raise ModelError("the fuel burnt by this engine overflows: check its fuel "
+                             "sensitivities", ("nodes", name))
+        reducer.fuel[name] = burnt
+        reducer.causes[name] = _causes(name, kept.type, kept.variables, t, shape)
+    fuel: dict[str, np.ndarray] = {}
+    for name in network.order:  # the order of Result.fuel_kg
+        if name in reducer.fuel:
+            fuel[name] = reducer.fuel[name]
+    total = sum((np.asarray(v) for v in fuel.values()), np.asarray(0.0))
+    fuel["total"] = np.broadcast_to(total, (size,)).copy()
+    from powergraph.solver.penalties import CAUSES
+
+    engines = [reducer.causes[name] for name in network.order if name in reducer.causes]
+    for cause in (*CAUSES, "total"):  # as Result.fuel_penalty_kg sums them
+        value = sum((np.asarray(table[cause]) for table in engines), np.asarray(0.0))
+        fuel[f"{CAUSE_PREFIX}{cause}"] = np.broadcast_to(value, (size,)).copy()
+    criteria = {name: reducer.criteria[name] for name in network.order}
+    exceeded = {name: reducer.exceeded[name] for name in network.nodes if name in reducer.exceeded}
+    return Chunk(index, start, stop, values, criteria, fuel, exceeded, reducer.bands)
 
 
 # ----------------------------------------------------------------------------- executors

@@ -33,6 +33,7 @@ from powergraph.nodes.limits import LimitCheck, rating_check
 from powergraph.nodes.losses import efficiency_map_checks
 from powergraph.nodes.signals import SignalValue, evaluate
 from powergraph.schema.nodes import NodeParams, register_params
+from powergraph.schema.uncertainty import Uncertainty
 
 Array = np.ndarray
 Effort = dict[str, Array]  # e.g. {"voltage_V": ...} or {"speed_rad_per_s": ...}
@@ -181,6 +182,7 @@ class SolveContext:
         self.shape = (*sample_shape, time_s.size)
         self.zero: Array = np.broadcast_to(0.0, self.shape)  # read-only: most losses, surpluses
         self._flow_scales: dict[str, tuple[Array, Array]] = {}
+        self._loss_factors: dict[str, Array] = {}
         # Signals are deterministic: Monte Carlo chunks of one run share their evaluations.
         # A single solve may rather not keep them (keep_signals=False): a node's profiles are
         # then freed once it is evaluated and their memory serves the next node.
@@ -252,6 +254,24 @@ class SolveContext:
         alpha, delta = scale
         return alpha * flow + delta
 
+    def set_loss_uncertainty(self, node: str, factor: Array) -> None:
+        """Per-sample factor λ on a converter's losses, shaped ``(*sample_shape, 1)``."""
+        self._loss_factors[node] = factor
+
+    def loss_factor(self, node: str) -> Array | None:
+        """λ of a converter with loss uncertainty, or None."""
+        return self._loss_factors.get(node)
+
+
+def flow_model(alpha_std: float, delta_std: float = 0.0) -> Uncertainty:
+    """A consumer class's default uncertainty: α ~ N(1, alpha_std²) and, when ``delta_std`` > 0,
+    ΔI ~ N(0, delta_std²) in the flow variable's unit (both centred: the nominal model is the
+    best estimate, the spread says how far it may be off)."""
+    from powergraph.schema.uncertainty import Normal
+
+    delta = Normal(dist="normal", mean=0.0, std=delta_std) if delta_std > 0 else None
+    return Uncertainty(alpha=Normal(dist="normal", mean=1.0, std=alpha_std), delta=delta)
+
 
 class Node:
     """Base of every node type."""
@@ -266,6 +286,15 @@ class Node:
     # The variable that is "the power of the node" when it is neither the power drawn nor, for a
     # source, all it delivers (engines and APUs use none: their power is shaft + bleed).
     power_variable: ClassVar[str | None] = None
+    # Consumers: the uncertainty model of the class, used where neither the preset nor the
+    # instance gives an ``uncertainty:`` block (α on the flow variable, ΔI in its unit), and
+    # why (shown by the docs; see docs/uncertainty.md).
+    default_uncertainty: ClassVar[Uncertainty | None] = None
+    uncertainty_reference: ClassVar[str] = ""
+    flow_variable: ClassVar[str] = ""  # the variable uncertainty acts on, with its unit
+    # Whether the power drawn is affine in the uncertain flow (P = effort·I'): a Monte Carlo run
+    # then evaluates the model once and forms each sample's power as α·P_α + ΔI·P_Δ + P_0.
+    affine_in_flow: ClassVar[bool] = False
     # Whether the effort it imposes depends on its own flow (a cable's voltage drop): the
     # network's voltages are then solved (powergraph.solver.voltages), with the two methods below.
     drops_voltage: ClassVar[bool] = False
