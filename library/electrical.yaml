@@ -15,6 +15,7 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.55, 0.7, 0.78, 0.8, 0.8]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "A320 family type training material: IDGs 90 kVA each (shared/REFERENCES.md)"
@@ -27,6 +28,10 @@ presets:
       efficiency: >
         Engineering estimate, not a published map: constant-speed drive plus wound-field
         generator, efficiency falling at part load from no-load losses.
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %); the map itself is an estimate
   dc_generator_270v:
     type: generator
     mass_kg: 30.0
@@ -35,11 +40,16 @@ presets:
     voltage_V: 270
     rating_W: 40000
     efficiency: 0.9
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       mass_kg: "mass model 'generator' of library/mass_models.yaml at the rating: 18 kg + 0.30 kg/kW (engineering estimate, ±30 %)"
       voltage_V: 787 distribution includes +/-270 VDC (Sinnett 2007; shared/REFERENCES.md)
       rating_W: engineering estimate for a demonstrator channel
       efficiency: engineering estimate (generator and rectifier)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   tru_200a:
     type: converter
     mass_kg: 7.1
@@ -50,6 +60,7 @@ presets:
     rating_W: 5600
     losses: {fixed_W: 150, proportional: 0.08}
     input_power_factor: 0.95
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       input_power_factor: >
         engineering estimate: a 6- or 12-pulse transformer-rectifier draws about 0.95 lagging at
@@ -58,6 +69,9 @@ presets:
       rating_W: A320 family type training material, three TRs of 200 A (shared/REFERENCES.md); 28 V x 200 A
       losses: engineering estimate (no-load magnetising loss and rectifier conduction loss)
       voltage_V: "A320 family type training material, 115/200 VAC 400 Hz and 28 VDC networks (shared/REFERENCES.md)"
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   dc_bus:
     type: bus
     description: DC distribution bus, lossless (cables modelled separately)
@@ -78,6 +92,7 @@ presets:
       map:
         load_fraction: [0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.65, 0.78, 0.85, 0.87, 0.87]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md)"
@@ -88,6 +103,10 @@ presets:
         A320 family type training material: APU generator 90 kVA (shared/REFERENCES.md); taken
         as 90 kW at unity power factor.
       efficiency: engineering estimate (wound-field synchronous generator without a CSD)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   emergency_generator_5kva:
     type: generator
     mass_kg: 19.5
@@ -102,6 +121,7 @@ presets:
     rating_VA: 5000
     ratings: [{power_VA: 5000}, {power_VA: 7500, duration_s: 300}, {power_VA: 10000, duration_s: 5}]
     efficiency: 0.85
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md)"
@@ -112,6 +132,10 @@ presets:
         A320 family type training material: emergency generator 5 kVA (shared/REFERENCES.md);
         taken as 5 kW at unity power factor.
       efficiency: engineering estimate (generator only; the hydraulic motor is not included)
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   vfsg_250kva:
     type: generator
     mass_kg: 93.0
@@ -130,6 +154,7 @@ presets:
       map:
         load_fraction: [0.05, 0.1, 0.25, 0.5, 0.75, 1.0]
         efficiency: [0.62, 0.75, 0.86, 0.91, 0.92, 0.92]
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       ratings: "continuous; 150 % for 5 min and 200 % for 5 s, typical aircraft generator overload ratings (shared/REFERENCES.md, Electrical ratings and power quality)"
       rating_VA: "787 two 250 kVA starter-generators per engine (Sinnett 2007; shared/REFERENCES.md)"
@@ -146,6 +171,10 @@ presets:
         extends the map below 10 % load, where the generators of architectures/more_electric.yaml
         run in part of the flight: loss = a + b*P_out fitted through the 10 % and 25 % points
         (a = 2.84 % of rating no-load loss, b = 4.9 %), eta = x / (x + a + b x) = 0.62 at x = 0.05.
+      uncertainty: >
+        engineering estimate: a generator's efficiency is known to about +/-1.5 points (2
+        sigma) around 0.8-0.9 from data sheets and test, i.e. +/-20 % on its losses (sigma
+        10 %)
   # ------------------------------------------------------------------ converters (more types)
   atru_787:
     type: converter
@@ -159,6 +188,7 @@ presets:
     voltage_V: 540
     rating_W: 150000
     losses: {fixed_W: 1000, proportional: 0.025}
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       mass_kg: "mass model 'converter' of library/mass_models.yaml at the rating: 5 kg + 0.37 kg/kW (engineering estimate, ±35 %)"
       input: 787 235 VAC generation (Sinnett 2007; shared/REFERENCES.md)
@@ -167,6 +197,9 @@ presets:
         540 V is the pole-to-pole voltage of the +/-270 VDC link.
       rating_W: engineering estimate (sized for one cabin-air compressor pair or starting)
       losses: engineering estimate (18-pulse autotransformer rectifier, ~97 % at rated power)
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   static_inverter_1kva:
     type: converter
     mass_kg: 5.4
@@ -179,6 +212,7 @@ presets:
     rating_W: 1000
     rating_VA: 1000
     efficiency: 0.85
+    uncertainty: {loss: {dist: truncnormal, mean: 1.0, std: 0.1, low: 0.5, high: 1.5}}
     references:
       phases: A320 static inverter, single-phase 115 VAC (shared/REFERENCES.md)
       rating_VA: "A320 family type training material: static inverter 1 kVA (shared/REFERENCES.md)"
@@ -189,6 +223,9 @@ presets:
       voltage_V: A320 family type training material (115 VAC 400 Hz; shared/REFERENCES.md)
       frequency_Hz: A320 family type training material (115 VAC 400 Hz; shared/REFERENCES.md)
       efficiency: engineering estimate
+      uncertainty: >
+        engineering estimate: converter data sheets give the efficiency to about +/-1 point
+        (2 sigma) around 0.9, i.e. +/-20 % on its losses (sigma 10 %)
   # ------------------------------------------------------------------ distribution
   ac_feeder_cable_awg0:
     type: cable
