@@ -10,6 +10,7 @@ is then run a second time with its delivery fixed.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -28,6 +29,7 @@ from powergraph.nodes.base import (
 )
 from powergraph.nodes.limits import LimitCheck
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.affine import Affine, consumer_power
 from powergraph.solver.graph import build_graph, make_nodes
 from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.penalties import apply_fuel_penalties
@@ -40,6 +42,7 @@ if TYPE_CHECKING:
     import networkx as nx
 
 Array = np.ndarray
+Sink = Callable[[str, Flow, Array], None]
 RATIO_TOLERANCE = 1e-12
 SHARE_TOLERANCE = 1e-6
 UNSERVED_TOLERANCE_W = 1e-9  # unserved power below it is round-off
@@ -137,11 +140,17 @@ class Network:
 
     def backward(self, ctx: SolveContext, received: dict[str, Effort],
                  limits: dict[str, Array], first_pass: bool, previous: _Pass | None = None,
-                 only: set[str] | None = None, same_inputs: bool = False) -> _Pass:
-        """The backward pass; with ``previous`` and ``only``, the nodes not in ``only`` keep
-        their flows of ``previous`` (their inputs did not change), and with ``same_inputs``
-        so do those of ``only`` whose consumers draw exactly what they drew in ``previous``
-        (their received efforts being those of ``previous``)."""
+                 only: set[str] | None = None, same_inputs: bool = False,
+                 sink: Sink | None = None, models: dict[str, Any] | None = None) -> _Pass:
+        """One backward pass.
+
+        With ``previous`` and ``only`` (the voltage sweeps), the nodes not in ``only`` keep
+        their flows of ``previous`` (their inputs did not change), and with ``same_inputs`` so
+        do those of ``only`` whose consumers draw exactly what they drew in ``previous`` (their
+        received efforts being those of ``previous``). With ``sink`` (Monte Carlo chunks), each
+        node's flow is handed to ``sink(name, flow, output)`` and not kept, and affine consumers
+        (``affine_in_flow``) are evaluated once per run (their basis kept in ``models``): see
+        :mod:`powergraph.solver.affine`."""
         out = _Pass()
         for name in self.backward_order:
             node = self.nodes[name]
@@ -149,6 +158,12 @@ class Network:
                 self._keep(name, previous, only, out)
                 continue
             outputs = out.draws.pop(name, {})
+            affine = out.affine.pop(name, None)
+            if affine:  # the affine consumers' draws, formed once here and added to the others
+                for domain, form in affine.items():
+                    rest = outputs.get(domain)
+                    outputs[domain] = (form.materialise() if rest is None
+                                       else np.add(form.materialise(), rest))
             if same_inputs and _same_draws(previous, out, name, outputs):  # type: ignore[arg-type]
                 self._keep(name, previous, only, out)
                 continue
@@ -157,7 +172,9 @@ class Network:
             output_var = out.q_draws.pop(name, 0.0)
             flow: Flow
             try:
-                if node.uses_reactive:
+                if sink is not None and models is not None and node.affine_in_flow:
+                    flow = Flow(consumer_power(node, ctx, received[name], models))  # type: ignore[arg-type]
+                elif node.uses_reactive:
                     flow = node.backward_ac(ctx, output, output_var, received[name])
                 elif node.dynamic:
                     flow = node.integrate(  # type: ignore[attr-defined]
@@ -166,21 +183,30 @@ class Network:
                     flow = node.backward_domains(ctx, outputs, output, received[name])
             except ValueError as exc:  # a law refusing its inputs: say which node
                 raise ModelError(str(exc), node.loc) from exc
+            factor = ctx.loss_factor(name)
+            if factor is not None:
+                flow = _scaled_losses(flow, factor)
             # consumers come first: the first node found not finite is where it starts
-            if not all_finite(flow.input_W):
+            if not (flow.input_W.finite() if isinstance(flow.input_W, Affine)
+                    else all_finite(flow.input_W)):
                 raise ModelError("the power of this node is not finite (an overflow: check its "
                                  "numbers and those of its consumers)", node.loc)
-            out.flows[name] = flow
-            out.outputs[name] = output
+            if sink is None:
+                out.flows[name] = flow
+                out.outputs[name] = output
+            else:
+                sink(name, flow, output)
+                out.flows[name] = Flow(ctx.zero, supply_ratio=flow.supply_ratio)
             unserved = flow.unserved_W
             if not (isinstance(unserved, float) and unserved == 0.0) and np.any(unserved != 0):
                 out.unserved[name] = np.broadcast_to(unserved, ctx.shape)
             self._split(name, flow.input_W, limits, out)
             for feeder in self.feeders[name]:  # into the feeders' running sums, while hot
-                out.draw(feeder, self.edge_domain[(feeder, name)], out.edges[(feeder, name)])
+                edge = out.edges.pop((feeder, name)) if sink else out.edges[(feeder, name)]
+                out.draw(feeder, self.edge_domain[(feeder, name)], edge)
             out.q_out[name] = output_var
             if name in self.ac_fed:
-                self._split_reactive(name, node.reactive_input(flow, output_var), out)
+                self._split_reactive(name, node.reactive_input(_active(flow), output_var), out)
         return out
 
     def _split_reactive(self, name: str, input_var: Array | float, out: _Pass) -> None:
@@ -224,6 +250,13 @@ class Network:
         if not shares:
             return
         limited = [f for f in shares if f in limits]
+        if isinstance(input_W, Affine):
+            if not limited:
+                for feeder, share in shares.items():
+                    out.edges[(feeder, name)] = (input_W if isinstance(share, float)
+                                                 and share == 1.0 else input_W.scaled(share))
+                return
+            input_W = input_W.materialise()
         if not limited:
             for feeder, share in shares.items():
                 out.edges[(feeder, name)] = (input_W if isinstance(share, float) and share == 1.0
@@ -262,9 +295,15 @@ class _Pass:
         # per feeder and output domain: the running sum of its consumers' draws so far
         self.draws: dict[str, dict[str, Array]] = {}
         self._owned: set[tuple[str, str]] = set()  # sums that are arrays of their own
+        self.affine: dict[str, dict[str, Affine]] = {}  # per feeder: its affine draws' sum
 
     def draw(self, feeder: str, domain: str, power: Array) -> None:
         """Add a consumer's draw to the feeder's running sum of ``domain``."""
+        if isinstance(power, Affine):  # summed as a form, formed by the feeder
+            forms = self.affine.setdefault(feeder, {})
+            form = forms.get(domain)
+            forms[domain] = power if form is None else form + power
+            return
         sums = self.draws.setdefault(feeder, {})
         total = sums.get(domain)
         if total is None:
@@ -287,6 +326,24 @@ def _same_draws(previous: _Pass, out: _Pass, name: str, outputs: dict[str, Array
 def _same(a: dict[str, Array], b: dict[str, Array]) -> bool:
     """Whether two nodes' draws by domain are the same values."""
     return a.keys() == b.keys() and all(a[k] is b[k] or np.array_equal(a[k], b[k]) for k in a)
+
+
+def _scaled_losses(flow: Flow, factor: Array) -> Flow:
+    """The flow of a converter whose losses are λ times its law's: P_in + (λ − 1)·P_loss (the
+    balance input = output + loss + dissipated keeps holding)."""
+    loss = flow.loss_W
+    extra = (factor - 1.0) * loss
+    return Flow(flow.input_W + extra, loss + extra, flow.dissipated_W, flow.variables,
+                flow.supply_ratio, flow.unserved_W)
+
+
+def _active(flow: Flow) -> Flow:
+    """``flow`` with its input power as an array (an affine Monte Carlo form materialised): what
+    the reactive-power laws take."""
+    if isinstance(flow.input_W, Affine):
+        return Flow(flow.input_W.materialise(), flow.loss_W, flow.dissipated_W, flow.variables,
+                    flow.supply_ratio, flow.unserved_W)
+    return flow
 
 
 def _total(arrays: list[Array], zero: Array) -> Array:
