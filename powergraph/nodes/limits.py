@@ -60,7 +60,7 @@ def format_quantity(value: float, unit: str, digits: int = 3) -> str:
         return f"{value} {unit}".rstrip()
     if unit == "m3/s":
         value, unit = value * 1e3, "L/s"
-    elif unit in PREFIXED_UNITS and value != 0:
+    elif unit in PREFIXED_UNITS and abs(value) >= 1e-300:  # (10**exponent underflows below)
         exponent = math.floor(math.log10(abs(value)))
         if round(abs(value) / 10.0**exponent, digits - 1) >= 10:  # 999.96 rounds to 1000
             exponent += 1

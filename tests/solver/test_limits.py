@@ -360,3 +360,11 @@ def test_precooler_reaching_its_set_point_or_without_flow_is_silent(write):
     # 680 − 0.6·380 = 452 K < 473 K: the set point is reached
     assert solve(write, PRECOOLER.replace("EPS", "0.6").replace("FLOW", "0.5")).violations == []
     assert solve(write, PRECOOLER.replace("EPS", "0.5").replace("FLOW", "0")).violations == []
+
+
+def test_format_quantity_of_a_subnormal_value():
+    """Found by hypothesis: 5e-324 W made 10**exponent underflow to 0 (a division by zero)."""
+    from powergraph.nodes.limits import format_quantity
+
+    assert format_quantity(5e-324, "W") == "4.94e-324 W"
+    assert format_quantity(-5e-324, "W") == "\u22124.94e-324 W"
