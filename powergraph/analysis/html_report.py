@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 from powergraph.analysis.report import column_unit, solve_summary
 from powergraph.errors import ModelError
-from powergraph.schema.architecture import ArchitectureBase
+from powergraph.schema.architecture import FUEL_CAUSES, ArchitectureBase
 from powergraph.solver.result import Result
 
 if TYPE_CHECKING:
@@ -416,7 +416,7 @@ def _comparison(summaries: list[dict[str, Any]], results: list[Result], window_s
             "kg", "lower"),
         *(row(f"&nbsp;&nbsp;of which {c}", [s.get("fuel_penalty_kg", {}).get(c) for s in summaries],
               "kg", "lower")
-          for c in ("shaft", "bleed", "drag", "mass", "apu")
+          for c in FUEL_CAUSES
           if any(c in s.get("fuel_penalty_kg", {}) for s in summaries)),
         *(row(f"fuel of {n}", [s["fuel_kg"].get(n) for s in summaries], "kg", "lower")
           for n in dict.fromkeys(k for s in summaries for k in s["fuel_kg"] if k != "total")),

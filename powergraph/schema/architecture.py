@@ -21,6 +21,9 @@ from powergraph.schema.nodes import PARAM_MODELS, QUALIFIED_NAME_PATTERN, NodePa
 from powergraph.schema.signals import Signal
 
 FORMAT = "powergraph/1"
+FUEL_CAUSES = ("shaft", "bleed", "drag", "mass", "apu")
+"""The causes of extra fuel, in the order of ``fuel_penalty_kg`` (INTERFACE.md); with
+``"total"`` they are the keys of that JSON block."""
 MAX_POINTS = 20_000_000  # ~2 GB per 12 nodes at float64: beyond, use a coarser step
 
 

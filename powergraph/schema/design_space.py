@@ -36,12 +36,13 @@ from typing import Any, Literal
 from pydantic import Field, ValidationError, field_validator, model_validator
 
 from powergraph.errors import InputError, Loc, Problem, SchemaError
+from powergraph.schema.architecture import FUEL_CAUSES
 from powergraph.schema.base import Strict
 from powergraph.schema.hints import did_you_mean
 from powergraph.schema.yamlload import SourceMap, read_yaml
 
 FORMAT = "powergraph-design-space/1"
-FUEL_CAUSES = ("shaft", "bleed", "drag", "mass", "apu", "total")
+OBJECTIVE_CAUSES = (*FUEL_CAUSES, "total")  # the Literal of Objective.fuel_kg, tested equal
 NODE_CRITERIA = ("peak_W", "average_W", "max_W", "min_W", "energy_J")
 
 
@@ -134,7 +135,7 @@ class Objective(Strict):
     def _one_quantity(self) -> Objective:
         given = [k for k in ("fuel_kg", "system_mass_kg", "node") if getattr(self, k) is not None]
         if len(given) != 1:
-            raise ValueError("an objective is one of 'fuel_kg: CAUSE' (" + ", ".join(FUEL_CAUSES)
+            raise ValueError("an objective is one of 'fuel_kg: CAUSE' (" + ", ".join(OBJECTIVE_CAUSES)
                              + "), 'system_mass_kg: true' or 'node: NAME' with 'criterion:' ("
                              + ", ".join(NODE_CRITERIA) + ")")
         if self.node is not None and self.criterion is None:

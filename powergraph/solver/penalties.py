@@ -32,14 +32,14 @@ from powergraph.errors import ModelError
 from powergraph.nodes.base import SolveContext, as_array
 from powergraph.nodes.engine import Engine
 from powergraph.nodes.laws.atmosphere import G0
+from powergraph.schema.architecture import FUEL_CAUSES
 
 if TYPE_CHECKING:
     from powergraph.solver.result import Result
     from powergraph.solver.solve import Network
 
 Array = np.ndarray
-CAUSES = ("shaft", "bleed", "drag", "mass", "apu")
-"""The causes of extra fuel, in the order of ``fuel_penalty_kg``."""
+CAUSES = FUEL_CAUSES  # the causes of extra fuel, in the order of ``fuel_penalty_kg``
 MIN_LIFT_TO_DRAG = 1.0
 """L/D below it counts as on the ground (no mass penalty): a smoothed step from 0 to the
 take-off L/D does not turn into an unbounded thrust m·g/(L/D) on the way."""

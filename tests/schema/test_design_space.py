@@ -91,3 +91,14 @@ def test_objective_node_must_exist(write):
 def test_missing_architecture_file(write):
     (line,) = _errors(write, GOOD.replace("arch.yaml", "nowhere.yaml"))
     assert "architecture file not found" in line and "space.yaml:2:" in line
+
+
+def test_objective_causes_are_the_fuel_causes():
+    """Objective.fuel_kg's Literal spells out the causes of fuel_penalty_kg: they must not drift."""
+    import typing
+
+    from powergraph.schema.design_space import OBJECTIVE_CAUSES, Objective
+
+    literal = next(a for a in typing.get_args(Objective.model_fields["fuel_kg"].annotation)
+                   if a is not type(None))
+    assert typing.get_args(literal) == OBJECTIVE_CAUSES
