@@ -393,10 +393,6 @@ def _voltage(network: Network, ctx: SolveContext, name: str,
 SQRT3 = float(np.sqrt(3.0))
 
 
-def _same_value(value: Array) -> Array:
-    return value
-
-
 def _evaluate_all(functions: dict[str, Any]) -> dict[str, Array]:
     return {k: f() for k, f in functions.items()}
 
@@ -442,9 +438,9 @@ def _result(network: Network, ctx: SolveContext, final: _Pass, first: _Pass,
         variables = flow.variables
         voltage = None if received is None else _voltage(network, ctx, name, received)
         extra = _ac_variables(network, ctx, name, final, received or {})
-        if voltage is not None:
-            extra["voltage_V"] = functools.partial(_same_value, voltage)
-        if extra:
+        if voltage is not None:  # already an array: no need to defer it
+            variables = WithVariables(variables, {"voltage_V": voltage})
+        if extra:  # the AC quantities, formed together on first access
             variables = WithVariables(variables, LazyVariables(
                 list(extra), functools.partial(_evaluate_all, extra)))
         nodes[name] = NodeResult(
