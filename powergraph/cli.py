@@ -851,6 +851,9 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
         if bands is None:
             bands = list(band_nodes) if band_nodes else [
                 n for n, p in arch.nodes.items() if n in _source_names(arch)]
+    from powergraph.analysis.montecarlo import own_process
+
+    own_process()  # this process is the run's own: its chunks keep their memory (--workers 1)
     mc = pg.monte_carlo(arch, samples=samples, seed=seed, workers=workers, scheduler=scheduler,
                         sampler=sampler, window_s=window_s, level=level, bands=bands,
                         chunk_size=chunk_size, checkpoint=f"{out}.parts" if out else None,

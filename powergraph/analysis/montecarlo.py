@@ -383,14 +383,16 @@ _CHUNK_MEMORY: list[bool] = []
 
 
 def keep_chunk_memory() -> bool:
-    """Keep every freed block of a Monte Carlo process for the next chunk (glibc).
+    """Keep every freed block of a Monte Carlo process for the next chunk (glibc), where the
+    allocator tuning is on (:func:`powergraph.solver.memory.keep_freed_memory`: asked for by
+    ``POWERGRAPH_KEEP_FREED_MEMORY=1``, or :func:`own_process` in the processes powergraph
+    starts for a run).
 
     A chunk frees all its (samples × time) arrays at its end: above
     :data:`powergraph.solver.memory.TRIM_THRESHOLD_BYTES` of free memory glibc gives the top of
     the heap back, and the next chunk faults it in again, page by page (18 000 page faults and
     7–20 ms of system time per A320 sample). A Monte Carlo process reaches its peak in its first
-    chunk and stays there: it never trims. ``POWERGRAPH_KEEP_FREED_MEMORY=0`` leaves the
-    allocator alone."""
+    chunk and stays there: it never trims."""
     if _CHUNK_MEMORY:
         return _CHUNK_MEMORY[0]
     done = keep_freed_memory()
@@ -404,6 +406,26 @@ def keep_chunk_memory() -> bool:
                 and mallopt(_M_TOP_PAD, 64 * 1024 * 1024) == 1)
     _CHUNK_MEMORY.append(done)
     return done
+
+
+def declined() -> bool:
+    """Whether ``POWERGRAPH_KEEP_FREED_MEMORY`` is set to 0 (or false, no, off): leave the
+    allocator alone even in powergraph's own Monte Carlo processes."""
+    value = os.environ.get("POWERGRAPH_KEEP_FREED_MEMORY", "").strip().lower()
+    return value in ("0", "false", "no", "off")
+
+
+def own_process() -> bool:
+    """Tune the allocator of a process that runs Monte Carlo chunks for powergraph alone (a
+    worker process of the pool, the ``powergraph montecarlo`` command): keep freed memory for
+    the next chunk (:func:`keep_chunk_memory`), unless :func:`declined`. The library leaves a
+    caller's process alone (the tuning is opt-in there); whether it is now on.
+
+    Without it every chunk faulted its (samples × time) arrays in afresh: about 12 000 page
+    faults per 13-sample A320 chunk, ~8 % of a worker's CPU (system time)."""
+    if not declined() and keep_freed_memory(True) and _CHUNK_MEMORY == [False]:
+        _CHUNK_MEMORY.clear()  # a fork of a process that ran chunks untuned: tune it now
+    return keep_chunk_memory()
 
 
 def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
@@ -464,6 +486,7 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
 
 
 def _init_worker(arch: ArchitectureBase) -> None:
+    own_process()  # a worker process is the run's own: it keeps its chunks' memory
     _WORKER_ARCH["arch"] = arch
 
 
@@ -548,8 +571,10 @@ def _dask(arch: ArchitectureBase, plan: Plan, todo: list[int], scheduler: str,
         # the workers' statistical profiler samples the task thread's stack every 10 ms, with
         # the GIL: off for a local cluster whose tasks are long compiled and numpy passes
         with dask.config.set({"distributed.worker.profile.enabled": False}):
+            # its workers are the run's own processes, as a pool's (own_process)
+            env = {} if declined() else {"POWERGRAPH_KEEP_FREED_MEMORY": "1"}
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
+                                   dashboard_address=None, env=env)
         client = Client(cluster)
     else:
         try:  # fail fast on an address that does not answer (distributed waits 30 s by default)

@@ -235,3 +235,36 @@ def test_affine_path_equals_the_reference_path(write):
         np.testing.assert_array_equal(fast.exceeded[key], value)
     # the spread is real: the sampled consumers move the engine's fuel
     assert np.std(fast.fuel_kg["total"]) > 0
+
+
+def _in_fresh_process(code: str, **env: str) -> str:
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, **env}, check=True, cwd=root)
+    return out.stdout.strip()
+
+
+def test_own_monte_carlo_processes_keep_their_memory_unless_declined():
+    """The processes a run starts (pool workers, the CLI) tune the allocator so that chunks reuse
+    their memory; a library caller's process is left alone; POWERGRAPH_KEEP_FREED_MEMORY=0
+    declines it everywhere."""
+    import platform
+
+    code = ("from powergraph.analysis import montecarlo as mc; from powergraph.solver import "
+            "memory; before = list(memory._state); print(before, mc.own_process(), "
+            "mc.keep_chunk_memory())")
+    glibc = platform.libc_ver()[0] == "glibc"
+    assert _in_fresh_process(code, POWERGRAPH_KEEP_FREED_MEMORY="") == \
+        ("[] True True" if glibc else "[] False False")
+    assert _in_fresh_process(code, POWERGRAPH_KEEP_FREED_MEMORY="0") == "[] False False"
+    library = ("from powergraph.analysis import montecarlo as mc; print(mc.keep_chunk_memory())")
+    assert _in_fresh_process(library, POWERGRAPH_KEEP_FREED_MEMORY="") == "False"
+    # a pool worker's initialiser tunes its process
+    worker = ("from powergraph.analysis import montecarlo as mc; mc._init_worker(None); "
+              "print(mc.keep_chunk_memory())")
+    assert _in_fresh_process(worker, POWERGRAPH_KEEP_FREED_MEMORY="") == str(glibc)
