@@ -39,29 +39,52 @@ def double(target, current, width_now, local):  # pragma: no cover (compiled)
 
 
 @njit(cache=True, nogil=True)
+def tree_bound(top, width):  # pragma: no cover (compiled)
+    # the sliding sum of criteria._sliding_sums computed with every pair sum at its largest,
+    # 2·top: floating-point addition is monotone, so no window sum of points <= top exceeds it
+    current = top + top
+    result = 0.0
+    have, width_now = False, 1
+    while True:
+        if width & width_now:
+            result = result + current if have else current
+            have = True
+        if 2 * width_now > width:
+            break
+        current = current + current
+        width_now *= 2
+    return result
+
+
+@njit(cache=True, nogil=True)
 def window_peaks(rows, width, half_step, peak, high, low, finite):  # pragma: no cover
     # per row, h/2 times the largest sliding sum of `width` pair sums P_k + P_(k+1) by the
     # doubling of criteria._sliding_sums, on blocks of _BLOCK window starts whose three
-    # buffers stay in the first-level cache; the row's extremes in the same pass, and
-    # whether it is finite (else the caller takes numpy's NaN and inf rules)
+    # buffers stay in the first-level cache; the row's extremes, and whether it is finite
+    # (else the caller takes numpy's NaN and inf rules).
+    # Two phases: the extremes of each block's points first; then the blocks' sliding sums,
+    # the block reaching the highest point first, until the largest sum found is at least
+    # what any sum of the remaining blocks can reach (tree_bound of their highest point):
+    # those are not formed. The maximum is exact in any order, so the peak is the one of all
+    # the sums, bitwise.
     count, n = rows.shape
     length = n - 1
     windows = length - width + 1
+    blocks = (windows + _BLOCK - 1) // _BLOCK
     span = _BLOCK + width
     c0, c1, result = np.empty(span), np.empty(span), np.empty(span)
+    tops = np.empty(blocks)  # per block of window starts: the highest point its windows reach
     for r in range(count):
         row = rows[r]
-        m0 = m1 = m2 = m3 = -math.inf
-        h0 = h1 = l0 = l1 = row[0]
+        high_row = low_row = row[0]
         zero = 0.0
-        for start in range(0, windows, _BLOCK):
-            local = min(_BLOCK + width - 1, length - start)
-            left, right = row[start:], row[start + 1:]
-            for j in range(local):
-                c0[j] = left[j] + right[j]
+        for block in range(blocks):
+            start = block * _BLOCK
+            left = row[start:]
             # the extremes of the points this block starts (the last block: all the rest)
-            stop = n - start if start + _BLOCK >= windows else _BLOCK
+            stop = n - start if block == blocks - 1 else _BLOCK
             pairs = stop - stop % 2
+            h0 = h1 = l0 = l1 = left[0]
             for j in range(0, pairs, 2):
                 a, b = left[j], left[j + 1]
                 h0, h1 = max(h0, a), max(h1, b)
@@ -70,6 +93,26 @@ def window_peaks(rows, width, half_step, peak, high, low, finite):  # pragma: no
             for j in range(pairs, stop):
                 h0, l0 = max(h0, left[j]), min(l0, left[j])
                 zero += left[j] * 0.0
+            tops[block] = max(h0, h1)
+            high_row = max(high_row, tops[block])
+            low_row = min(low_row, min(l0, l1))
+        high[r] = high_row
+        low[r] = low_row
+        finite[r] = zero == 0.0
+        if width < _BLOCK:  # a block's windows reach into the next block's points only
+            for block in range(blocks - 1):
+                tops[block] = max(tops[block], tops[block + 1])
+        else:
+            tops[:] = math.inf
+        m0 = m1 = m2 = m3 = -math.inf
+        for block in np.argsort(-tops):
+            if tree_bound(tops[block], width) <= max(max(m0, m1), max(m2, m3)):
+                break  # no sum of this block or the lower ones can be larger
+            start = block * _BLOCK
+            local = min(_BLOCK + width - 1, length - start)
+            left, right = row[start:], row[start + 1:]
+            for j in range(local):
+                c0[j] = left[j] + right[j]
             have, reach, width_now = False, 0, 1
             while True:  # the current sums alternate between c0 and c1
                 if width & width_now:
@@ -96,9 +139,6 @@ def window_peaks(rows, width, half_step, peak, high, low, finite):  # pragma: no
             for j in range(whole, size):
                 m0 = max(m0, result[j])
         peak[r] = max(max(m0, m1), max(m2, m3)) * half_step
-        high[r] = max(h0, h1)
-        low[r] = min(l0, l1)
-        finite[r] = zero == 0.0
     return peak
 
 

@@ -155,3 +155,35 @@ def test_trapezoid_compiled_is_numpy_bitwise(shape):
                                   np.trapezoid(constant, t, axis=-1))
     uneven = np.sort(rng.uniform(0, 100, shape[1]))
     np.testing.assert_array_equal(accel_mc.trapezoid(y, uneven), np.trapezoid(y, uneven, axis=-1))
+
+
+@pytest.mark.parametrize("window", [0.1, 1.0, 3.1, 20.0])
+def test_criteria_compiled_prune_blocks_bitwise(switch, window):
+    """The compiled peak forms the sliding sums of the blocks that can hold the largest one only
+    (a bound from each block's highest point): profiles whose peak is late, at a block's edge,
+    tied with a plateau, negative or a spike shorter than the window give numpy's values."""
+    from powergraph.analysis.criteria import node_criteria
+
+    points = 40_001
+    t = np.arange(points) * 0.1
+    t.flags.writeable = False
+    rng = np.random.default_rng(12)
+    rows = np.empty((8, points))
+    rows[0] = np.where(t < 3000.0, 1e3, 5e4)  # the peak in the last blocks
+    rows[1] = 2e4
+    rows[1, 2048 * 7 - 3: 2048 * 7 + 4] = 9e4  # a spike across a block boundary
+    rows[2] = 3e4  # a plateau whose sums all tie with the bound
+    rows[2, ::5000] = 3e4 + 1e-9
+    rows[3] = -5e4 + rng.standard_normal(points)  # negative power
+    rows[4] = 1e4 + 1e3 * np.sin(t / 7.0)
+    rows[4, -1] = 2e6  # the highest point is the very last one
+    rows[5] = rng.standard_normal(points).cumsum() * 10 + 4e4
+    rows[6] = 0.0
+    rows[6, 123] = 1e5  # a one-point spike (energy over the window)
+    rows[7] = np.abs(rng.standard_normal(points)) * 1e4  # white noise: little to prune
+    switch(True)
+    compiled = node_criteria(t, rows, window)
+    switch(False)
+    reference = node_criteria(t, rows, window)
+    for key, value in reference.items():
+        np.testing.assert_array_equal(compiled[key], value, err_msg=key)
