@@ -199,6 +199,48 @@ def ac_cable_rows(p_out, q_out, vs, r, x, phases, limit, input_w, loss_w, input_
 
 
 @njit(cache=True, nogil=True)
+def ac_cable_power_rows(p_out, q_out, vs, r, x, phases, input_w, loss_w, input_var,
+                        reactive_loss):  # pragma: no cover (compiled)
+    # the powers of ac_cable_rows alone (P_in, m·R·|I|², Q_in, m·X·|I|²), the same operations:
+    # p = P/m, q = Q/m, V_L = √max(u, 0) in a first loop (no libm call: it vectorises) over a
+    # block of points whose p, q and V_L stay in the first-level cache, then |I| = hypot(p, q)/V_L
+    # (0 where V_L = 0) and the powers; neither |I| nor the drop is written (formed on demand by
+    # the whole law)
+    count, n = p_out.shape
+    ps, qs, vls = np.empty(_BLOCK), np.empty(_BLOCK), np.empty(_BLOCK)
+    for s in range(count):
+        for start in range(0, n, _BLOCK):
+            size = min(_BLOCK, n - start)
+            p_row, q_row, v_row = p_out[s, start:], q_out[s, start:], vs[s, start:]
+            for k in range(size):
+                p = p_row[k] / phases
+                q = q_row[k] / phases
+                v = v_row[k]
+                a = r * p + x * q
+                b = x * p - r * q
+                half = v * v - 2.0 * a
+                disc = half * half - 4.0 * (a * a + b * b)
+                u = 0.5 * (half + math.sqrt(max(disc, 0.0)))
+                ps[k] = p
+                qs[k] = q
+                vls[k] = math.sqrt(max(u, 0.0))
+            in_row, loss_row = input_w[s, start:], loss_w[s, start:]
+            var_row, rl_row = input_var[s, start:], reactive_loss[s, start:]
+            for k in range(size):
+                p = ps[k]
+                q = qs[k]
+                vl = vls[k]
+                i = math.hypot(p, q) / vl if vl > 0.0 else 0.0
+                loss = phases * r * i * i
+                reactive = phases * x * i * i
+                in_row[k] = p * phases + loss
+                loss_row[k] = loss
+                var_row[k] = q * phases + reactive
+                rl_row[k] = reactive
+    return input_w
+
+
+@njit(cache=True, nogil=True)
 def scaled_losses_rows(input_w, loss_w, factor, out_input, out_loss):  # pragma: no cover
     # extra = (λ − 1)·P_loss, P_in + extra, P_loss + extra (solve._scaled_losses); row views, so
     # that every index is the loop's own

@@ -25,7 +25,7 @@ import numpy as np
 
 from powergraph import accel
 
-__all__ = ["ac_cable", "available", "efficiency_map", "pump", "scaled_losses", "trapezoid",
+__all__ = ["ac_cable", "ac_cable_power", "available", "efficiency_map", "pump", "scaled_losses", "trapezoid",
            "window_peaks"]
 
 _KERNELS: dict[str, Any] = {}
@@ -47,7 +47,7 @@ def _compile() -> dict[str, Any]:
 
     return {name: getattr(k, name) for name in (
         "trapezoid_rows", "window_peaks", "pump_rows", "efficiency_map_rows", "ac_cable_rows",
-        "scaled_losses_rows")}
+        "ac_cable_power_rows", "scaled_losses_rows")}
 
 
 def window_peaks(rows: np.ndarray, width: int, step_s: float
@@ -101,6 +101,25 @@ def ac_cable(p_out: np.ndarray, q_out: np.ndarray, vs: np.ndarray, r: float, x: 
         out.input_W, out.loss_W, out.input_var, out.reactive_loss_var, out.current_A,
         out.voltage_drop_V, out.load_voltage_V, out.drop_fraction))
     return out.reshape(shape)
+
+
+def ac_cable_power(p_out: np.ndarray, q_out: np.ndarray, vs: np.ndarray, r: float, x: float,
+                   phases: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(P_in, P_loss, Q_in, Q_loss) of :func:`ac_cable` (``limit=True``: a negative
+    discriminant taken as 0), bitwise its values, without writing the current, the voltages
+    and the drop: four histories written instead of eight (a Monte Carlo block, which reads the
+    powers only)."""
+    shape = np.broadcast_shapes(np.shape(p_out), np.shape(q_out), np.shape(vs))
+    flat = (int(np.prod(shape[:-1], dtype=np.int64)), shape[-1])
+
+    def rows(a: np.ndarray) -> np.ndarray:  # a view (stride 0 where broadcast), not a copy
+        return np.broadcast_to(np.asarray(a, dtype=np.float64), shape).reshape(flat)
+
+    out = [np.empty(flat) for _ in range(4)]
+    _kernel("ac_cable_power_rows")(rows(p_out), rows(q_out), rows(vs), float(r), float(x),
+                                   float(phases), *out)
+    p_in, loss, q_in, q_loss = (a.reshape(shape) for a in out)
+    return p_in, loss, q_in, q_loss
 
 
 def scaled_losses(input_W: np.ndarray, loss_W: np.ndarray,

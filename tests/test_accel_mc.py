@@ -187,3 +187,60 @@ def test_criteria_compiled_prune_blocks_bitwise(switch, window):
     reference = node_criteria(t, rows, window)
     for key, value in reference.items():
         np.testing.assert_array_equal(compiled[key], value, err_msg=key)
+
+
+@pytest.mark.parametrize("voltage", ["constant", "history", "per_sample"])
+@pytest.mark.parametrize("reactive", ["block", "none", "history"])
+def test_ac_cable_powers_compiled_are_the_numpy_law_bitwise(switch, voltage, reactive):
+    """The powers-only loop of a Monte Carlo block (blocks of points, current and drop not
+    written) gives the whole numpy law's powers, a collapsed point (limit=True) included."""
+    from powergraph.nodes.laws.distribution import ac_cable_powers
+
+    rng = np.random.default_rng(9)
+    samples, n = 4, 20_000
+    p = 2e4 + 5e3 * rng.standard_normal((samples, n))
+    p[1, :40] = -3e3
+    p[3, 4_444] = 5e7  # no load-end voltage delivers it
+    q = {"block": 0.3 * p + 100 * rng.standard_normal((samples, n)), "none": 0.0,
+         "history": 4e3 + rng.standard_normal(n)}[reactive]
+    v = {"constant": 115.0, "history": 115.0 + rng.standard_normal(n),
+         "per_sample": 115.0 + rng.standard_normal((samples, 1))}[voltage]
+    switch(True)
+    powers = ac_cable_powers(p, q, v, 0.01, 0.02, 3)
+    assert powers is not None
+    switch(False)
+    assert ac_cable_powers(p, q, v, 0.01, 0.02, 3) is None  # numpy only: the whole law
+    reference = ac_cable_flow(p, q, v, 0.01, 0.02, 3, limit=True)
+    for got, want in zip(powers, (reference.input_W, reference.loss_W, reference.input_var,
+                                  reference.reactive_loss_var), strict=True):
+        assert got.shape == want.shape
+        np.testing.assert_array_equal(got, want)
+
+
+def test_cable_node_on_a_block_forms_its_other_variables_on_demand(switch):
+    """A cable of a (samples × time) block: the same flow and variables, compiled or not."""
+    import powergraph as pg
+    from powergraph.nodes.base import SolveContext
+    from powergraph.solver.solve import Network
+
+    arch = pg.load("architectures/a320_conventional.yaml")
+    network = Network(arch)
+    node = network.nodes["gen_1.feeder"]
+    grid = arch.time.grid()
+    rng = np.random.default_rng(2)
+    output = 3e4 + 1e3 * rng.standard_normal((3, grid.size))
+    flows = []
+    for on in (True, False):
+        switch(on)
+        ctx = SolveContext(grid, (3,), mission=arch.mission)
+        received = network.efforts(ctx)
+        flows.append(node.backward_ac(ctx, output, 0.4 * output, received[node.name]))
+    fast, reference = flows
+    assert fast.variables._values is None  # nothing formed yet
+    np.testing.assert_array_equal(fast.input_W, reference.input_W)
+    np.testing.assert_array_equal(fast.loss_W, reference.loss_W)
+    np.testing.assert_array_equal(fast.reactive_var, reference.reactive_var)
+    assert list(fast.variables) == list(reference.variables)
+    for name in reference.variables:
+        np.testing.assert_array_equal(fast.variables[name], reference.variables[name],
+                                      err_msg=name)

@@ -45,7 +45,12 @@ from powergraph.nodes.base import (
     register,
     voltage_of,
 )
-from powergraph.nodes.laws.distribution import ac_cable_flow, cable_flow, cable_resistance
+from powergraph.nodes.laws.distribution import (
+    ac_cable_flow,
+    ac_cable_powers,
+    cable_flow,
+    cable_resistance,
+)
 from powergraph.nodes.outputs import Output
 from powergraph.schema.nodes import FedParams
 from powergraph.schema.ratings import RatedParams
@@ -192,6 +197,10 @@ class Cable(Node):
         reactive: Any = output_var
         extra = {}
         if self._uses_ac_law(output_var, upstream):
+            powers = ac_cable_powers(output_W, output_var, voltage, p.total_resistance_ohm,
+                                     self._reactance(upstream), p.phases)
+            if powers is not None:  # a Monte Carlo block: the rest formed on demand
+                return self._ac_block(ctx, output_W, output_var, voltage, upstream, powers)
             ac = ac_cable_flow(output_W, output_var, voltage, p.total_resistance_ohm,
                                self._reactance(upstream), p.phases, limit=True)
             flow: Any = ac
@@ -215,6 +224,33 @@ class Cable(Node):
             variables = WithVariables(variables, extra)
         return Flow(as_array(ctx, flow.input_W), as_array(ctx, flow.loss_W), variables=variables,
                     reactive_var=reactive)
+
+
+    def _ac_block(self, ctx: SolveContext, output_W: np.ndarray, output_var: Any, voltage: Any,
+                  upstream: Effort, powers: tuple[np.ndarray, ...]) -> Flow:
+        """The AC flow of a (samples × time) block from its powers alone
+        (:func:`~powergraph.nodes.laws.distribution.ac_cable_powers`); the current, voltages,
+        drop and its flag formed on first access by the whole law (the same values)."""
+        p = self.params
+        input_W, loss_W, input_var, reactive_loss = powers
+
+        def rest() -> dict[str, np.ndarray]:
+            ac = ac_cable_flow(output_W, output_var, voltage, p.total_resistance_ohm,
+                               self._reactance(upstream), p.phases, limit=True)
+            fraction = as_array(ctx, ac.drop_fraction)
+            return {"current_A": as_array(ctx, ac.current_A),
+                    "voltage_drop_V": as_array(ctx, ac.voltage_drop_V),
+                    "load_voltage_V": as_array(ctx, ac.load_voltage_V),
+                    "drop_fraction": fraction,
+                    "drop_exceeded": as_array(
+                        ctx, (np.abs(fraction) > p.max_drop_fraction).astype(float))}
+
+        variables = WithVariables(
+            lazy(("current_A", "voltage_drop_V", "load_voltage_V", "drop_fraction",
+                  "drop_exceeded"), rest),
+            {"reactive_loss_var": as_array(ctx, reactive_loss)})
+        return Flow(as_array(ctx, input_W), as_array(ctx, loss_W), variables=variables,
+                    reactive_var=as_array(ctx, input_var))
 
 
 @register

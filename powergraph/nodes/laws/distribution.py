@@ -35,7 +35,8 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["AcCableFlow", "CableFlow", "ac_cable_flow", "cable_flow", "cable_resistance"]
+__all__ = ["AcCableFlow", "CableFlow", "ac_cable_flow", "ac_cable_powers", "cable_flow",
+           "cable_resistance"]
 
 FloatArray = NDArray[np.float64]
 
@@ -288,6 +289,28 @@ def ac_cable_flow(
 
 #: (samples × time) blocks from this many elements take the compiled one-pass law.
 _COMPILED_SIZE = 1 << 16
+
+
+def ac_cable_powers(output_W: ArrayLike, output_var: ArrayLike, voltage_V: ArrayLike,
+                    resistance_ohm: float, reactance_ohm: float, phases: int = 3
+                    ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray] | None:
+    """(``input_W``, ``loss_W``, ``input_var``, ``reactive_loss_var``) of
+    :func:`ac_cable_flow` (``limit=True``), bitwise, for a (samples × time) block when the
+    compiled loops are there, without forming the current, voltages and drop (None otherwise:
+    call :func:`ac_cable_flow`). A Monte Carlo block reads the powers only."""
+    if phases not in (1, 3):
+        return None
+    shape = np.broadcast_shapes(np.shape(output_W), np.shape(output_var), np.shape(voltage_V))
+    if len(shape) < 2 or int(np.prod(shape)) < _COMPILED_SIZE:
+        return None
+    from powergraph import accel_mc
+
+    vs = np.asarray(voltage_V, dtype=float)
+    if not accel_mc.available() or not np.all(vs > 0):
+        return None  # the whole law says what is wrong
+    return accel_mc.ac_cable_power(np.asarray(output_W, dtype=float),
+                                   np.asarray(output_var, dtype=float), vs,
+                                   float(resistance_ohm), float(reactance_ohm), phases)
 
 
 def _ac_compiled(accel_mc: Any, output_W: ArrayLike, output_var: ArrayLike,
