@@ -39,6 +39,95 @@ def double(target, current, width_now, local):  # pragma: no cover (compiled)
 
 
 @njit(cache=True, nogil=True)
+def pairwise_leaves(n):  # pragma: no cover (compiled)
+    # the leaves of numpy's pairwise summation of n terms (loops_utils.h.src: halves rounded
+    # down to a multiple of 8 down to at most 128 terms), in order: first term and count
+    los = np.empty(n // 64 + 2, np.int64)
+    counts = np.empty(n // 64 + 2, np.int64)
+    stack_lo = np.empty(64, np.int64)
+    stack_n = np.empty(64, np.int64)
+    top, k = 0, 0
+    stack_lo[0], stack_n[0] = 0, n
+    while top >= 0:
+        lo, m = stack_lo[top], stack_n[top]
+        top -= 1
+        if m > 128:
+            half = m // 2
+            half -= half % 8
+            top += 1
+            stack_lo[top], stack_n[top] = lo + half, m - half  # the right part after
+            top += 1
+            stack_lo[top], stack_n[top] = lo, half
+        else:
+            los[k], counts[k] = lo, m
+            k += 1
+    return los[:k], counts[:k]
+
+
+@njit(cache=True, nogil=True)
+def pairwise_leaf(a, lo, n):  # pragma: no cover (compiled)
+    # a leaf of numpy's pairwise summation: a[lo:lo + n], n <= 128, by eight accumulators
+    x = a[lo:]
+    if n < 8:
+        res = 0.0
+        for i in range(n):
+            res += x[i]
+        return res
+    r0, r1, r2, r3, r4, r5, r6, r7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
+    m = n - n % 8
+    for i in range(8, m, 8):
+        r0 += x[i]
+        r1 += x[i + 1]
+        r2 += x[i + 2]
+        r3 += x[i + 3]
+        r4 += x[i + 4]
+        r5 += x[i + 5]
+        r6 += x[i + 6]
+        r7 += x[i + 7]
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    for i in range(m, n):
+        res += x[i]
+    return res
+
+
+@njit(cache=True, nogil=True)
+def pairwise_combine(values, n):  # pragma: no cover (compiled)
+    # numpy's pairwise sum of n terms from its leaves' sums (pairwise_leaves' order): the
+    # recursion sum(lo, n) = sum(lo, h) + sum(lo + h, n − h) of trapezoid_sum
+    ns = np.empty(64, np.int64)
+    waiting = np.zeros(64, np.bool_)
+    lefts = np.empty(64)
+    top, leaf = 0, 0
+    ns[0], waiting[0] = n, False
+    result = 0.0
+    while top >= 0:
+        m = ns[top]
+        if m > 128 and not waiting[top]:  # open the left part
+            half = m // 2
+            half -= half % 8
+            top += 1
+            ns[top], waiting[top] = half, False
+            continue
+        value = values[leaf]
+        leaf += 1
+        top -= 1
+        while top >= 0:  # hand the value to the frames it completes
+            if not waiting[top]:  # it was a left part: keep it, sum the right one
+                lefts[top] = value
+                waiting[top] = True
+                half = ns[top] // 2
+                half -= half % 8
+                top += 1
+                ns[top], waiting[top] = ns[top - 1] - half, False
+                break
+            value = lefts[top] + value  # a right part: the frame is complete
+            top -= 1
+        if top < 0:
+            result = value
+    return result
+
+
+@njit(cache=True, nogil=True)
 def tree_bound(top, width):  # pragma: no cover (compiled)
     # the sliding sum of criteria._sliding_sums computed with every pair sum at its largest,
     # 2·top: floating-point addition is monotone, so no window sum of points <= top exceeds it
@@ -57,11 +146,12 @@ def tree_bound(top, width):  # pragma: no cover (compiled)
 
 
 @njit(cache=True, nogil=True)
-def window_peaks(rows, width, half_step, peak, high, low, finite):  # pragma: no cover
+def window_peaks(rows, width, half_step, peak, high, low, total, finite):  # pragma: no cover
     # per row, h/2 times the largest sliding sum of `width` pair sums P_k + P_(k+1) by the
     # doubling of criteria._sliding_sums, on blocks of _BLOCK window starts whose three
-    # buffers stay in the first-level cache; the row's extremes, and whether it is finite
-    # (else the caller takes numpy's NaN and inf rules).
+    # buffers stay in the first-level cache; the row's extremes, its sum as np.add.reduce
+    # forms it (0 + numpy's pairwise sum, its leaves summed as the blocks pass), and whether it
+    # is finite (else the caller takes numpy's NaN and inf rules).
     # Two phases: the extremes of each block's points first; then the blocks' sliding sums,
     # the block reaching the highest point first, until the largest sum found is at least
     # what any sum of the remaining blocks can reach (tree_bound of their highest point):
@@ -74,10 +164,13 @@ def window_peaks(rows, width, half_step, peak, high, low, finite):  # pragma: no
     span = _BLOCK + width
     c0, c1, result = np.empty(span), np.empty(span), np.empty(span)
     tops = np.empty(blocks)  # per block of window starts: the highest point its windows reach
+    los, counts = pairwise_leaves(n)
+    leaves = np.empty(los.size)
     for r in range(count):
         row = rows[r]
         high_row = low_row = row[0]
         zero = 0.0
+        leaf = 0
         for block in range(blocks):
             start = block * _BLOCK
             left = row[start:]
@@ -96,6 +189,11 @@ def window_peaks(rows, width, half_step, peak, high, low, finite):  # pragma: no
             tops[block] = max(h0, h1)
             high_row = max(high_row, tops[block])
             low_row = min(low_row, min(l0, l1))
+            end = start + stop  # the sum's leaves within the points seen, while they are hot
+            while leaf < los.size and los[leaf] + counts[leaf] <= end:
+                leaves[leaf] = pairwise_leaf(row, los[leaf], counts[leaf])
+                leaf += 1
+        total[r] = 0.0 + pairwise_combine(leaves, n)
         high[r] = high_row
         low[r] = low_row
         finite[r] = zero == 0.0

@@ -51,19 +51,22 @@ def _compile() -> dict[str, Any]:
 
 
 def window_peaks(rows: np.ndarray, width: int, step_s: float
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per row of ``rows`` (R, n) on a uniform grid of step h, in one pass: the largest energy
     of a window of ``width`` steps (h/2 times the largest sliding sum of the pair sums
     P_k + P_(k+1) by the doubling of :func:`powergraph.analysis.criteria._sliding_sums`), the
-    maximum and the minimum, and whether the row is finite. For a finite row the three are
-    bitwise those of the numpy path (the same additions in the same tree; extremes are exact in
-    any order); for another, the caller takes numpy's (NaN and inf rules)."""
+    maximum, the minimum, the sum Σ_k P_k and whether the row is finite. For a finite row the
+    four are bitwise those of the numpy path (the same additions in the same trees: the sum as
+    ``np.add.reduce``; extremes are exact in any order); for another, the caller takes numpy's
+    (NaN and inf rules). Blocks whose windows cannot hold the largest energy (a bound from
+    their highest point) are not summed."""
     rows = np.ascontiguousarray(rows, dtype=np.float64)
     count = rows.shape[0]
-    peak, high, low = np.empty(count), np.empty(count), np.empty(count)
+    peak, high, low, total = (np.empty(count) for _ in range(4))
     finite = np.empty(count, dtype=np.bool_)
-    _kernel("window_peaks")(rows, int(width), 0.5 * float(step_s), peak, high, low, finite)
-    return peak, high, low, finite
+    _kernel("window_peaks")(rows, int(width), 0.5 * float(step_s), peak, high, low, total,
+                            finite)
+    return peak, high, low, total, finite
 
 
 class AcCableRows:

@@ -110,7 +110,9 @@ def test_pump_law_compiled_is_numpy_bitwise(switch, shape, pressure):
 
 @pytest.mark.parametrize(("points", "step", "window"),
                          [(79_201, 0.1, 1.0), (5_001, 0.01, 1.0), (3_601, 1.0, 7.0),
-                          (1_000, 0.5, 3.0), (50, 1.0, 1.0), (100, 1.0, 99.0), (4_000, 0.1, 9.9)])
+                          (1_000, 0.5, 3.0), (50, 1.0, 1.0), (100, 1.0, 99.0), (4_000, 0.1, 9.9),
+                          (3, 1.0, 1.0), (9, 1.0, 2.0), (129, 1.0, 3.0), (137, 1.0, 1.0),
+                          (2_049, 1.0, 1.0), (2_062, 1.0, 13.0)])
 def test_criteria_compiled_are_numpy_bitwise(switch, points, step, window):
     from powergraph.analysis.criteria import node_criteria
 
@@ -120,6 +122,8 @@ def test_criteria_compiled_are_numpy_bitwise(switch, points, step, window):
     p = rng.standard_normal((6, points)).cumsum(axis=-1) * 1e3 + 5e4
     p[2] = np.abs(p[2])
     p[3] = 7.0  # constant in time
+    p[4] = -0.0  # signed zeros: the sum's sign as numpy's
+    p[5, : points // 2] *= -1e-3  # mixed scales: the sum's tree matters
     switch(True)
     compiled = node_criteria(t, p, window)
     switch(False)

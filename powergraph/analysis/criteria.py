@@ -318,7 +318,7 @@ def _reduce(
         done = False
         if compiled:
             assert steps is not None
-            peaks, highs, lows, finite = accel_mc.window_peaks(block, steps, info.step_s)
+            peaks, highs, lows, sums, finite = accel_mc.window_peaks(block, steps, info.step_s)
             if bool(finite.all()):
                 best[start:stop], high[start:stop], low[start:stop] = peaks, highs, lows
                 done = True
@@ -327,7 +327,10 @@ def _reduce(
             np.minimum.reduce(block, axis=-1, out=low[start:stop])
         if energy and weights is None:
             out = total[start:stop]
-            np.add.reduce(block, axis=-1, out=out)
+            if done:  # the compiled pass summed the rows as np.add.reduce does
+                out[...] = sums
+            else:
+                np.add.reduce(block, axis=-1, out=out)
             out -= 0.5 * (block[:, 0] + block[:, -1])
             out *= info.step_s
         elif energy and weights is not None:
