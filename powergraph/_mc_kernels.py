@@ -339,6 +339,25 @@ def ac_cable_power_rows(p_out, q_out, vs, r, x, phases, input_w, loss_w, input_v
 
 
 @njit(cache=True, nogil=True)
+def forward_losses_rows(p_out, a, b, c, use_b, use_c, input_w, loss_w):  # pragma: no cover
+    # efficiency._forward_losses elementwise: loss = |P|·b + a (or a), + (c·P)·P, P_in = P +
+    # loss; returns False (outputs to be discarded) unless every P is >= 0 and below +inf
+    count, n = p_out.shape
+    forward = True
+    for s in range(count):
+        p_row, in_row, loss_row = p_out[s], input_w[s], loss_w[s]
+        for k in range(n):
+            p = p_row[k]
+            forward = forward and p >= 0.0 and p < math.inf
+            loss = abs(p) * b + a if use_b else a
+            if use_c:
+                loss = loss + (p * c) * p
+            loss_row[k] = loss
+            in_row[k] = p + loss
+    return forward
+
+
+@njit(cache=True, nogil=True)
 def scaled_losses_rows(input_w, loss_w, factor, out_input, out_loss):  # pragma: no cover
     # extra = (λ − 1)·P_loss, P_in + extra, P_loss + extra (solve._scaled_losses); row views, so
     # that every index is the loop's own

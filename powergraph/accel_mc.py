@@ -25,8 +25,8 @@ import numpy as np
 
 from powergraph import accel
 
-__all__ = ["ac_cable", "ac_cable_power", "available", "efficiency_map", "pump", "scaled_losses", "trapezoid",
-           "window_peaks"]
+__all__ = ["ac_cable", "ac_cable_power", "available", "efficiency_map", "forward_losses", "pump",
+           "scaled_losses", "trapezoid", "window_peaks"]
 
 _KERNELS: dict[str, Any] = {}
 
@@ -47,7 +47,7 @@ def _compile() -> dict[str, Any]:
 
     return {name: getattr(k, name) for name in (
         "trapezoid_rows", "window_peaks", "pump_rows", "efficiency_map_rows", "ac_cable_rows",
-        "ac_cable_power_rows", "scaled_losses_rows")}
+        "ac_cable_power_rows", "scaled_losses_rows", "forward_losses_rows")}
 
 
 def window_peaks(rows: np.ndarray, width: int, step_s: float
@@ -123,6 +123,22 @@ def ac_cable_power(p_out: np.ndarray, q_out: np.ndarray, vs: np.ndarray, r: floa
                                    float(phases), *out)
     p_in, loss, q_in, q_loss = (a.reshape(shape) for a in out)
     return p_in, loss, q_in, q_loss
+
+
+def forward_losses(p_out: np.ndarray, a: float, b: float, c: float
+                   ) -> tuple[np.ndarray, np.ndarray] | None:
+    """(P_in, P_loss) of :func:`powergraph.nodes.laws.efficiency.loss_polynomial` where every
+    P_out is >= 0 and finite (its ``_forward_losses``: (a + b·|P|) + (c·P)·P, a zero
+    coefficient's term left out), in one pass: bitwise its values; None where some P_out is
+    negative or not finite (the law's general path then)."""
+    shape = np.shape(p_out)
+    flat = (int(np.prod(shape[:-1], dtype=np.int64)), shape[-1])
+    rows = np.broadcast_to(np.asarray(p_out, dtype=np.float64), shape).reshape(flat)
+    p_in, loss = np.empty(flat), np.empty(flat)
+    if not _kernel("forward_losses_rows")(rows, float(a), float(b), float(c), b != 0.0,
+                                          c != 0.0, p_in, loss):
+        return None
+    return p_in.reshape(shape), loss.reshape(shape)
 
 
 def scaled_losses(input_W: np.ndarray, loss_W: np.ndarray,

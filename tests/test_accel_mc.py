@@ -248,3 +248,25 @@ def test_cable_node_on_a_block_forms_its_other_variables_on_demand(switch):
     for name in reference.variables:
         np.testing.assert_array_equal(fast.variables[name], reference.variables[name],
                                       err_msg=name)
+
+
+@pytest.mark.parametrize("coefficients", [(120.0, 0.02, 3e-7), (0.0, 0.015, 0.0), (50.0, 0.0, 2e-7),
+                                          (0.0, 0.0, 0.0)])
+@pytest.mark.parametrize("backflow", [False, True])
+def test_loss_polynomial_compiled_is_numpy_bitwise(switch, coefficients, backflow):
+    """The forward loss polynomial of a (samples × time) block in one pass: numpy's values,
+    and where some power flows back (or is not finite) the general path, as numpy."""
+    from powergraph.nodes.laws.efficiency import loss_polynomial
+
+    rng = np.random.default_rng(13)
+    p = rng.uniform(0.0, 9e4, (5, 20_000))
+    p[0, :3] = [0.0, -0.0, 1e-300]
+    if backflow:
+        p[3, 17] = -250.0
+    results = []
+    for on in (True, False):
+        switch(on)
+        results.append(loss_polynomial(p, *coefficients, bidirectional=backflow))
+    for a, b in zip(*results, strict=True):
+        assert a.shape == b.shape
+        np.testing.assert_array_equal(a, b)

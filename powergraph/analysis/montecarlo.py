@@ -338,6 +338,8 @@ def _trapezoid(y: np.ndarray, t: np.ndarray) -> np.ndarray:
     (bitwise the same: :func:`powergraph.accel_mc.trapezoid`)."""
     from powergraph import accel_mc
 
+    if y.ndim == 2 and y.shape[0] > 1 and y.strides[0] == 0:  # one row for all samples
+        return np.broadcast_to(_trapezoid(y[:1], t), y.shape[:1])  # row by row: the same bits
     if y.size >= 1 << 16 and accel_mc.available():
         return accel_mc.trapezoid(y, t)
     return np.asarray(np.trapezoid(y, t, axis=-1))

@@ -186,6 +186,14 @@ def loss_polynomial(
     b = _non_negative(proportional, "proportional")
     c = _non_negative(quadratic_per_W, "quadratic_per_W")
     p_out = np.asarray(output_W, dtype=float)
+    if a.ndim == b.ndim == c.ndim == 0 and p_out.ndim == 2 and p_out.size >= _COMPILED_SIZE \
+            and p_out.strides[-1] != 0:
+        from powergraph import accel_mc
+
+        if accel_mc.available():  # a Monte Carlo block: one pass (bitwise _forward_losses)
+            forward = accel_mc.forward_losses(p_out, float(a), float(b), float(c))
+            if forward is not None:
+                return PowerFlow(forward[0], forward[1], np.broadcast_to(0.0, p_out.shape))
     if a.ndim == b.ndim == c.ndim == 0 and p_out.size and _all_forward(p_out):
         return _forward_losses(p_out, float(a), float(b), float(c))
     p_out, a, b, c = np.broadcast_arrays(p_out, a, b, c)
