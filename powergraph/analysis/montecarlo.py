@@ -546,6 +546,17 @@ def _processes(arch: ArchitectureBase, plan: Plan, todo: list[int],
                workers: int) -> Iterator[tuple[int, Any]]:
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
     context = multiprocessing.get_context(method)
+    if method == "fork" and len(todo) > workers:
+        # the first chunk here: the run's set-up (the network, the signals, the nominal efforts,
+        # the consumers' basis histories and their criteria, the compiled loops) is then made
+        # once and inherited by every forked worker instead of made again in each (~1.3 s CPU
+        # per A320 worker); the workers start as this chunk ends, as they would have ended
+        # their own set-up
+        first, todo = todo[0], todo[1:]
+        try:
+            yield first, run_chunk(arch, plan, first)
+        except Exception as exc:  # reported by the caller, which retries
+            yield first, exc
     with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_init_worker,
                              initargs=(arch,)) as pool:
         pending: dict[Future[Chunk], int] = {pool.submit(_run_in_worker, plan, i): i for i in todo}

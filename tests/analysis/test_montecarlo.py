@@ -268,3 +268,27 @@ def test_own_monte_carlo_processes_keep_their_memory_unless_declined():
     worker = ("from powergraph.analysis import montecarlo as mc; mc._init_worker(None); "
               "print(mc.keep_chunk_memory())")
     assert _in_fresh_process(worker, POWERGRAPH_KEEP_FREED_MEMORY="") == str(glibc)
+
+
+def test_forked_workers_inherit_the_runs_set_up(arch):
+    """With fork, the first chunk runs in this process before the pool starts, so that its
+    set-up (network, signals, basis histories, compiled loops) is inherited by the workers; the
+    numbers are those of one process."""
+    import multiprocessing
+    import os
+    import socket
+
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+    chunks: list = []
+    plan = mc_module.Plan(samples=40, seed=2, chunk_size=5)
+    pooled = mc_module.run(arch, plan, workers=2, on_chunk=chunks.append)
+    me = f"{socket.gethostname()}:{os.getpid()}"
+    by_index = {c.index: c.worker for c in chunks}
+    assert sorted(by_index) == list(range(8))
+    assert by_index[0] == me
+    assert all(worker != me for index, worker in by_index.items() if index)
+    alone = mc_module.run(arch, mc_module.Plan(samples=40, seed=2, chunk_size=5))
+    for node, table in alone.criteria.items():
+        for key, value in table.items():
+            np.testing.assert_array_equal(pooled.criteria[node][key], value)
