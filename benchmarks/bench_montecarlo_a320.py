@@ -16,11 +16,17 @@ Prints, without asserting anything:
    from the measured per-chunk costs what 10⁵ samples cost on N workers;
 6. ``powergraph report`` of the three shipped aircraft: wall time and peak memory.
 
+``--profile N`` prints instead where the CPU time of N steady chunks goes (thread CPU time, per
+sample): each node type's law and sink (its criteria, rating and band), the loss factors, the
+affine sums formed by the feeders, the fuel integrals and penalties, and the rest of the pass
+(sums of the draws, shares, Python); ``--profile-nodes K`` adds the K costliest nodes.
+
 The machine is shared: the load average is printed with the figures; CPU times are less
 affected by other processes than wall times.
 
     python benchmarks/bench_montecarlo_a320.py [--samples 1000] [--loop-samples 10]
-        [--dask-samples 200] [--no-dask] [--no-report] [--no-cli]
+        [--dask-samples 200] [--no-dask] [--no-report] [--no-cli] [--profile N]
+        [--code OTHER_CHECKOUT]
 """
 
 from __future__ import annotations
@@ -40,7 +46,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+#: The checkout whose code is measured (``--code DIR``: another one, for before/after figures).
+CODE = Path(sys.argv[sys.argv.index("--code") + 1]).resolve() if "--code" in sys.argv[:-1] \
+    else ROOT
+sys.path.insert(0, str(CODE))
 A320 = ROOT / "architectures" / "a320_conventional.yaml"
 AIRCRAFT = [ROOT / "architectures" / f"{n}.yaml"
             for n in ("a320_conventional", "more_electric", "all_electric")]
@@ -63,7 +72,7 @@ def _cli(*args: str) -> tuple[float, subprocess.CompletedProcess[str]]:
 
 def _cli_cpu(*args: str) -> tuple[float, float, subprocess.CompletedProcess[str]]:
     """Wall time, CPU time (user + system of the CLI and its worker processes) and the run."""
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env = dict(os.environ, PYTHONPATH=str(CODE))
     cpu = _children_cpu()
     started = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "powergraph.cli", *args], capture_output=True,
@@ -234,6 +243,81 @@ def dask_run(samples: int, figures: dict[str, float]) -> None:
         print(f"     N = {n:3d}: {estimate:8.1f} s ({estimate / 60:.1f} min)")
 
 
+def profile(chunks: int, top_nodes: int) -> None:
+    """Where the CPU time of ``chunks`` steady chunks goes, by node type and stage."""
+    import importlib
+
+    import powergraph as pg
+    from powergraph.analysis import montecarlo as mc
+    from powergraph.solver import affine, penalties
+
+    solve_module = importlib.import_module("powergraph.solver.solve")
+    arch = pg.load(A320)
+    if hasattr(mc, "own_process"):
+        mc.own_process()  # as in the worker processes
+    else:  # an older checkout (--code): its workers' tuning by hand
+        from powergraph.solver.memory import keep_freed_memory
+
+        keep_freed_memory(True)
+    plan = mc.Plan(samples=max(1000, 13 * (chunks + 1)), seed=1,
+                   chunk_size=mc.default_chunk_size(arch.time.points), uncertain=True)
+    mc.run_chunk(arch, plan, 0)  # the set-up: not profiled
+    network = mc._WORKER[plan.token].network
+    spent: dict[tuple[str, str], float] = defaultdict(float)
+    clock = time.thread_time
+    undo = []
+
+    def timed(owner, attribute, key):  # type: ignore[no-untyped-def]
+        original = getattr(owner, attribute)
+
+        def wrapper(*args, **kwargs):  # type: ignore[no-untyped-def]
+            started = clock()
+            try:
+                return original(*args, **kwargs)
+            finally:
+                spent[key(*args) if callable(key) else key] += clock() - started
+
+        setattr(owner, attribute, wrapper)
+        undo.append((owner, attribute, original))
+
+    for node in network.nodes.values():
+        for method in ("backward_domains", "backward_ac", "integrate"):
+            timed(node, method, (node.name, "law"))
+    timed(solve_module, "_scaled_losses", ("*", "loss factors"))
+    timed(affine.Affine, "materialise", ("*", "affine sums formed"))
+    timed(mc._Reducer, "__call__", lambda self, name, *_: (name, "sink (criteria...)"))
+    timed(penalties, "apply_fuel_penalties", ("*", "fuel penalties"))
+    timed(mc, "_trapezoid", ("*", "fuel integrals"))
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    started = clock()
+    for index in range(1, chunks + 1):
+        mc.run_chunk(arch, plan, index)
+    total = clock() - started
+    after = resource.getrusage(resource.RUSAGE_SELF)
+    for owner, attribute, original in reversed(undo):
+        setattr(owner, attribute, original)
+    samples = chunks * plan.chunk_size
+    per = 1e3 / samples
+    print(f"profile of {chunks} steady chunks of {plan.chunk_size} samples ({_load()}): "
+          f"{per * total:.2f} ms CPU per sample; {after.ru_minflt - usage.ru_minflt} page "
+          f"faults, {after.ru_stime - usage.ru_stime:.2f} s system time")
+    by_type: dict[tuple[str, str], float] = defaultdict(float)
+    for (name, stage), cost in spent.items():
+        kind = network.nodes[name].type_name if name in network.nodes else name
+        by_type[(kind, stage)] += cost
+    rest = total - sum(spent.values())
+    rows = sorted(by_type.items(), key=lambda item: -item[1])
+    rows.append((("*", "the rest of the pass (draw sums, shares, Python)"), rest))
+    for (kind, stage), cost in rows:
+        count = sum(1 for n in network.nodes.values() if n.type_name == kind)
+        what = f"{kind} ({count})" if count else "all"
+        print(f"   {what:22s} {stage:48s} {per * cost:6.2f} ms  {100 * cost / total:5.1f} %")
+    if top_nodes:
+        print(f"   the {top_nodes} costliest nodes and stages:")
+        for (name, stage), cost in sorted(spent.items(), key=lambda item: -item[1])[:top_nodes]:
+            print(f"     {name:28s} {stage:20s} {per * cost:6.2f} ms")
+
+
 def report() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "report.html"
@@ -241,7 +325,7 @@ def report() -> None:
                 f"subprocess.run([sys.executable, '-m', 'powergraph.cli', 'report', "
                 f"{', '.join(repr(str(p)) for p in AIRCRAFT)}, '-o', {str(out)!r}], check=True); "
                 "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-        env = dict(os.environ, PYTHONPATH=str(ROOT))
+        env = dict(os.environ, PYTHONPATH=str(CODE))
         started = time.perf_counter()
         proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                               cwd=ROOT, env=env, check=False)
@@ -264,11 +348,20 @@ def main() -> None:
     parser.add_argument("--no-report", action="store_true")
     parser.add_argument("--no-cli", action="store_true")
     parser.add_argument("--only-dask", action="store_true", help="sections 2 (chunk size) and 5")
+    parser.add_argument("--code", metavar="DIR", help="measure the code of another checkout "
+                        "(before/after figures; the architecture files stay this one's)")
+    parser.add_argument("--profile", type=int, metavar="N", default=0,
+                        help="only the profile of N steady chunks (by node type and stage)")
+    parser.add_argument("--profile-nodes", type=int, metavar="K", default=0,
+                        help="with --profile: the K costliest nodes too")
     args = parser.parse_args()
     from powergraph import accel
 
-    print(f"powergraph Monte Carlo benchmark on {A320.relative_to(ROOT)} "
+    print(f"powergraph Monte Carlo benchmark on {A320.relative_to(ROOT)}, code of {CODE} "
           f"(compiled loops: {accel.available()}; {_load()})")
+    if args.profile:
+        profile(args.profile, args.profile_nodes)
+        return
     if args.only_dask:
         from powergraph.analysis import montecarlo as mc
 
