@@ -114,7 +114,7 @@ def _sampled_context(arch, parameters, row):  # type: ignore[no-untyped-def]
 def in_process(samples: int, loop_samples: int) -> dict[str, float]:
     import powergraph as pg
     from powergraph.analysis import montecarlo as mc
-    from powergraph.solver.sampling import sample_values, uncertain_parameters
+    from powergraph.analysis.sampling import sample_values, uncertain_parameters
 
     arch = pg.load(A320)
     parameters = uncertain_parameters(arch)

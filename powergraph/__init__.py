@@ -164,47 +164,14 @@ def monte_carlo(
     Returns
     -------
     powergraph.analysis.statistics.MonteCarloResult
+        The run of :func:`powergraph.analysis.montecarlo.monte_carlo` about the nominal solve.
     """
-    from powergraph.analysis.montecarlo import Plan, default_chunk_size
-    from powergraph.analysis.montecarlo import run as run_chunks
-    from powergraph.analysis.statistics import MonteCarloResult
+    from powergraph.analysis.montecarlo import monte_carlo as run
 
-    nominal = solve(arch)
-    if bands == "auto":
-        band_nodes = [n for n, r in nominal.nodes.items() if r.role != "consumer"]
-    elif bands == "all":
-        band_nodes = list(nominal.nodes)
-    elif bands is None:
-        band_nodes = []
-    else:
-        band_nodes = list(bands)
-        for node in band_nodes:
-            nominal.power(node)  # a located "did you mean" for unknown names
-    if samples < 1:
-        raise ModelError("samples must be at least 1", ("samples",))
-    if sampler == "saltelli":  # the design has N·(d + 2) rows: use the largest that fits
-        from powergraph.solver.sampling import saltelli_base, uncertain_parameters
-
-        d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
-            else 0
-        used = saltelli_base(samples, d) * (d + 2) if d else samples
-        if used != samples:
-            from powergraph.errors import warn
-
-            warn([Problem(f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
-                          f"parameters: {used} instead of {samples}", ("samples",))])
-        samples = used
-    plan = Plan(samples=samples, seed=seed, sampler=sampler, window_s=window_s,
-                chunk_size=chunk_size or default_chunk_size(arch.time.points),
-                band_nodes=tuple(band_nodes),
-                uncertain=arch.uncertain if uncertain is None else uncertain)
-    try:
-        result = run_chunks(arch, plan, workers=workers, scheduler=scheduler,
-                            checkpoint=_Path(checkpoint) if checkpoint else None, resume=resume,
-                            progress=progress)
-    except ModelError as exc:
-        raise locate(arch, exc) from None
-    return MonteCarloResult(result, nominal, level)
+    return run(arch, solve(arch), samples, seed, workers=workers, scheduler=scheduler,
+               sampler=sampler, window_s=window_s, level=level, bands=bands,
+               chunk_size=chunk_size, checkpoint=checkpoint, resume=resume, uncertain=uncertain,
+               progress=progress, locate=lambda exc: locate(arch, exc))
 
 
 def ela(arch: Architecture, *, failures: list[list[str]] | None = None,

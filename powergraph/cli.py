@@ -710,7 +710,7 @@ def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, a
 def _check_uncertain_model(arch: Any) -> None:
     """``--uncertain`` on a file whose nodes carry no ``uncertainty:`` block would run N identical
     samples: refused."""
-    from powergraph.solver.sampling import uncertain_parameters
+    from powergraph.analysis.sampling import uncertain_parameters
 
     if not uncertain_parameters(arch):
         raise option_error("--uncertain", f"{arch.name!r} has no uncertainty model in force on "
@@ -721,18 +721,12 @@ def _check_uncertain_model(arch: Any) -> None:
 
 def _saltelli_samples(arch: Any, samples: int, sampler: str, uncertain: bool | None) -> int:
     """The sample count a Saltelli design runs, N·(d + 2): a warning when it is not ``--samples``."""
-    if sampler != "saltelli":
-        return samples
-    from powergraph.solver.sampling import saltelli_base, uncertain_parameters
+    from powergraph.analysis.montecarlo import saltelli_note, saltelli_samples
 
-    d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) else 0
-    if not d:
-        return samples
-    used = saltelli_base(samples, d) * (d + 2)
+    used, d = saltelli_samples(arch, samples, sampler, uncertain)
     if used != samples:
-        warn_option("--samples", f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
-                                 f"parameters: {used} instead of {samples} (give a multiple of "
-                                 f"{d + 2} to run exactly that many)")
+        warn_option("--samples", f"{saltelli_note(samples, used, d)} (give a multiple of {d + 2} "
+                                 "to run exactly that many)")
     return used
 
 

@@ -3,7 +3,7 @@
 A run is cut into chunks of consecutive samples. Each chunk is solved as one vectorised solve with
 a leading sample axis (arrays ``samples × time``), so the per-node Python overhead is paid once per
 chunk, not once per sample. Chunks run in this process, in worker processes, or on a Dask cluster;
-sample ``i`` is the same whichever (see :mod:`powergraph.solver.sampling`).
+sample ``i`` is the same whichever (see :mod:`powergraph.analysis.sampling`).
 
 With a checkpoint folder, every finished chunk is written there at once (atomically), so that a
 run killed part-way resumes with the chunks it lacks and ends with the same numbers. A chunk that
@@ -30,11 +30,17 @@ from typing import Any
 import numpy as np
 
 from powergraph.analysis.criteria import CRITERIA, node_criteria
+from powergraph.analysis.sampling import (
+    Parameter,
+    saltelli_base,
+    sample_values,
+    uncertain_parameters,
+)
 from powergraph.errors import ModelError, PowergraphError, SolverError
 from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver.memory import keep_freed_memory
-from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
+from powergraph.solver.result import Result
 from powergraph.solver.solve import NOT_FINITE, RATIO_TOLERANCE, Network, solve_network
 
 # samples × points per array of a chunk (8 MiB): enough samples per chunk that the per-node
@@ -166,7 +172,7 @@ VALUE_BLOCK = 1024
 def _sample_block(plan: Plan, prep: _Prepared, start: int, stop: int) -> np.ndarray:
     """The parameter values of samples ``start:stop``, from blocks of :data:`VALUE_BLOCK`
     samples drawn once per process (a sample's values do not depend on the rows drawn with it:
-    :func:`powergraph.solver.sampling.sample_values`)."""
+    :func:`powergraph.analysis.sampling.sample_values`)."""
     parts = []
     for block in range(start // VALUE_BLOCK, (stop - 1) // VALUE_BLOCK + 1):
         values = prep.values.get(block)
@@ -706,3 +712,87 @@ def run(arch: ArchitectureBase, plan: Plan, *, workers: int = 1, scheduler: str 
     out = _concatenate(list(done.values()), plan, parameters)
     out.resumed_chunks = resumed
     return out
+
+
+# ----------------------------------------------------------------------------- the API's run
+
+
+def band_selection(nominal: Result, bands: Any) -> list[str]:
+    """The nodes whose power trajectories a run keeps for bands: ``bands`` a list of names,
+    ``"all"``, ``None`` (none) or ``"auto"`` (every node of ``nominal`` but the consumers).
+
+    Raises
+    ------
+    ModelError
+        For a name that is no node of ``nominal``, with a "did you mean".
+    """
+    if bands == "auto":
+        return [n for n, r in nominal.nodes.items() if r.role != "consumer"]
+    if bands == "all":
+        return list(nominal.nodes)
+    if bands is None:
+        return []
+    band_nodes = list(bands)
+    for node in band_nodes:
+        nominal.power(node)  # a "did you mean" for unknown names
+    return band_nodes
+
+
+def saltelli_samples(arch: ArchitectureBase, samples: int, sampler: str,
+                     uncertain: bool | None) -> tuple[int, int]:
+    """``(runs, d)``: the sample count a run of ``sampler`` with ``samples`` asked for makes, and
+    the number d of uncertain parameters. A Saltelli design has N·(d + 2) rows: the largest that
+    fits in ``samples`` (``samples`` itself for every other sampler, or without parameters);
+    ``uncertain`` overrides the architecture's switch. :func:`saltelli_note` says why they
+    differ."""
+    if sampler != "saltelli":
+        return samples, 0
+    d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
+        else 0
+    return (saltelli_base(samples, d) * (d + 2) if d else samples), d
+
+
+def saltelli_note(samples: int, used: int, d: int) -> str:
+    """The warning when a Saltelli design runs ``used`` samples instead of ``samples``."""
+    return (f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain parameters: "
+            f"{used} instead of {samples}")
+
+
+def monte_carlo(arch: ArchitectureBase, nominal: Result, samples: int, seed: int, *,
+                workers: int = 1, scheduler: str | None = None, sampler: str = "random",
+                window_s: float = 1.0, level: float = 0.95, bands: Any = "auto",
+                chunk_size: int | None = None, checkpoint: str | Path | None = None,
+                resume: bool = False, uncertain: bool | None = None,
+                progress: bool | None = False,
+                locate: Callable[[ModelError], Exception] | None = None) -> Any:
+    """The run behind :func:`powergraph.monte_carlo` (its parameters), about ``nominal``, the
+    nominal solve of ``arch``: the band nodes chosen, ``samples`` rounded to a Saltelli design
+    (with a warning), the :class:`Plan` built and run, the run wrapped in a
+    :class:`~powergraph.analysis.statistics.MonteCarloResult`. ``locate`` turns a
+    :class:`ModelError` of the run into the error raised (:func:`powergraph.locate`); the checks
+    of the arguments raise theirs as they are.
+    """
+    from powergraph.analysis.statistics import MonteCarloResult  # it imports this module
+
+    band_nodes = band_selection(nominal, bands)
+    if samples < 1:
+        raise ModelError("samples must be at least 1", ("samples",))
+    used, d = saltelli_samples(arch, samples, sampler, uncertain)
+    if used != samples:
+        from powergraph.errors import Problem, warn
+
+        # stacklevel 4: the warning points at the caller of powergraph.monte_carlo
+        warn([Problem(saltelli_note(samples, used, d), ("samples",))], stacklevel=4)
+    plan = Plan(samples=used, seed=seed, sampler=sampler, window_s=window_s,
+                chunk_size=chunk_size or default_chunk_size(arch.time.points),
+                band_nodes=tuple(band_nodes),
+                uncertain=arch.uncertain if uncertain is None else uncertain)
+    try:
+        result = run(arch, plan, workers=workers, scheduler=scheduler,
+                     checkpoint=Path(checkpoint) if checkpoint else None, resume=resume,
+                     progress=progress)
+    except ModelError as exc:
+        if locate is None:
+            raise
+        raise locate(exc) from None
+    return MonteCarloResult(result, nominal, level)

@@ -235,3 +235,37 @@ def test_affine_path_equals_the_reference_path(write):
         np.testing.assert_array_equal(fast.exceeded[key], value)
     # the spread is real: the sampled consumers move the engine's fuel
     assert np.std(fast.fuel_kg["total"]) > 0
+
+
+def test_saltelli_rounding_is_one_function(arch):
+    """The API and the CLI round the sample count with the same function: N·(d + 2) ≤ samples,
+    the sample count itself for other samplers and without uncertain parameters."""
+    d = len(mc_module.uncertain_parameters(arch))
+    assert d > 0
+    assert mc_module.saltelli_samples(arch, 3 * (d + 2) + 1, "saltelli", True) == (3 * (d + 2), d)
+    assert mc_module.saltelli_samples(arch, 3 * (d + 2), "saltelli", True) == (3 * (d + 2), d)
+    assert mc_module.saltelli_samples(arch, 1, "saltelli", True) == (d + 2, d)  # N ≥ 1
+    assert mc_module.saltelli_samples(arch, 7, "saltelli", False) == (7, 0)
+    assert mc_module.saltelli_samples(arch, 7, "sobol", True) == (7, 0)
+
+
+def test_saltelli_warning_points_at_the_caller(arch):
+    pytest.importorskip("SALib")
+    d = len(mc_module.uncertain_parameters(arch))
+    with pytest.warns(pg.PowergraphWarning, match=f"{d + 2} instead of {d + 3}") as record:
+        mc = pg.monte_carlo(arch, samples=d + 3, seed=1, sampler="saltelli", bands=None)
+    assert mc.samples == d + 2
+    assert [w.filename for w in record] == [__file__]
+
+
+def test_band_selection(arch):
+    nominal = pg.solve(arch)
+    consumers = {n for n, r in nominal.nodes.items() if r.role == "consumer"}
+    assert consumers and set(mc_module.band_selection(nominal, "auto")) \
+        == set(nominal.nodes) - consumers
+    assert mc_module.band_selection(nominal, "all") == list(nominal.nodes)
+    assert mc_module.band_selection(nominal, None) == []
+    name = next(iter(nominal.nodes))
+    assert mc_module.band_selection(nominal, (name,)) == [name]
+    with pytest.raises(pg.ModelError, match="did you mean"):
+        mc_module.band_selection(nominal, [name + "x"])

@@ -10,9 +10,9 @@ import pytest
 import yaml
 
 import powergraph as pg
+from powergraph.analysis.sampling import uncertain_parameters, uncertainty_model
 from powergraph.nodes.base import NODE_TYPES, SolveContext
 from powergraph.schema.uncertainty import LossUncertainty, Uncertainty
-from powergraph.solver.sampling import uncertain_parameters, uncertainty_model
 from powergraph.solver.solve import Network, solve_network
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import stats
 
+from powergraph.analysis.sampling import inverse_cdf, unit_design
 from powergraph.schema.uncertainty import LogNormal, Normal, TruncNormal
-from powergraph.solver.sampling import inverse_cdf, unit_design
 
 
 def test_normal_quantiles_are_scipy_norm_ppf_bitwise():
@@ -38,8 +38,8 @@ def test_parameter_values_drawn_by_blocks_are_the_chunks_own(monkeypatch):
     from types import SimpleNamespace
 
     from powergraph.analysis import montecarlo as mc
+    from powergraph.analysis.sampling import Parameter, sample_values
     from powergraph.schema.uncertainty import Uniform
-    from powergraph.solver.sampling import Parameter, sample_values
 
     parameters = [Parameter("a", "alpha", Normal(dist="normal", mean=1.0, std=0.05)),
                   Parameter("a", "delta", Uniform(dist="uniform", low=-1.0, high=1.0)),
