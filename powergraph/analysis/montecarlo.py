@@ -39,6 +39,7 @@ from powergraph.analysis.sampling import (
 from powergraph.errors import ModelError, PowergraphError, SolverError
 from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver import reductions
 from powergraph.solver.memory import keep_freed_memory
 from powergraph.solver.result import Result
 from powergraph.solver.solve import NOT_FINITE, RATIO_TOLERANCE, Network, solve_network
@@ -240,17 +241,18 @@ def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: S
     shape = (size, time_s.size)
     criteria = {}
     for name in result.nodes:
-        table = node_criteria(time_s, np.broadcast_to(result.power(name), shape), plan.window_s)
-        criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
-    fuel = {k: np.broadcast_to(v, (size,)).copy() for k, v in result.fuel_kg().items()}
-    fuel |= {f"{CAUSE_PREFIX}{k}": np.broadcast_to(v, (size,)).copy()
-             for k, v in result.fuel_penalty_kg().items()}
+        table = reductions.criteria(time_s, np.broadcast_to(result.power(name), shape),
+                                    plan.window_s)
+        criteria[name] = reductions.per_sample(table, size, CRITERIA)
+    fuel = reductions.per_sample(result.fuel_kg(), size)
+    fuel |= {f"{CAUSE_PREFIX}{k}": v
+             for k, v in reductions.per_sample(result.fuel_penalty_kg(), size).items()}
     exceeded = {}
     for name, node in network.nodes.items():
         rating = node.rating_W()
         if rating is not None:
-            out = np.broadcast_to(result.nodes[name].output_W, shape)
-            exceeded[name] = np.asarray((out > rating).any(axis=-1))
+            exceeded[name] = reductions.exceeds(
+                np.broadcast_to(result.nodes[name].output_W, shape), rating)
     bands = {name: np.broadcast_to(result.power(name), shape).astype(np.float32)
              for name in plan.band_nodes}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, bands)
@@ -321,47 +323,22 @@ class _Reducer:
                 power = power.materialise()
         if table is None:
             power = np.broadcast_to(power, shape)
-            table = node_criteria(t, power, plan.window_s)
+            table = reductions.criteria(t, power, plan.window_s)
             if node.power_variable is None and not (all_finite(table["max_W"])
                                                     and all_finite(table["min_W"])):
                 # the backward pass left this check to the sink (NaN and inf reach the extremes)
                 raise ModelError(NOT_FINITE, node.loc)
-        self.criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
+        self.criteria[name] = reductions.per_sample(table, size, CRITERIA)
         if (node.role == "source" and "fuel_kg_per_s" in flow.variables) \
                 or "ram_drag_N" in flow.variables:  # the fuel once the pass is over
             self.kept[name] = SimpleNamespace(type=node.type_name, role=node.role,
                                               variables=flow.variables)
         rating = node.rating_W()
         if rating is not None:  # above the rating somewhere: its maximum is (one pass, no mask)
-            out = np.broadcast_to(materialised(output), shape)
-            self.exceeded[name] = np.asarray(np.maximum.reduce(out, axis=-1) > rating)
+            self.exceeded[name] = reductions.exceeds(np.broadcast_to(materialised(output),
+                                                                     shape), rating)
         if name in plan.band_nodes:
             self.bands[name] = np.broadcast_to(materialised(power), shape).astype(np.float32)
-
-
-def _trapezoid(y: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """``np.trapezoid(y, t, axis=-1)``, compiled without its temporaries when numba is there
-    (bitwise the same: :func:`powergraph.accel_mc.trapezoid`)."""
-    from powergraph import accel_mc
-
-    if y.size >= 1 << 16 and accel_mc.available():
-        return accel_mc.trapezoid(y, t)
-    return np.asarray(np.trapezoid(y, t, axis=-1))
-
-
-def _causes(name: str, type_name: str, variables: Any, t: np.ndarray,
-            shape: tuple[int, ...]) -> dict[str, Any]:
-    """An engine's (or APU's) fuel by cause over the flight, as Result.fuel_penalty_by_engine
-    computes it from the same variables."""
-    from powergraph.solver.penalties import CAUSES, cause_flows
-
-    view = SimpleNamespace(nodes={name: SimpleNamespace(type=type_name, variables=variables)})
-    flows = cause_flows(view, name)  # type: ignore[arg-type]
-    table: dict[str, Any] = {
-        c: _trapezoid(np.broadcast_to(np.asarray(flows[c], dtype=float), shape), t)
-        if c in flows else 0.0 for c in CAUSES}
-    table["total"] = sum((np.asarray(v) for v in table.values()), np.asarray(0.0))
-    return table
 
 
 def _nominal_efforts(network: Any, ctx: SolveContext, prep: _Prepared) -> dict[str, Any]:
@@ -433,7 +410,7 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
             reducer = _Reducer(plan, prep, ctx)
             network.backward(ctx, prep.received, limits, False, sink=reducer, models=prep.models)
     # the drag and mass penalties on the engines' fuel flows, as solve_network adds them
-    from powergraph.solver.penalties import apply_fuel_penalties
+    from powergraph.solver.penalties import CAUSES, apply_fuel_penalties, cause_flows
 
     view = SimpleNamespace(nodes={n: reducer.kept[n] for n in network.order if n in reducer.kept},
                            notes=[], system_mass_kg=0.0)
@@ -442,25 +419,24 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
     for name, kept in view.nodes.items():
         if kept.role != "source" or "fuel_kg_per_s" not in kept.variables:
             continue
-        rate = np.broadcast_to(np.asarray(kept.variables["fuel_kg_per_s"]), shape)
-        burnt = _trapezoid(rate, t)
+        burnt = reductions.fuel_burnt_kg(t, kept.variables["fuel_kg_per_s"], shape[:-1])
         if not all_finite(burnt):
             raise ModelError("the fuel burnt by this engine overflows: check its fuel "
                              "sensitivities", ("nodes", name))
         reducer.fuel[name] = burnt
-        reducer.causes[name] = _causes(name, kept.type, kept.variables, t, shape)
+        view = SimpleNamespace(nodes={name: SimpleNamespace(type=kept.type,
+                                                            variables=kept.variables)})
+        reducer.causes[name] = reductions.fuel_by_cause_kg(
+            t, cause_flows(view, name), shape[:-1])  # type: ignore[arg-type]
     fuel: dict[str, np.ndarray] = {}
     for name in network.order:  # the order of Result.fuel_kg
         if name in reducer.fuel:
             fuel[name] = reducer.fuel[name]
-    total = sum((np.asarray(v) for v in fuel.values()), np.asarray(0.0))
-    fuel["total"] = np.broadcast_to(total, (size,)).copy()
-    from powergraph.solver.penalties import CAUSES
-
+    fuel["total"] = np.broadcast_to(reductions.total(fuel.values()), (size,)).copy()
     engines = [reducer.causes[name] for name in network.order if name in reducer.causes]
     for cause in (*CAUSES, "total"):  # as Result.fuel_penalty_kg sums them
-        value = sum((np.asarray(table[cause]) for table in engines), np.asarray(0.0))
-        fuel[f"{CAUSE_PREFIX}{cause}"] = np.broadcast_to(value, (size,)).copy()
+        fuel[f"{CAUSE_PREFIX}{cause}"] = np.broadcast_to(
+            reductions.total(table[cause] for table in engines), (size,)).copy()
     criteria = {name: reducer.criteria[name] for name in network.order}
     exceeded = {name: reducer.exceeded[name] for name in network.nodes if name in reducer.exceeded}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, reducer.bands)

@@ -10,6 +10,8 @@ import numpy as np
 
 from powergraph.errors import ModelError
 from powergraph.nodes.base import all_finite
+from powergraph.solver import reductions
+from powergraph.solver.reductions import scalar as _scalar
 
 Array = np.ndarray
 
@@ -170,43 +172,27 @@ class Result:
         """Extra fuel burnt per engine (and APU) and in total over the flight, kg (trapezoid rule)."""
         out: dict[str, Any] = {}
         for engine in self.engines:
-            flow = np.broadcast_to(self.fuel_flow_kg_per_s(engine), (*self.sample_shape,
-                                                                      self.time.size))
-            burnt = np.trapezoid(flow, self.time, axis=-1)
+            burnt = reductions.fuel_burnt_kg(self.time, self.fuel_flow_kg_per_s(engine),
+                                             self.sample_shape)
             if not all_finite(burnt):
                 raise ModelError("the fuel burnt by this engine overflows: check its fuel "
                                  "sensitivities", ("nodes", engine))
             out[engine] = _scalar(burnt)
-        out["total"] = _scalar(sum((np.asarray(v) for v in out.values()), np.asarray(0.0)))
+        out["total"] = _scalar(reductions.total(out.values()))
         return out
 
-    def _burnt(self, flow: Any, start_s: float | None = None, stop_s: float | None = None,
-               cumulative: Array | None = None) -> Any:
-        """∫ flow dt over [start_s, stop_s] (the whole grid by default), kg (trapezoid rule,
-        linear in time between grid points at the ends); ``cumulative``: the flow's
-        :meth:`_cumulative`, when already formed."""
-        t = self.time
-        if start_s is None and stop_s is None:
-            q = np.broadcast_to(np.asarray(flow, dtype=float), (*self.sample_shape, t.size))
-            return _scalar(np.trapezoid(q, t, axis=-1))
-        if cumulative is None:
-            cumulative = self._cumulative(flow)
-
-        def at(time: float) -> Array:
-            k = int(np.clip(np.searchsorted(t, time, side="right") - 1, 0, t.size - 2))
-            w = float(np.clip((time - t[k]) / (t[k + 1] - t[k]), 0.0, 1.0))
-            return cumulative[..., k] * (1 - w) + cumulative[..., k + 1] * w
-
-        return _scalar(at(t[-1] if stop_s is None else stop_s) - at(t[0] if start_s is None
-                                                                     else start_s))
-
-    def _cumulative(self, flow: Any) -> Array:
-        """The running trapezoid integral of ``flow`` over the grid (0 at the first point)."""
-        t = self.time
-        q = np.broadcast_to(np.asarray(flow, dtype=float), (*self.sample_shape, t.size))
-        return np.concatenate(
-            [np.zeros((*q.shape[:-1], 1)),
-             np.cumsum(0.5 * (q[..., 1:] + q[..., :-1]) * np.diff(t), axis=-1)], axis=-1)
+    def _burnt(self, flow: Any, start_s: float | None, stop_s: float | None,
+               cumulative: dict[tuple[str, str], Array] | None, key: tuple[str, str]) -> Any:
+        """∫ flow dt over [start_s, stop_s], kg (:func:`~powergraph.solver.reductions.
+        integral_between`); the running integral cached in ``cumulative`` under ``key``."""
+        running = None if cumulative is None else cumulative.get(key)
+        if running is None:
+            q = np.broadcast_to(np.asarray(flow, dtype=float), (*self.sample_shape,
+                                                                 self.time.size))
+            running = reductions.cumulative_integral(self.time, q)
+            if cumulative is not None:
+                cumulative[key] = running
+        return _scalar(reductions.integral_between(self.time, running, start_s, stop_s))
 
     def fuel_penalty_by_engine(self, start_s: float | None = None, stop_s: float | None = None,
                                _cumulative: dict[tuple[str, str], Array] | None = None
@@ -217,21 +203,15 @@ class Result:
         from powergraph.solver.penalties import CAUSES, cause_flows
 
         out: dict[str, dict[str, Any]] = {}
-        whole = start_s is None and stop_s is None
         for engine in self.engines:
             flows = cause_flows(self, engine)
-            table: dict[str, Any] = {}
-            for c in CAUSES:
-                if c not in flows:
-                    table[c] = 0.0
-                    continue
-                cumulative = None
-                if _cumulative is not None and not whole:
-                    cumulative = _cumulative.get((engine, c))
-                    if cumulative is None:
-                        cumulative = _cumulative[(engine, c)] = self._cumulative(flows[c])
-                table[c] = self._burnt(flows[c], start_s, stop_s, cumulative)
-            table["total"] = _scalar(sum((np.asarray(v) for v in table.values()), np.asarray(0.0)))
+            if start_s is None and stop_s is None:
+                out[engine] = reductions.fuel_by_cause_kg(self.time, flows, self.sample_shape)
+                continue
+            table: dict[str, Any] = {
+                c: self._burnt(flows[c], start_s, stop_s, _cumulative, (engine, c))
+                if c in flows else 0.0 for c in CAUSES}
+            table["total"] = _scalar(reductions.total(table.values()))
             out[engine] = table
         return out
 
@@ -246,8 +226,7 @@ class Result:
         engines = self.fuel_penalty_by_engine(start_s, stop_s, _cumulative)
         out: dict[str, Any] = {}
         for cause in (*CAUSES, "total"):
-            out[cause] = _scalar(sum((np.asarray(t[cause]) for t in engines.values()),
-                                     np.asarray(0.0)))
+            out[cause] = _scalar(reductions.total(t[cause] for t in engines.values()))
         return out
 
     def fuel_penalty_by_phase(self) -> dict[str, dict[str, Any]]:
@@ -260,10 +239,6 @@ class Result:
     def criteria(self, window_s: float = 1.0) -> dict[str, dict[str, Any]]:
         """Per node: ``average_W``, ``peak_W`` (max of the moving average over ``window_s``),
         ``max_W``, ``min_W`` and ``energy_J`` (floats, or arrays over samples)."""
-        # Criteria are pure array functions of the analysis stage; the import is local so that
-        # importing the solver does not pull the analysis stage in.
-        from powergraph.analysis.criteria import node_criteria
-
         shape = (*self.sample_shape, self.time.size)
         out = {}
         with np.errstate(all="ignore"):
@@ -271,8 +246,7 @@ class Result:
                 power = self.power(name)
                 if power.shape != shape:
                     power = np.broadcast_to(power, shape)
-                table = {key: _scalar(v) for key, v in
-                         node_criteria(self.time, power, window_s).items()}
+                table = reductions.criteria(self.time, power, window_s)
                 if not all(map(all_finite, table.values())):
                     raise ModelError("the criteria of this node overflow (its energy is beyond "
                                      "the range of floating point numbers): check its numbers",
@@ -324,7 +298,3 @@ class Result:
             total += unserved
         return total
 
-
-def _scalar(value: Any) -> Any:
-    arr = np.asarray(value)
-    return float(arr) if arr.ndim == 0 else arr
