@@ -5,6 +5,10 @@
   ``pneumatic`` (bleed air), other shaft users, and ``mechanical_losses`` (gearboxes): the
   paper's "mechanical totals at the engines" (plus ``storage``, what batteries deliver). The one
   source of truth of the power by domain: every table, JSON, plot and report takes it from here.
+- :func:`domain_groups`, :func:`group_members`, :func:`group_power`: the other side of the same
+  account, the power drawn by groups of consumers (by domain of use, by type, or as given) with
+  the converters' losses; with the unserved demand they sum to the ``total`` of
+  :func:`domain_power` (the stacked plots draw both).
 - :func:`source_parts`, :func:`source_criteria`: each source's power (shaft + bleed) and its
   parts; the sources sum to the ``total`` of :func:`domain_power`.
 - :func:`phase_criteria`: each node's criteria over each mission phase.
@@ -15,17 +19,19 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from powergraph.analysis.criteria import node_criteria
 from powergraph.errors import ModelError
 from powergraph.nodes.base import MECHANICAL, domain_family
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.checks import iter_signals
+from powergraph.schema.hints import did_you_mean
 from powergraph.signals.grid import keeping_facts
+from powergraph.solver.reductions import criteria
 from powergraph.solver.result import Result
 
 #: The parts of a source's power reported beside it (variables; 0 where a source has none).
@@ -95,9 +101,71 @@ def domain_power(result: Result) -> dict[str, np.ndarray]:
     return out
 
 
+def domain_groups(result: Result) -> dict[str, str]:
+    """Consumer → the domain it is fed with ("electrical", "hydraulic", "pneumatic"...); the
+    losses of each converter go with the domain it delivers (``"electrical losses"``...)."""
+    out = {}
+    for name, r in result.nodes.items():
+        if r.role == "consumer" and r.input_domain:
+            out[name] = domain_family(r.input_domain)
+        elif r.role == "converter" and r.output_domains:
+            out[name] = domain_family(r.output_domains[0]) + " losses"
+    return out
+
+
+def group_members(result: Result, groups: Mapping[str, str] | None = None
+                  ) -> dict[str, list[tuple[str, str]]]:
+    """Group → [(node, "input" | "loss")]: each consumer's input under ``groups[node]`` (its type
+    by default), each converter's losses under ``groups[node]`` (``"conversion losses"`` by
+    default); consumers first, in node order.
+
+    Raises
+    ------
+    ModelError
+        For a group member that is no node (with a "did you mean") or a source.
+    """
+    groups = dict(groups or {})
+    for name in groups:
+        if name not in result.nodes:
+            raise ModelError(f"no node '{name}'{did_you_mean(name, result.nodes)}", ("node",))
+        if result.nodes[name].role == "source":
+            raise ModelError(f"'{name}' is a source: group consumers (or converters, for their "
+                             "losses), not sources", ("groups", name))
+    out: dict[str, list[tuple[str, str]]] = {}
+    for name, r in result.nodes.items():
+        if r.role == "consumer":
+            out.setdefault(groups.get(name, r.type), []).append((name, "input"))
+    for name, r in result.nodes.items():
+        if r.role == "converter":
+            out.setdefault(groups.get(name, "conversion losses"), []).append((name, "loss"))
+    return out
+
+
+def group_power(result: Result, members: Mapping[str, list[tuple[str, str]]]
+                ) -> dict[str, np.ndarray]:
+    """The power of each group of :func:`group_members` over time, W: Σ of its consumers'
+    ``input_W`` and its converters' ``loss_W + dissipated_W``.
+
+    .. math:: P_g = \\sum_{c \\in g} P_{in,c} + \\sum_{k \\in g} (P_{loss,k} + P_{dis,k})
+
+    Over all groups, P_g plus the unserved demand is the ``total`` of :func:`domain_power` (to
+    round-off): what the consumers draw and the converters lose is what the sources deliver.
+    """
+    shape = (*result.sample_shape, result.time.size)
+    out: dict[str, np.ndarray] = {}
+    for group, names in members.items():
+        total = np.zeros(shape)
+        for name, what in names:
+            r = result.nodes[name]
+            total += np.broadcast_to(r.input_W if what == "input" else
+                                     np.asarray(r.loss_W) + np.asarray(r.dissipated_W), shape)
+        out[group] = total
+    return out
+
+
 def domain_criteria(result: Result, window_s: float = 1.0) -> dict[str, dict[str, Any]]:
-    """:func:`node_criteria` of each :func:`domain_power` series."""
-    return {key: {k: _scalar(v) for k, v in node_criteria(result.time, series, window_s).items()}
+    """:func:`~powergraph.solver.reductions.criteria` of each :func:`domain_power` series."""
+    return {key: criteria(result.time, series, window_s)
             for key, series in domain_power(result).items()}
 
 
@@ -114,13 +182,12 @@ def source_criteria(result: Result, window_s: float = 1.0) -> dict[str, dict[str
     for name, parts in source_parts(result).items():
         table: dict[str, Any] = {}
         for key in ("shaft_W", "bleed_W"):
-            table[key] = {k: _scalar(v) for k, v in
-                          node_criteria(result.time, parts[key], window_s).items()}
-        flow = node_criteria(result.time, parts["bleed_kg_per_s"], window_s)
+            table[key] = criteria(result.time, parts[key], window_s)
+        flow = criteria(result.time, parts["bleed_kg_per_s"], window_s)
         table["bleed_kg_per_s"] = {
-            "average_kg_per_s": _scalar(flow["average_W"]), "peak_kg_per_s": _scalar(flow["peak_W"]),
-            "max_kg_per_s": _scalar(flow["max_W"]), "min_kg_per_s": _scalar(flow["min_W"]),
-            "mass_kg": _scalar(flow["energy_J"])}
+            "average_kg_per_s": flow["average_W"], "peak_kg_per_s": flow["peak_W"],
+            "max_kg_per_s": flow["max_W"], "min_kg_per_s": flow["min_W"],
+            "mass_kg": flow["energy_J"]}
         out[name] = table
     return out
 
@@ -161,8 +228,7 @@ def _phase(out: dict[str, dict[str, Any]], name: str, start: float, stop: float,
     window = min(window_s, float(grid[-1] - grid[0]))
     table: dict[str, Any] = {}
     for node, power in powers.items():
-        crit = node_criteria(grid, power[..., inside], window)
-        table[node] = {k: _scalar(v) for k, v in crit.items()}
+        table[node] = criteria(grid, power[..., inside], window)
     out[name] = table
 
 
@@ -234,7 +300,3 @@ def locate_maximum(arch: ArchitectureBase, result: Result, node: str,
             best_t, best_v = float(root), float(spline(root))
     return Maximum(best_t, best_v, "spline")
 
-
-def _scalar(value: Any) -> Any:
-    arr = np.asarray(value)
-    return float(arr) if arr.ndim == 0 else arr

@@ -24,6 +24,7 @@ from powergraph.analysis.palette import (
     domain_colour,
     type_colours,
 )
+from powergraph.solver import reductions
 from powergraph.solver.result import Result
 
 if TYPE_CHECKING:
@@ -172,18 +173,20 @@ def power_by_domain(result: Result, phases: Sequence[tuple[str, float, float]] |
     every trace (the union of each one's min/max per column) so that the stack stays exact."""
     import plotly.graph_objects as go
 
-    from powergraph.analysis.plots import domain_groups
+    from powergraph.analysis.breakdown import (
+        domain_groups,
+        domain_power,
+        group_members,
+        group_power,
+    )
 
     t = np.asarray(result.time, dtype=float)
     tunit, tscale = _time(t)
-    groups: dict[str, np.ndarray] = {}
-    for name, group in domain_groups(result).items():
-        r = result.nodes[name]
-        part = _series(result, r.input_W if r.role == "consumer" else r.loss_W)
-        groups[group] = groups.get(group, 0.0) + part
+    # the one account of the power by domain: the static plot's groups and sources' total
+    groups = {g: _series(result, y) for g, y in
+              group_power(result, group_members(result, domain_groups(result))).items()}
     order = sorted(groups, key=lambda g: (g.endswith(" losses"), g))
-    sources = sum((_series(result, result.power(n)) for n in result.sources),
-                  np.zeros_like(t))
+    sources = _series(result, domain_power(result)["total"])
     keep = np.unique(np.concatenate(
         [np.searchsorted(t, minmax_decimate(t, y, columns)[0]) for y in [*groups.values(),
                                                                           sources]]))
@@ -336,7 +339,7 @@ def sankey(result: Result, min_fraction: float = 0.02) -> Figure:
     t = np.asarray(result.time, dtype=float)
 
     def integral(p: Any) -> float:
-        return float(np.trapezoid(_series(result, p), t)) if t.size > 1 else 0.0
+        return float(reductions.integral(t, _series(result, p))) if t.size > 1 else 0.0
 
     total = sum(abs(integral(result.power(n))) for n in result.sources) or 1.0
     consumers = [n for n, r in result.nodes.items() if r.role == "consumer"]

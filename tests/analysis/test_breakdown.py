@@ -10,7 +10,14 @@ import pytest
 from shared_architectures import BASIC
 
 import powergraph as pg
-from powergraph.analysis.breakdown import domain_power, locate_maximum, phase_criteria
+from powergraph.analysis.breakdown import (
+    domain_groups,
+    domain_power,
+    group_members,
+    group_power,
+    locate_maximum,
+    phase_criteria,
+)
 
 SINE = BASIC.replace("time: {start_s: 0, stop_s: 10, step_s: 0.1}",
                      "time: {start_s: 0, stop_s: 20, step_s: 0.5}").replace(
@@ -56,6 +63,28 @@ def test_domain_power_sums_to_the_engine_offtake(write):
     np.testing.assert_allclose(parts["hydraulic"], result.power("pump"))
     np.testing.assert_allclose(parts["mechanical_losses"], 50.0)
     np.testing.assert_allclose(parts["total"], result.power("eng"), rtol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["more_electric", "all_electric"])
+def test_the_two_sides_of_the_account_meet(name):
+    """The consumers' groups by domain (the stacked plots) plus the unserved demand are the power
+    the sources deliver by domain (domain_power), to round-off (1e-9 of the largest total)."""
+    root = Path(__file__).resolve().parents[2]
+    result = pg.solve(pg.load(root / "architectures" / f"{name}.yaml"))
+    groups = domain_groups(result)
+    assert {n for n, r in result.nodes.items() if r.role != "source"} == set(groups)
+    series = group_power(result, group_members(result, groups))
+    demand = sum(series.values()) + sum(result.unserved_W.values(), np.zeros(result.time.size))
+    total = domain_power(result)["total"]
+    np.testing.assert_allclose(demand, total, rtol=0, atol=1e-9 * float(np.max(np.abs(total))))
+
+
+def test_group_members_refuse_a_source_and_an_unknown_node(write):
+    result = pg.solve(pg.load(write(BASIC)))
+    with pytest.raises(pg.ModelError, match="is a source"):
+        group_members(result, {"eng": "engines"})
+    with pytest.raises(pg.ModelError, match="no node 'gne'"):
+        group_members(result, {"gne": "x"})
 
 
 def test_phase_criteria(write):

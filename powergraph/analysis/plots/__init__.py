@@ -20,6 +20,7 @@ One module per kind of figure: :mod:`~powergraph.analysis.plots.timeseries` (his
 :mod:`~powergraph.analysis.plots.layout` and what they share in :mod:`~powergraph.analysis.plots.common`.
 """
 
+from powergraph.analysis.breakdown import domain_groups  # the consumers' side of the account
 from powergraph.analysis.plots.common import MAX_DRAWN_POINTS, energy_unit, power_unit, save
 from powergraph.analysis.plots.graph import architecture_graph, sankey
 from powergraph.analysis.plots.montecarlo import (
@@ -27,7 +28,7 @@ from powergraph.analysis.plots.montecarlo import (
     montecarlo_convergence,
     montecarlo_histogram,
 )
-from powergraph.analysis.plots.timeseries import domain_groups, node_power, power_by_domain
+from powergraph.analysis.plots.timeseries import node_power, power_by_domain
 
 __all__ = [
     "MAX_DRAWN_POINTS",

@@ -25,6 +25,7 @@ from powergraph.analysis.plots.common import (
     energy_unit,
 )
 from powergraph.analysis.plots.layout import _curve, _layout, _place
+from powergraph.solver import reductions
 from powergraph.solver.result import Result
 
 if TYPE_CHECKING:
@@ -208,7 +209,7 @@ def sankey(result: Result, min_fraction: float = 1e-3) -> Figure:
     graph, types, roles, _ = _graph_of(result)
 
     def integral(values: Any) -> float:
-        return float(np.trapezoid(_series(result, values), t))
+        return float(reductions.integral(t, _series(result, values)))
 
     link: dict[tuple[str, str], float] = {e: max(integral(f), 0.0) for e, f in result.edges.items()}
     loss = {n: max(integral(np.asarray(r.loss_W) + np.asarray(r.dissipated_W)), 0.0)

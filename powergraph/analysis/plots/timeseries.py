@@ -9,6 +9,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from powergraph.analysis.breakdown import (
+    domain_groups,
+    domain_power,
+    group_members,
+    group_power,
+)
 from powergraph.analysis.criteria import filtered_power
 from powergraph.analysis.palette import (
     LOSS_COLOUR,
@@ -30,6 +36,7 @@ from powergraph.analysis.plots.common import (
     power_unit,
 )
 from powergraph.errors import ModelError
+from powergraph.solver.reductions import integral
 from powergraph.solver.result import Result
 
 if TYPE_CHECKING:
@@ -104,38 +111,6 @@ def node_power(result: Result, node: str, window_s: float = 1.0,
     return fig
 
 
-def _groups(result: Result, groups: Mapping[str, str] | None) -> dict[str, list[tuple[str, str]]]:
-    """Group → [(node, "input" | "loss")]: consumers by type, converter losses together."""
-    groups = dict(groups or {})
-    for name in groups:
-        _check_node(name, result.nodes)
-        if result.nodes[name].role == "source":
-            raise ModelError(f"'{name}' is a source: group consumers (or converters, for their "
-                             "losses), not sources", ("groups", name))
-    out: dict[str, list[tuple[str, str]]] = {}
-    for name, r in result.nodes.items():
-        if r.role == "consumer":
-            out.setdefault(groups.get(name, r.type), []).append((name, "input"))
-    for name, r in result.nodes.items():
-        if r.role == "converter":
-            out.setdefault(groups.get(name, "conversion losses"), []).append((name, "loss"))
-    return out
-
-
-def domain_groups(result: Result) -> dict[str, str]:
-    """Consumer → the domain it is fed with ("electrical", "hydraulic", "pneumatic"...); the
-    losses of each converter go with the domain it delivers."""
-    from powergraph.nodes.base import domain_family
-
-    out = {}
-    for name, r in result.nodes.items():
-        if r.role == "consumer" and r.input_domain:
-            out[name] = domain_family(r.input_domain)
-        elif r.role == "converter" and r.output_domains:
-            out[name] = domain_family(r.output_domains[0]) + " losses"
-    return out
-
-
 def power_by_domain(
     result: Result,
     groups: Mapping[str, str] | str | None = None,
@@ -153,27 +128,20 @@ def power_by_domain(
     ----------
     groups : mapping of str to str, or "domain", optional
         Node → group name, e.g. ``{"galley": "cabin", "lights": "cabin"}``. A converter mapped to
-        a group adds its losses to that group. ``"domain"``: by domain (:func:`domain_groups`).
+        a group adds its losses to that group. ``"domain"``: by domain
+        (:func:`powergraph.analysis.breakdown.domain_groups`).
     phases : sequence of (name, start_s, stop_s), optional
         Flight phases drawn as shaded, labelled spans (e.g. ``arch.phases()`` of a mission).
     """
     result = _nominal(result, "power_by_domain")
     t = result.time
     mapping = domain_groups(result) if isinstance(groups, str) else groups
-    parts = _groups(result, mapping)
-    series: dict[str, np.ndarray] = {}
-    for group, members in parts.items():
-        total = np.zeros(t.shape)
-        for name, what in members:
-            r = result.nodes[name]
-            total += _series(result, r.input_W if what == "input" else
-                             np.asarray(r.loss_W) + np.asarray(r.dissipated_W))
-        series[group] = total
+    parts = group_members(result, mapping)
+    series = group_power(result, parts)
     losses = [g for g, m in parts.items() if all(w == "loss" for _, w in m)]
     consumers = sorted((g for g in series if g not in losses),
-                       key=lambda g: -float(np.trapezoid(series[g], t)))
+                       key=lambda g: -float(integral(t, series[g])))
     order = consumers + [g for g in losses if np.any(series[g] != 0)]
-    from powergraph.analysis.breakdown import domain_power
 
     # the one account of the offtake: Σ of the sources' power (shaft + bleed) = total by domain
     sources = _series(result, domain_power(result)["total"])
@@ -193,7 +161,7 @@ def power_by_domain(
     for i, group in enumerate(order):
         is_loss = group in losses
         colour = LOSS_COLOUR if is_loss and group == "conversion losses" else colours[group]
-        energy = float(np.trapezoid(series[group], t))
+        energy = float(integral(t, series[group]))
         eunit, escale = energy_unit(abs(energy))
         ax.fill_between(ts, below[s] / scale, stack[i][s] / scale, color=colour,
                         alpha=0.55 if is_loss else 0.8, linewidth=0,
@@ -204,7 +172,7 @@ def power_by_domain(
         ax.fill_between(ts, sources[s] / scale, top[s] / scale, facecolor="none",
                         edgecolor="#333333", hatch="xx", linewidth=0, label="unserved demand",
                         gid="unserved")
-    delivered = float(np.trapezoid(sources, t))
+    delivered = float(integral(t, sources))
     dunit, dscale = energy_unit(abs(delivered))
     ax.plot(ts, sources[s] / scale, color="black", linewidth=1.1, gid="sources",
             label=f"sources total ({_fmt(delivered / dscale, dunit)})")

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["J_PER_KWH", "fuel_burned_kg", "fuel_flow_kg_per_s"]
+__all__ = ["J_PER_KWH", "fuel_flow_kg_per_s"]
 
 FloatArray = NDArray[np.float64]
 
@@ -74,30 +74,3 @@ def fuel_flow_kg_per_s(
         + ratio * np.asarray(bleed_kg_per_s, dtype=float),
         dtype=float,
     )
-
-
-def fuel_burned_kg(time_s: ArrayLike, fuel_flow: ArrayLike) -> FloatArray:
-    """Fuel mass burned over the grid: the trapezoidal integral of the fuel flow.
-
-    .. math:: m_f = \\int_{t_0}^{t_{n-1}} \\dot m_f\\,dt
-
-    Parameters
-    ----------
-    time_s : array_like, 1-D
-        t, time grid of n points [s].
-    fuel_flow : array_like
-        ṁ_f [kg/s], shape (..., n).
-
-    Returns
-    -------
-    ndarray
-        m_f [kg], shape (...) (0-d for a single history; 0 for a one-point grid).
-    """
-    t = np.asarray(time_s, dtype=float)
-    q = np.asarray(fuel_flow, dtype=float)
-    if t.ndim != 1:
-        raise ValueError("time_s must be one-dimensional")
-    q = np.broadcast_to(q, np.broadcast_shapes(q.shape, t.shape))
-    if t.size < 2:
-        return np.zeros(q.shape[:-1])
-    return np.asarray(np.trapezoid(q, t, axis=-1), dtype=float)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from powergraph.nodes.laws.engine import fuel_burned_kg, fuel_flow_kg_per_s
+from powergraph.nodes.laws.engine import fuel_flow_kg_per_s
 
 RTOL = 1e-12
 
@@ -39,13 +39,3 @@ def test_validation():
         fuel_flow_kg_per_s(1.0, -0.1)
     with pytest.raises(ValueError, match="bleed_fuel_ratio"):
         fuel_flow_kg_per_s(1.0, 0.1, 1.0, -0.01)
-
-
-def test_fuel_burned_by_hand():
-    t = np.linspace(0.0, 3600.0, 361)
-    # constant 100 kW for one hour at 0.14 kg/kWh: 14 kg; a ramp 0 → 100 kW: 7 kg (trapezoid exact)
-    m_const = fuel_flow_kg_per_s(np.full_like(t, 100e3), 0.14)
-    m_ramp = fuel_flow_kg_per_s(100e3 * t / 3600.0, 0.14)
-    burned = fuel_burned_kg(t, np.stack([m_const, m_ramp]))
-    np.testing.assert_allclose(burned, [14.0, 7.0], rtol=RTOL)
-    assert fuel_burned_kg([0.0], [1.0]) == 0.0
