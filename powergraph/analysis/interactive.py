@@ -460,10 +460,8 @@ def montecarlo_convergence(mc: MonteCarloResult, node: str, criterion: str = "pe
     import plotly.graph_objects as go
 
     x = np.asarray(mc.criterion(node, criterion), dtype=float)
-    n = np.arange(1, x.size + 1)
-    mean = np.cumsum(x) / n
-    var = np.maximum(np.cumsum(x**2) / n - mean**2, 0.0) * n / np.maximum(n - 1, 1)
-    half = 1.96 * np.sqrt(var / n)
+    n, mean, stderr = mc.convergence(node, criterion)
+    half = 1.96 * stderr
     base = criterion.rsplit("_", 1)[-1]
     unit, scale = _unit(float(np.max(np.abs(x))) if x.size else 0.0, base)
     fig = go.Figure()

@@ -164,14 +164,23 @@ class MonteCarloResult:
                 for i, n in enumerate(names)}
 
     # ------------------------------------------------------------------ bands
-    def band(self, node: str, level: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Lower, median and upper quantiles of a node's power at every time, W."""
+    def band(self, node: str, level: float | None = None, window_s: float | None = None
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Lower, median and upper quantiles of a node's power at every time, W: the quantiles
+        ``(1 ∓ level)/2`` and ½ of the samples; with ``window_s``, of the samples' moving
+        averages P̄_T (:func:`powergraph.analysis.criteria.filtered_power`)."""
         level = self.level if level is None else level
         if node not in self.run.bands:
             raise ModelError(f"no band was collected for '{node}' (collected: "
                              f"{', '.join(self.run.bands) or 'none'}); pass bands=['{node}']")
         q = [(1 - level) / 2, 0.5, (1 + level) / 2]
-        lower, median, upper = np.quantile(self.run.bands[node], q, axis=0)
+        trajectories = self.run.bands[node]
+        if window_s is not None:
+            from powergraph.analysis.criteria import filtered_power
+
+            trajectories = filtered_power(self.time, np.asarray(trajectories, dtype=float),
+                                          window_s)
+        lower, median, upper = np.quantile(trajectories, q, axis=0)
         return lower, median, upper
 
     def write_band_csv(self, path: Path, level: float | None = None) -> None:

@@ -104,14 +104,8 @@ def montecarlo_band(mc: MonteCarloResult, node: str, level: float | None = None,
     level = mc.level if level is None else level
     t = mc.time
     nominal = np.asarray(np.broadcast_to(mc.nominal.power(node), t.shape), dtype=float)
-    if window_s is None:
-        lower, median, upper = mc.band(node, level)
-    else:
-        if node not in mc.run.bands:
-            mc.band(node, level)  # the error naming the collected bands
-        q = [(1 - level) / 2, 0.5, (1 + level) / 2]
-        filtered = filtered_power(t, np.asarray(mc.run.bands[node], dtype=float), window_s)
-        lower, median, upper = np.quantile(filtered, q, axis=0)
+    lower, median, upper = mc.band(node, level, window_s)
+    if window_s is not None:
         nominal = filtered_power(t, nominal, window_s)
     unit, scale = power_unit(float(max(np.max(np.abs(upper)), np.max(np.abs(nominal)), 1e-300)))
     tunit, tscale = _time_unit(float(t[-1] - t[0]))
