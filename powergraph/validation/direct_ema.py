@@ -98,8 +98,9 @@ Outputs
 -------
 On the requested grid: φ, φ̇, I, U, the commands, P_m = U·I and the electrical power drawn from the
 network with the inverse model's power-electronics convention
-(:func:`~powergraph.nodes.laws.efficiency.constant_efficiency`): P_in = P_m/η_pe for P_m ≥ 0,
-P_m·η_pe with regeneration, else 0 (the rest dissipated), and the tracking error φ − φ_ref.
+(:func:`~powergraph.nodes.laws.electromechanical.ema_electronics`, the one source of it): P_in =
+P_m/η_pe for P_m ≥ 0, P_m·η_pe with regeneration, else 0 (the rest dissipated), and the tracking
+error φ − φ_ref.
 """
 
 from __future__ import annotations
@@ -115,8 +116,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
-from powergraph.nodes.laws.efficiency import constant_efficiency
-from powergraph.nodes.laws.electromechanical import EmaPlant
+from powergraph.nodes.laws.electromechanical import EmaPlant, ema_electronics
 from powergraph.signals.grid import checked_grid
 
 __all__ = [
@@ -746,7 +746,7 @@ def simulate_direct_ema(
     di, _, ddphi, _, _, _, u, i_cmd, w_cmd, sigma, phi_ref, dphi_ref, tau_load = alg
     current = y[_I]
     p_m = u * current
-    flow = constant_efficiency(p_m, params.electronics_efficiency, bidirectional=params.regeneration)
+    input_W, dissipated_W = ema_electronics(p_m, params.electronics_efficiency, params.regeneration)
     return DirectEmaResult(
         time_s=t.copy(),
         position_ref_rad=phi_ref,
@@ -763,8 +763,8 @@ def simulate_direct_ema(
         speed_command_rad_per_s=w_cmd,
         gear_driving=sigma,
         motor_power_W=p_m,
-        input_power_W=np.asarray(flow.input_W, dtype=float),
-        dissipated_W=np.asarray(flow.dissipated_W, dtype=float),
+        input_power_W=input_W,
+        dissipated_W=dissipated_W,
         tracking_error_rad=y[_PHI] - phi_ref,
         nfev=int(sol.nfev),
     )

@@ -22,7 +22,8 @@ from numpy.typing import ArrayLike, NDArray
 from powergraph import accel
 from powergraph.signals.grid import checked_grid, grid_info
 
-__all__ = ["EmaCoefficients", "EmaPlant", "EmaState", "dc_motor_voltage", "ema_input_power", "ema_inverse"]
+__all__ = ["EmaCoefficients", "EmaPlant", "EmaState", "dc_motor_voltage", "ema_electronics",
+           "ema_input_power", "ema_inverse"]
 
 FloatArray = NDArray[np.float64]
 
@@ -371,6 +372,43 @@ def _electronics(p_m: FloatArray, eta_pe: FloatArray, regeneration: bool) -> Flo
     return np.divide(p_m, eta_pe, out=p_m)
 
 
+def ema_electronics(motor_power_W: ArrayLike, efficiency: ArrayLike, regeneration: bool
+                    ) -> tuple[FloatArray, FloatArray]:
+    """Power drawn by an EMA's power electronics from the network, and what they burn.
+
+    .. math::
+
+        P_\\mathrm{in} =
+        \\begin{cases}
+            P_m / \\eta_{pe} & P_m \\ge 0 \\\\
+            P_m / (1/\\eta_{pe}) & P_m < 0,\\ \\text{regeneration} \\\\
+            0 & P_m < 0,\\ \\text{otherwise}
+        \\end{cases}
+        \\qquad P_\\mathrm{diss} = \\max(-P_m, 0) \\text{ without regeneration, else } 0
+
+    The one source of the convention for the inverse model (:func:`ema_inverse`,
+    :func:`ema_input_power`, its compiled loop) and the direct validation model
+    (:mod:`powergraph.validation.direct_ema`).
+
+    Parameters
+    ----------
+    motor_power_W : array_like
+        P_m = U·I, the motor's electrical power [W] (negative when it brakes the load).
+    efficiency : array_like
+        η_pe in (0, 1] [-], broadcasting against ``motor_power_W``.
+    regeneration : bool
+        Whether braking power flows back to the network (else it is dissipated in the drive).
+
+    Returns
+    -------
+    input_W, dissipated_W : ndarray
+        P_in and P_diss [W], of ``motor_power_W``'s shape.
+    """
+    p_m = np.array(motor_power_W, dtype=float)  # a copy: _electronics works in place
+    dissipated = np.zeros(p_m.shape) if regeneration else np.maximum(-p_m, 0.0)
+    return _electronics(p_m, np.asarray(efficiency, dtype=float), regeneration), dissipated
+
+
 def _compiled_case(t: FloatArray, shape: tuple[int, ...], p: _Plant,
                    transform: Callable[[FloatArray], ArrayLike] | None) -> bool:
     """Whether the compiled loop covers this call (see :mod:`powergraph.accel`)."""
@@ -604,8 +642,7 @@ def ema_inverse(
     current_rate = _current_rate(current, t)
     voltage = _motor_voltage(current, _inductive_voltage(current, t, c), dphi, c)
     p_m = voltage * current
-    p_in = _electronics(p_m.copy(), c.eta_pe, regeneration)
-    dissipated = np.zeros(shape) if regeneration else np.maximum(-p_m, 0.0)
+    p_in, dissipated = ema_electronics(p_m, c.eta_pe, regeneration)
 
     def full(x: ArrayLike) -> FloatArray:
         a = np.asarray(x, dtype=float)

@@ -333,3 +333,17 @@ def test_ema_time_grid_validation():
         ema_inverse([0.0, 1.0, 1.0], 0, 0, 0, 0, gear_efficiency=1.0, **MOTOR)
     with pytest.raises(ValueError, match=r"time axis|broadcast"):
         ema_inverse(np.linspace(0, 1, 5), 0, np.zeros(4), 0, 0, gear_efficiency=1.0, **MOTOR)
+
+
+def test_ema_electronics_by_hand():
+    """The one electronics convention of the inverse and the direct EMA models (rtol 1e-15)."""
+    from powergraph.nodes.laws.electromechanical import ema_electronics
+
+    p_m = np.array([90.0, 0.0, -100.0])
+    p_in, dissipated = ema_electronics(p_m, 0.9, regeneration=False)
+    np.testing.assert_allclose(p_in, [100.0, 0.0, 0.0], rtol=1e-15)
+    np.testing.assert_allclose(dissipated, [0.0, 0.0, 100.0], rtol=1e-15)
+    p_in, dissipated = ema_electronics(p_m, 0.9, regeneration=True)
+    np.testing.assert_allclose(p_in, [100.0, 0.0, -90.0], rtol=1e-15)
+    assert not dissipated.any()
+    np.testing.assert_array_equal(p_m, [90.0, 0.0, -100.0])  # the motor power is left alone
