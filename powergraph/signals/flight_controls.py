@@ -80,9 +80,11 @@ def _smoothstep(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def _pulse(t: np.ndarray, start: float, rise: float, hold: float, size: float,
            out: tuple[np.ndarray, np.ndarray, np.ndarray]) -> None:
-    """Add size·(S((t−start)/rise) − S((t−start−rise−hold)/rise)) and its derivatives to out."""
-    window = (t >= start) & (t <= start + 2 * rise + hold)
-    if not window.any():
+    """Add size·(S((t−start)/rise) − S((t−start−rise−hold)/rise)) and its derivatives to out
+    (``t`` increasing: the pulse's support start ≤ t ≤ start + 2·rise + hold is a slice)."""
+    window = slice(int(np.searchsorted(t, start, side="left")),
+                   int(np.searchsorted(t, start + 2 * rise + hold, side="right")))
+    if window.start >= window.stop:
         return
     tw = t[window]
     up, dup, ddup = _smoothstep((tw - start) / rise)

@@ -10,7 +10,9 @@ blocks available to the next node instead, so a solve touches fresh memory only 
 Opt-in: the setting is the whole process's, so a library call leaves it alone unless asked.
 ``keep_freed_memory(True)`` applies it (once per process; it stays); the solver and the Monte
 Carlo chunks call ``keep_freed_memory()``, which applies it only when the environment variable
-``POWERGRAPH_KEEP_FREED_MEMORY=1`` is set (default: off). The process then holds up to
+``POWERGRAPH_KEEP_FREED_MEMORY=1`` is set (default: off in a library call; the ``powergraph``
+command line, an application that owns its process, sets it unless it is given, so its commands
+and their Monte Carlo workers run tuned: ``=0`` opts out there). The process then holds up to
 :data:`TRIM_THRESHOLD_BYTES` of freed memory for later reuse. Elsewhere than glibc (macOS,
 Windows, musl) this does nothing. What it saves depends on the network: on the 240-node
 benchmark (one ~0.5 MiB array per node, most freed during the solve) the page faults of a warm

@@ -83,12 +83,40 @@ def deck_interpolate(
 class DeckCell(NamedTuple):
     """Where a set of query points falls in a deck's grid: what :func:`deck_interpolate` needs
     besides the table, computed once for all the tables on the same axes (a deck's shaft, bleed
-    and TSFC tables are read at the same operating point)."""
+    and TSFC tables are read at the same operating point).
+
+    A mission holds its operating point for many grid points at a time (cruise, holds, the steps
+    of a thrust schedule): runs of equal consecutive query points are located once, on their
+    first point, and ``expand`` (None when there are no such runs) spreads the runs' values back
+    to every point. The fields below are per run."""
 
     grids: list[FloatArray]
-    points: list[FloatArray]  # the query coordinates, broadcast
+    points: list[FloatArray]  # the query coordinates, one value per run, 1-D
     outside: BoolArray  # a coordinate clamped (or NaN)
-    corners: list[tuple[NDArray[np.intp], FloatArray]]  # (flat index, weight) per cell corner
+    corners: list[tuple[NDArray[np.intp], FloatArray, BoolArray]]  # (flat index, weight,
+    # weight > 0) per cell corner
+    shape: tuple[int, ...]  # the broadcast shape of the query points
+    expand: NDArray[np.intp] | None  # run of each query point (flattened), None: one per run
+
+
+def _runs(xs: Sequence[FloatArray]) -> tuple[list[FloatArray], NDArray[np.intp] | None]:
+    """The flattened query points with runs of equal consecutive points kept once (a NaN
+    coordinate starts a run of its own), and the run of each point (None: no point repeats)."""
+    flat = [x.reshape(-1) for x in xs]
+    n = flat[0].size if flat else 0
+    if n < 2:
+        return flat, None
+    changes = np.zeros(n - 1, dtype=bool)
+    for x in flat:
+        changes |= x[1:] != x[:-1]
+    starts = np.flatnonzero(changes)
+    if starts.size > n // 2:  # few repeats: locating every point is cheaper than gathering
+        return flat, None
+    first = np.concatenate(([0], starts + 1))
+    expand = np.zeros(n, dtype=np.intp)
+    expand[starts + 1] = 1
+    np.cumsum(expand, out=expand)
+    return [x[first] for x in flat], expand
 
 
 def deck_cell(axes: Sequence[ArrayLike], points: Sequence[ArrayLike], ndim: int) -> DeckCell:
@@ -103,27 +131,29 @@ def deck_cell(axes: Sequence[ArrayLike], points: Sequence[ArrayLike], ndim: int)
             raise ValueError(f"axis {d} must be a non-empty 1-D array of finite numbers")
         if np.any(np.diff(a) <= 0):
             raise ValueError(f"axis {d} must be strictly increasing")
-    xs = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in points])
-    shape = xs[0].shape if xs else ()
-    outside = np.zeros(shape, dtype=bool)
+    broadcast = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in points])
+    shape = broadcast[0].shape if broadcast else ()
+    xs, expand = _runs(broadcast)
+    size = xs[0].size if xs else 1
+    outside = np.zeros(size, dtype=bool)
     lower: list[NDArray[np.intp]] = []
     frac: list[FloatArray] = []
     for a, x in zip(grids, xs, strict=True):
         outside |= (x < a[0]) | (x > a[-1]) | np.isnan(x)
         clamped = np.clip(x, a[0], a[-1])
         if a.size == 1:
-            lower.append(np.zeros(shape, dtype=np.intp))
-            frac.append(np.zeros(shape))
+            lower.append(np.zeros(size, dtype=np.intp))
+            frac.append(np.zeros(size))
             continue
         i = np.clip(np.searchsorted(a, clamped, side="right") - 1, 0, a.size - 2)
         lower.append(i)
         frac.append((clamped - a[i]) / (a[i + 1] - a[i]))
     sizes = [a.size for a in grids]
     strides = [int(np.prod(sizes[d + 1:], dtype=np.int64)) for d in range(ndim)]
-    base = np.zeros(shape, dtype=np.intp)
+    base = np.zeros(size, dtype=np.intp)
     for d in range(ndim):
         base += lower[d] * strides[d]
-    corners: list[tuple[NDArray[np.intp], FloatArray]] = []
+    corners: list[tuple[NDArray[np.intp], FloatArray, BoolArray]] = []
     complement = [1.0 - t for t in frac]
     for corner in range(2 ** ndim):
         weight: FloatArray | None = None  # the product of the factors (1·x is x exactly)
@@ -131,14 +161,14 @@ def deck_cell(axes: Sequence[ArrayLike], points: Sequence[ArrayLike], ndim: int)
         for d in range(ndim):
             upper = (corner >> d) & 1
             if upper and grids[d].size == 1:
-                weight = np.zeros(shape)  # a single-value axis has one corner
+                weight = np.zeros(size)  # a single-value axis has one corner
                 continue
             factor = frac[d] if upper else complement[d]
             weight = factor.copy() if weight is None else weight * factor
             offset += upper * strides[d]
-        corners.append((base + offset if offset else base,
-                        np.ones(shape) if weight is None else weight))
-    return DeckCell(grids, list(xs), outside, corners)
+        weight = np.ones(size) if weight is None else weight
+        corners.append((base + offset if offset else base, weight, weight > 0))
+    return DeckCell(grids, list(xs), outside, corners, shape, expand)
 
 
 def interpolate_in_cell(cell: DeckCell, table: ArrayLike) -> tuple[FloatArray, BoolArray]:
@@ -152,34 +182,36 @@ def interpolate_in_cell(cell: DeckCell, table: ArrayLike) -> tuple[FloatArray, B
         if f.shape[d] != a.size:
             raise ValueError(f"the table has {f.shape[d]} values along axis {d}, its axis "
                              f"{a.size}")
-    shape = cell.outside.shape
+    size = cell.outside.size
     flat_table = f.reshape(-1)
-    total = np.zeros(shape)
-    weight_sum = np.zeros(shape)
-    missing = np.zeros(shape, dtype=bool)
-    for index, weight in cell.corners:
+    total = np.zeros(size)
+    weight_sum = np.zeros(size)
+    missing = np.zeros(size, dtype=bool)
+    product = np.empty(size)
+    for index, weight, used in cell.corners:
         value = flat_table.take(index)
-        valid = ~np.isnan(value)
-        used = weight > 0
-        total += np.where(valid & used, weight * np.where(valid, value, 0.0), 0.0)
-        weight_sum += np.where(valid & used, weight, 0.0)
-        missing |= used & ~valid
+        counted = used & (value == value)  # a corner of positive weight holding a number
+        np.multiply(weight, value, out=product)
+        np.add(total, product, out=total, where=counted)  # elsewhere: + 0, exactly
+        np.add(weight_sum, weight, out=weight_sum, where=counted)
+        missing |= used ^ counted  # used, but NaN
     with np.errstate(invalid="ignore", divide="ignore"):
         values = np.where(weight_sum > 0, total / np.where(weight_sum > 0, weight_sum, 1.0),
                           np.nan)
     empty = (weight_sum <= 0) & np.all([~np.isnan(x) for x in xs], axis=0)
     if np.any(empty):  # no corner with data: the nearest point of the table that has data
-        flat = np.array(values, dtype=float).reshape(-1)
         scale = [float(a[-1] - a[0]) or 1.0 for a in grids]
         data = np.argwhere(~np.isnan(f))
         if data.size:
             where = np.flatnonzero(empty)
-            query = np.stack([(np.clip(x.reshape(-1)[where], a[0], a[-1]) - a[0]) / sc
+            query = np.stack([(np.clip(x[where], a[0], a[-1]) - a[0]) / sc
                               for a, x, sc in zip(grids, xs, scale, strict=True)], axis=-1)
             nodes = np.stack([(a[data[:, d]] - a[0]) / sc
                               for d, (a, sc) in enumerate(zip(grids, scale, strict=True))],
                              axis=-1)
             nearest = np.argmin(((query[:, None, :] - nodes[None, :, :]) ** 2).sum(-1), axis=1)
-            flat[where] = f[tuple(data[nearest].T)]
-        values = flat.reshape(shape)
-    return np.asarray(values, dtype=float), np.asarray(cell.outside | missing, dtype=bool)
+            values[where] = f[tuple(data[nearest].T)]
+    outside = cell.outside | missing
+    if cell.expand is not None:
+        values, outside = values.take(cell.expand), outside.take(cell.expand)
+    return values.reshape(cell.shape), outside.reshape(cell.shape)

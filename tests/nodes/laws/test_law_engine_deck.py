@@ -120,3 +120,39 @@ def test_value_within_the_corner_range(values, h, f) -> None:
     value, outside = deck_interpolate([ALT, THRUST], table, [h, f])
     assert table.min() - 1e-15 <= value <= table.max() + 1e-15
     assert bool(outside) == (not (ALT[0] <= h <= ALT[-1] and THRUST[0] <= f <= THRUST[-1]))
+
+
+# a table with holes: NaN corners, and a cell with no data at all (nearest-point fallback)
+HOLED = np.array([[0.30, np.nan, 0.26], [0.28, np.nan, np.nan], [0.25, 0.24, np.nan]])
+HOLED_ALT = [0.0, 6000.0, 10000.0]
+HOLED_THRUST = [5000.0, 12000.0, 20000.0]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from([-100.0, 0.0, 2500.0, 6000.0, 8000.0, 9500.0,
+                                           12000.0, float("nan")]),
+                          st.sampled_from([4000.0, 5000.0, 9000.0, 12000.0, 16000.0, 20000.0]),
+                          st.integers(1, 6)),
+                min_size=1, max_size=12))
+def test_runs_of_repeated_points_give_each_point_its_own_value(runs) -> None:
+    # a mission holds its operating point for many steps; the deck locates each run once
+    # (DeckCell.expand): every point must read bitwise what it reads alone
+    h = np.repeat([r[0] for r in runs], [r[2] for r in runs])
+    f = np.repeat([r[1] for r in runs], [r[2] for r in runs])
+    value, outside = deck_interpolate([HOLED_ALT, HOLED_THRUST], HOLED, [h, f])
+    alone = [deck_interpolate([HOLED_ALT, HOLED_THRUST], HOLED, [a, b])
+             for a, b in zip(h, f, strict=True)]
+    np.testing.assert_array_equal(value, [float(v) for v, _ in alone])
+    np.testing.assert_array_equal(outside, [bool(o) for _, o in alone])
+    assert value.shape == outside.shape == h.shape
+
+
+def test_runs_keep_leading_sample_axes() -> None:
+    h = np.array([[0.0, 0.0, 0.0, 6000.0], [6000.0, 6000.0, 9500.0, 9500.0]])
+    f = np.full((2, 4), 9000.0)
+    value, outside = deck_interpolate([HOLED_ALT, HOLED_THRUST], HOLED, [h, f])
+    assert value.shape == (2, 4)
+    for i in range(2):
+        row, row_outside = deck_interpolate([HOLED_ALT, HOLED_THRUST], HOLED, [h[i], f[i]])
+        np.testing.assert_array_equal(value[i], row)
+        np.testing.assert_array_equal(outside[i], row_outside)
