@@ -245,13 +245,13 @@ def _check_window(ctx: click.Context, param: click.Parameter, value: float) -> f
 @click.version_option(package_name="powergraph")
 def main() -> None:
     """powergraph: a virtual iron bird for aircraft system architectures."""
-    # The command line owns its process and its Monte Carlo workers (they inherit the
-    # environment): it lets the C allocator keep freed memory for reuse, which a library call
-    # leaves to its caller (powergraph.solver.memory). POWERGRAPH_KEEP_FREED_MEMORY=0 opts out.
-    os.environ.setdefault("POWERGRAPH_KEEP_FREED_MEMORY", "1")
-    from powergraph.solver.memory import keep_freed_memory
+    # The command line owns its process: it lets the C allocator keep freed memory for reuse,
+    # which a library call leaves to its caller (powergraph.solver.memory);
+    # POWERGRAPH_KEEP_FREED_MEMORY=0 declines it.
+    from powergraph.solver.memory import declined, keep_freed_memory
 
-    keep_freed_memory()
+    if not declined():
+        keep_freed_memory(True)
 
 
 @main.command()

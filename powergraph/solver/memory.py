@@ -11,8 +11,8 @@ Opt-in: the setting is the whole process's, so a library call leaves it alone un
 ``keep_freed_memory(True)`` applies it (once per process; it stays); the solver and the Monte
 Carlo chunks call ``keep_freed_memory()``, which applies it only when the environment variable
 ``POWERGRAPH_KEEP_FREED_MEMORY=1`` is set (default: off in a library call; the ``powergraph``
-command line, an application that owns its process, sets it unless it is given, so its commands
-and their Monte Carlo workers run tuned: ``=0`` opts out there). The process then holds up to
+command line, an application that owns its process, and powergraph's Monte Carlo worker
+processes apply it unless :func:`declined`: ``=0`` opts out there too). The process then holds up to
 :data:`TRIM_THRESHOLD_BYTES` of freed memory for later reuse. Elsewhere than glibc (macOS,
 Windows, musl) this does nothing. What it saves depends on the network: on the 240-node
 benchmark (one ~0.5 MiB array per node, most freed during the solve) the page faults of a warm
@@ -26,7 +26,8 @@ import ctypes
 import os
 import sys
 
-__all__ = ["MMAP_THRESHOLD_BYTES", "TRIM_THRESHOLD_BYTES", "keep_freed_memory", "requested"]
+__all__ = ["MMAP_THRESHOLD_BYTES", "TRIM_THRESHOLD_BYTES", "declined", "keep_freed_memory",
+           "requested"]
 
 #: Blocks below this come from the heap (reusable), not from their own mapping: glibc's own
 #: upper bound for its adaptive threshold.
@@ -43,6 +44,13 @@ _state: list[bool] = []  # the outcome, once tried
 def requested() -> bool:
     """Whether ``POWERGRAPH_KEEP_FREED_MEMORY=1`` asks the solver to tune the allocator."""
     return os.environ.get("POWERGRAPH_KEEP_FREED_MEMORY", "0").strip().lower() in ("1", "true", "yes", "on")
+
+
+def declined() -> bool:
+    """Whether ``POWERGRAPH_KEEP_FREED_MEMORY`` is 0 (or false, no, off): leave the allocator
+    alone even in the processes powergraph owns (the command line, Monte Carlo workers)."""
+    value = os.environ.get("POWERGRAPH_KEEP_FREED_MEMORY", "").strip().lower()
+    return value in ("0", "false", "no", "off")
 
 
 def keep_freed_memory(enable: bool | None = None) -> bool:

@@ -42,17 +42,17 @@ def test_a_solve_leaves_the_allocator_alone_unless_asked():
 
 @pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc only")
 def test_the_command_line_opts_in_unless_told_not_to():
-    # the CLI owns its process (and its Monte Carlo workers, through the environment)
+    # the CLI owns its process; a library caller's is left alone (above)
     code = ("import contextlib, io, os; from powergraph import cli; "
             "from powergraph.solver import memory\n"
             "with contextlib.redirect_stdout(io.StringIO()):\n"
             "    cli.main(['describe', 'signal'], standalone_mode=False)\n"
-            "print(memory._state, os.environ['POWERGRAPH_KEEP_FREED_MEMORY'])")
+            "print(memory._state, os.environ.get('POWERGRAPH_KEEP_FREED_MEMORY'))")
     import os
 
     env = {k: v for k, v in os.environ.items() if k != "POWERGRAPH_KEEP_FREED_MEMORY"}
     root = Path(__file__).resolve().parents[2]
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
                          check=True, cwd=root).stdout.strip()
-    assert out == "[True] 1"
+    assert out == "[True] None"  # tuned, and the environment left as it was
     assert _run(code, POWERGRAPH_KEEP_FREED_MEMORY="0") == "[] 0"
