@@ -245,6 +245,13 @@ def _check_window(ctx: click.Context, param: click.Parameter, value: float) -> f
 @click.version_option(package_name="powergraph")
 def main() -> None:
     """powergraph: a virtual iron bird for aircraft system architectures."""
+    # The command line owns its process: it lets the C allocator keep freed memory for reuse,
+    # which a library call leaves to its caller (powergraph.solver.memory);
+    # POWERGRAPH_KEEP_FREED_MEMORY=0 declines it.
+    from powergraph.solver.memory import declined, keep_freed_memory
+
+    if not declined():
+        keep_freed_memory(True)
 
 
 @main.command()
@@ -710,7 +717,7 @@ def sweep(file: str, settings: tuple[str, ...], listed: bool, window_s: float, a
 def _check_uncertain_model(arch: Any) -> None:
     """``--uncertain`` on a file whose nodes carry no ``uncertainty:`` block would run N identical
     samples: refused."""
-    from powergraph.solver.sampling import uncertain_parameters
+    from powergraph.analysis.sampling import uncertain_parameters
 
     if not uncertain_parameters(arch):
         raise option_error("--uncertain", f"{arch.name!r} has no uncertainty model in force on "
@@ -721,18 +728,12 @@ def _check_uncertain_model(arch: Any) -> None:
 
 def _saltelli_samples(arch: Any, samples: int, sampler: str, uncertain: bool | None) -> int:
     """The sample count a Saltelli design runs, N·(d + 2): a warning when it is not ``--samples``."""
-    if sampler != "saltelli":
-        return samples
-    from powergraph.solver.sampling import saltelli_base, uncertain_parameters
+    from powergraph.analysis.montecarlo import saltelli_note, saltelli_samples
 
-    d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) else 0
-    if not d:
-        return samples
-    used = saltelli_base(samples, d) * (d + 2)
+    used, d = saltelli_samples(arch, samples, sampler, uncertain)
     if used != samples:
-        warn_option("--samples", f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain "
-                                 f"parameters: {used} instead of {samples} (give a multiple of "
-                                 f"{d + 2} to run exactly that many)")
+        warn_option("--samples", f"{saltelli_note(samples, used, d)} (give a multiple of {d + 2} "
+                                 "to run exactly that many)")
     return used
 
 
@@ -851,9 +852,6 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
         if bands is None:
             bands = list(band_nodes) if band_nodes else [
                 n for n, p in arch.nodes.items() if n in _source_names(arch)]
-    from powergraph.analysis.montecarlo import own_process
-
-    own_process()  # this process is the run's own: its chunks keep their memory (--workers 1)
     mc = pg.monte_carlo(arch, samples=samples, seed=seed, workers=workers, scheduler=scheduler,
                         sampler=sampler, window_s=window_s, level=level, bands=bands,
                         chunk_size=chunk_size, checkpoint=f"{out}.parts" if out else None,

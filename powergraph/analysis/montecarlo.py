@@ -3,7 +3,7 @@
 A run is cut into chunks of consecutive samples. Each chunk is solved as one vectorised solve with
 a leading sample axis (arrays ``samples × time``), so the per-node Python overhead is paid once per
 chunk, not once per sample. Chunks run in this process, in worker processes, or on a Dask cluster;
-sample ``i`` is the same whichever (see :mod:`powergraph.solver.sampling`).
+sample ``i`` is the same whichever (see :mod:`powergraph.analysis.sampling`).
 
 With a checkpoint folder, every finished chunk is written there at once (atomically), so that a
 run killed part-way resumes with the chunks it lacks and ends with the same numbers. A chunk that
@@ -30,11 +30,18 @@ from typing import Any
 import numpy as np
 
 from powergraph.analysis.criteria import CRITERIA, node_criteria
+from powergraph.analysis.sampling import (
+    Parameter,
+    saltelli_base,
+    sample_values,
+    uncertain_parameters,
+)
 from powergraph.errors import ModelError, PowergraphError, SolverError
 from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
-from powergraph.solver.memory import keep_freed_memory
-from powergraph.solver.sampling import Parameter, sample_values, uncertain_parameters
+from powergraph.solver import reductions
+from powergraph.solver.memory import declined, keep_freed_memory
+from powergraph.solver.result import Result
 from powergraph.solver.solve import NOT_FINITE, RATIO_TOLERANCE, Network, solve_network
 
 # samples × points per array of a chunk (8 MiB): enough samples per chunk that the per-node
@@ -166,7 +173,7 @@ VALUE_BLOCK = 1024
 def _sample_block(plan: Plan, prep: _Prepared, start: int, stop: int) -> np.ndarray:
     """The parameter values of samples ``start:stop``, from blocks of :data:`VALUE_BLOCK`
     samples drawn once per process (a sample's values do not depend on the rows drawn with it:
-    :func:`powergraph.solver.sampling.sample_values`)."""
+    :func:`powergraph.analysis.sampling.sample_values`)."""
     parts = []
     for block in range(start // VALUE_BLOCK, (stop - 1) // VALUE_BLOCK + 1):
         values = prep.values.get(block)
@@ -234,17 +241,18 @@ def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: S
     shape = (size, time_s.size)
     criteria = {}
     for name in result.nodes:
-        table = node_criteria(time_s, np.broadcast_to(result.power(name), shape), plan.window_s)
-        criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
-    fuel = {k: np.broadcast_to(v, (size,)).copy() for k, v in result.fuel_kg().items()}
-    fuel |= {f"{CAUSE_PREFIX}{k}": np.broadcast_to(v, (size,)).copy()
-             for k, v in result.fuel_penalty_kg().items()}
+        table = reductions.criteria(time_s, np.broadcast_to(result.power(name), shape),
+                                    plan.window_s)
+        criteria[name] = reductions.per_sample(table, size, CRITERIA)
+    fuel = reductions.per_sample(result.fuel_kg(), size)
+    fuel |= {f"{CAUSE_PREFIX}{k}": v
+             for k, v in reductions.per_sample(result.fuel_penalty_kg(), size).items()}
     exceeded = {}
     for name, node in network.nodes.items():
         rating = node.rating_W()
         if rating is not None:
-            out = np.broadcast_to(result.nodes[name].output_W, shape)
-            exceeded[name] = np.asarray((out > rating).any(axis=-1))
+            exceeded[name] = reductions.exceeds(
+                np.broadcast_to(result.nodes[name].output_W, shape), rating)
     bands = {name: np.broadcast_to(result.power(name), shape).astype(np.float32)
              for name in plan.band_nodes}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, bands)
@@ -315,49 +323,22 @@ class _Reducer:
                 power = power.materialise()
         if table is None:
             power = np.broadcast_to(power, shape)
-            table = node_criteria(t, power, plan.window_s)
+            table = reductions.criteria(t, power, plan.window_s)
             if node.power_variable is None and not (all_finite(table["max_W"])
                                                     and all_finite(table["min_W"])):
                 # the backward pass left this check to the sink (NaN and inf reach the extremes)
                 raise ModelError(NOT_FINITE, node.loc)
-        self.criteria[name] = {k: np.broadcast_to(table[k], (size,)).copy() for k in CRITERIA}
+        self.criteria[name] = reductions.per_sample(table, size, CRITERIA)
         if (node.role == "source" and "fuel_kg_per_s" in flow.variables) \
                 or "ram_drag_N" in flow.variables:  # the fuel once the pass is over
             self.kept[name] = SimpleNamespace(type=node.type_name, role=node.role,
                                               variables=flow.variables)
         rating = node.rating_W()
         if rating is not None:  # above the rating somewhere: its maximum is (one pass, no mask)
-            out = np.broadcast_to(materialised(output), shape)
-            self.exceeded[name] = np.asarray(np.maximum.reduce(out, axis=-1) > rating)
+            self.exceeded[name] = reductions.exceeds(np.broadcast_to(materialised(output),
+                                                                     shape), rating)
         if name in plan.band_nodes:
             self.bands[name] = np.broadcast_to(materialised(power), shape).astype(np.float32)
-
-
-def _trapezoid(y: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """``np.trapezoid(y, t, axis=-1)``, compiled without its temporaries when numba is there
-    (bitwise the same: :func:`powergraph.accel_mc.trapezoid`)."""
-    from powergraph import accel_mc
-
-    if y.ndim == 2 and y.shape[0] > 1 and y.strides[0] == 0:  # one row for all samples
-        return np.broadcast_to(_trapezoid(y[:1], t), y.shape[:1])  # row by row: the same bits
-    if y.size >= 1 << 16 and accel_mc.available():
-        return accel_mc.trapezoid(y, t)
-    return np.asarray(np.trapezoid(y, t, axis=-1))
-
-
-def _causes(name: str, type_name: str, variables: Any, t: np.ndarray,
-            shape: tuple[int, ...]) -> dict[str, Any]:
-    """An engine's (or APU's) fuel by cause over the flight, as Result.fuel_penalty_by_engine
-    computes it from the same variables."""
-    from powergraph.solver.penalties import CAUSES, cause_flows
-
-    view = SimpleNamespace(nodes={name: SimpleNamespace(type=type_name, variables=variables)})
-    flows = cause_flows(view, name)  # type: ignore[arg-type]
-    table: dict[str, Any] = {
-        c: _trapezoid(np.broadcast_to(np.asarray(flows[c], dtype=float), shape), t)
-        if c in flows else 0.0 for c in CAUSES}
-    table["total"] = sum((np.asarray(v) for v in table.values()), np.asarray(0.0))
-    return table
 
 
 def _nominal_efforts(network: Any, ctx: SolveContext, prep: _Prepared) -> dict[str, Any]:
@@ -410,17 +391,11 @@ def keep_chunk_memory() -> bool:
     return done
 
 
-def declined() -> bool:
-    """Whether ``POWERGRAPH_KEEP_FREED_MEMORY`` is set to 0 (or false, no, off): leave the
-    allocator alone even in powergraph's own Monte Carlo processes."""
-    value = os.environ.get("POWERGRAPH_KEEP_FREED_MEMORY", "").strip().lower()
-    return value in ("0", "false", "no", "off")
-
-
 def own_process() -> bool:
     """Tune the allocator of a process that runs Monte Carlo chunks for powergraph alone (a
     worker process of the pool, the ``powergraph montecarlo`` command): keep freed memory for
-    the next chunk (:func:`keep_chunk_memory`), unless :func:`declined`. The library leaves a
+    the next chunk (:func:`keep_chunk_memory`), unless
+    :func:`powergraph.solver.memory.declined`. The library leaves a
     caller's process alone (the tuning is opt-in there); whether it is now on.
 
     Without it every chunk faulted its (samples × time) arrays in afresh: about 12 000 page
@@ -451,7 +426,7 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
             reducer = _Reducer(plan, prep, ctx)
             network.backward(ctx, prep.received, limits, False, sink=reducer, models=prep.models)
     # the drag and mass penalties on the engines' fuel flows, as solve_network adds them
-    from powergraph.solver.penalties import apply_fuel_penalties
+    from powergraph.solver.penalties import CAUSES, apply_fuel_penalties, cause_flows
 
     view = SimpleNamespace(nodes={n: reducer.kept[n] for n in network.order if n in reducer.kept},
                            notes=[], system_mass_kg=0.0)
@@ -460,25 +435,24 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
     for name, kept in view.nodes.items():
         if kept.role != "source" or "fuel_kg_per_s" not in kept.variables:
             continue
-        rate = np.broadcast_to(np.asarray(kept.variables["fuel_kg_per_s"]), shape)
-        burnt = _trapezoid(rate, t)
+        burnt = reductions.fuel_burnt_kg(t, kept.variables["fuel_kg_per_s"], shape[:-1])
         if not all_finite(burnt):
             raise ModelError("the fuel burnt by this engine overflows: check its fuel "
                              "sensitivities", ("nodes", name))
         reducer.fuel[name] = burnt
-        reducer.causes[name] = _causes(name, kept.type, kept.variables, t, shape)
+        view = SimpleNamespace(nodes={name: SimpleNamespace(type=kept.type,
+                                                            variables=kept.variables)})
+        reducer.causes[name] = reductions.fuel_by_cause_kg(
+            t, cause_flows(view, name), shape[:-1])  # type: ignore[arg-type]
     fuel: dict[str, np.ndarray] = {}
     for name in network.order:  # the order of Result.fuel_kg
         if name in reducer.fuel:
             fuel[name] = reducer.fuel[name]
-    total = sum((np.asarray(v) for v in fuel.values()), np.asarray(0.0))
-    fuel["total"] = np.broadcast_to(total, (size,)).copy()
-    from powergraph.solver.penalties import CAUSES
-
+    fuel["total"] = np.broadcast_to(reductions.total(fuel.values()), (size,)).copy()
     engines = [reducer.causes[name] for name in network.order if name in reducer.causes]
     for cause in (*CAUSES, "total"):  # as Result.fuel_penalty_kg sums them
-        value = sum((np.asarray(table[cause]) for table in engines), np.asarray(0.0))
-        fuel[f"{CAUSE_PREFIX}{cause}"] = np.broadcast_to(value, (size,)).copy()
+        fuel[f"{CAUSE_PREFIX}{cause}"] = np.broadcast_to(
+            reductions.total(table[cause] for table in engines), (size,)).copy()
     criteria = {name: reducer.criteria[name] for name in network.order}
     exceeded = {name: reducer.exceeded[name] for name in network.nodes if name in reducer.exceeded}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, reducer.bands)
@@ -744,3 +718,87 @@ def run(arch: ArchitectureBase, plan: Plan, *, workers: int = 1, scheduler: str 
     out = _concatenate(list(done.values()), plan, parameters)
     out.resumed_chunks = resumed
     return out
+
+
+# ----------------------------------------------------------------------------- the API's run
+
+
+def band_selection(nominal: Result, bands: Any) -> list[str]:
+    """The nodes whose power trajectories a run keeps for bands: ``bands`` a list of names,
+    ``"all"``, ``None`` (none) or ``"auto"`` (every node of ``nominal`` but the consumers).
+
+    Raises
+    ------
+    ModelError
+        For a name that is no node of ``nominal``, with a "did you mean".
+    """
+    if bands == "auto":
+        return [n for n, r in nominal.nodes.items() if r.role != "consumer"]
+    if bands == "all":
+        return list(nominal.nodes)
+    if bands is None:
+        return []
+    band_nodes = list(bands)
+    for node in band_nodes:
+        nominal.power(node)  # a "did you mean" for unknown names
+    return band_nodes
+
+
+def saltelli_samples(arch: ArchitectureBase, samples: int, sampler: str,
+                     uncertain: bool | None) -> tuple[int, int]:
+    """``(runs, d)``: the sample count a run of ``sampler`` with ``samples`` asked for makes, and
+    the number d of uncertain parameters. A Saltelli design has N·(d + 2) rows: the largest that
+    fits in ``samples`` (``samples`` itself for every other sampler, or without parameters);
+    ``uncertain`` overrides the architecture's switch. :func:`saltelli_note` says why they
+    differ."""
+    if sampler != "saltelli":
+        return samples, 0
+    d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
+        else 0
+    return (saltelli_base(samples, d) * (d + 2) if d else samples), d
+
+
+def saltelli_note(samples: int, used: int, d: int) -> str:
+    """The warning when a Saltelli design runs ``used`` samples instead of ``samples``."""
+    return (f"the Saltelli design runs N·(d + 2) samples with d = {d} uncertain parameters: "
+            f"{used} instead of {samples}")
+
+
+def monte_carlo(arch: ArchitectureBase, nominal: Result, samples: int, seed: int, *,
+                workers: int = 1, scheduler: str | None = None, sampler: str = "random",
+                window_s: float = 1.0, level: float = 0.95, bands: Any = "auto",
+                chunk_size: int | None = None, checkpoint: str | Path | None = None,
+                resume: bool = False, uncertain: bool | None = None,
+                progress: bool | None = False,
+                locate: Callable[[ModelError], Exception] | None = None) -> Any:
+    """The run behind :func:`powergraph.monte_carlo` (its parameters), about ``nominal``, the
+    nominal solve of ``arch``: the band nodes chosen, ``samples`` rounded to a Saltelli design
+    (with a warning), the :class:`Plan` built and run, the run wrapped in a
+    :class:`~powergraph.analysis.statistics.MonteCarloResult`. ``locate`` turns a
+    :class:`ModelError` of the run into the error raised (:func:`powergraph.locate`); the checks
+    of the arguments raise theirs as they are.
+    """
+    from powergraph.analysis.statistics import MonteCarloResult  # it imports this module
+
+    band_nodes = band_selection(nominal, bands)
+    if samples < 1:
+        raise ModelError("samples must be at least 1", ("samples",))
+    used, d = saltelli_samples(arch, samples, sampler, uncertain)
+    if used != samples:
+        from powergraph.errors import Problem, warn
+
+        # stacklevel 4: the warning points at the caller of powergraph.monte_carlo
+        warn([Problem(saltelli_note(samples, used, d), ("samples",))], stacklevel=4)
+    plan = Plan(samples=used, seed=seed, sampler=sampler, window_s=window_s,
+                chunk_size=chunk_size or default_chunk_size(arch.time.points),
+                band_nodes=tuple(band_nodes),
+                uncertain=arch.uncertain if uncertain is None else uncertain)
+    try:
+        result = run(arch, plan, workers=workers, scheduler=scheduler,
+                     checkpoint=Path(checkpoint) if checkpoint else None, resume=resume,
+                     progress=progress)
+    except ModelError as exc:
+        if locate is None:
+            raise
+        raise locate(exc) from None
+    return MonteCarloResult(result, nominal, level)
