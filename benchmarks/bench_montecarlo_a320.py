@@ -76,7 +76,7 @@ def _cli_cpu(*args: str) -> tuple[float, float, subprocess.CompletedProcess[str]
     cpu = _children_cpu()
     started = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "powergraph.cli", *args], capture_output=True,
-                          text=True, cwd=ROOT, env=env, check=False)
+                          text=True, cwd=CODE, env=env, check=False)
     elapsed = time.perf_counter() - started
     if proc.returncode != 0:
         print(proc.stderr)
@@ -328,7 +328,7 @@ def report() -> None:
         env = dict(os.environ, PYTHONPATH=str(CODE))
         started = time.perf_counter()
         proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                              cwd=ROOT, env=env, check=False)
+                              cwd=CODE, env=env, check=False)
         wall = time.perf_counter() - started
         if proc.returncode != 0:
             print(proc.stderr)
