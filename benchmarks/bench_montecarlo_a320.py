@@ -287,7 +287,13 @@ def profile(chunks: int, top_nodes: int) -> None:
     timed(affine.Affine, "materialise", ("*", "affine sums formed"))
     timed(mc._Reducer, "__call__", lambda self, name, *_: (name, "sink (criteria...)"))
     timed(penalties, "apply_fuel_penalties", ("*", "fuel penalties"))
-    timed(mc, "_trapezoid", ("*", "fuel integrals"))
+    if hasattr(mc, "_trapezoid"):  # an older checkout (--code)
+        timed(mc, "_trapezoid", ("*", "fuel integrals"))
+    else:
+        from powergraph.solver import reductions
+
+        timed(reductions, "fuel_burnt_kg", ("*", "fuel integrals"))
+        timed(reductions, "fuel_by_cause_kg", ("*", "fuel integrals"))
     usage = resource.getrusage(resource.RUSAGE_SELF)
     started = clock()
     for index in range(1, chunks + 1):

@@ -358,6 +358,18 @@ def forward_losses_rows(p_out, a, b, c, use_b, use_c, input_w, loss_w):  # pragm
 
 
 @njit(cache=True, nogil=True)
+def fuel_flow_rows(shaft, sfc, bleed, ratio, j_per_kwh, out):  # pragma: no cover (compiled)
+    # engine.fuel_flow_kg_per_s elementwise: sfc·P/3.6e6 + r_b·ṁ_bleed, in numpy's order
+    # ((sfc·P)/J + r_b·ṁ); operands are (rows, n) views, broadcast ones of stride 0
+    count, n = out.shape
+    for s in range(count):
+        p_row, sfc_row, b_row, r_row, o_row = shaft[s], sfc[s], bleed[s], ratio[s], out[s]
+        for k in range(n):
+            o_row[k] = sfc_row[k] * p_row[k] / j_per_kwh + r_row[k] * b_row[k]
+    return out
+
+
+@njit(cache=True, nogil=True)
 def scaled_losses_rows(input_w, loss_w, factor, out_input, out_loss):  # pragma: no cover
     # extra = (λ − 1)·P_loss, P_in + extra, P_loss + extra (solve._scaled_losses); row views, so
     # that every index is the loop's own

@@ -25,7 +25,8 @@ import numpy as np
 
 from powergraph import accel
 
-__all__ = ["ac_cable", "ac_cable_power", "available", "efficiency_map", "forward_losses", "pump",
+__all__ = ["ac_cable", "ac_cable_power", "available", "efficiency_map", "forward_losses",
+           "fuel_flow", "pump",
            "scaled_losses", "trapezoid", "window_peaks"]
 
 _KERNELS: dict[str, Any] = {}
@@ -47,7 +48,7 @@ def _compile() -> dict[str, Any]:
 
     return {name: getattr(k, name) for name in (
         "trapezoid_rows", "window_peaks", "pump_rows", "efficiency_map_rows", "ac_cable_rows",
-        "ac_cable_power_rows", "scaled_losses_rows", "forward_losses_rows")}
+        "ac_cable_power_rows", "scaled_losses_rows", "forward_losses_rows", "fuel_flow_rows")}
 
 
 def window_peaks(rows: np.ndarray, width: int, step_s: float
@@ -139,6 +140,23 @@ def forward_losses(p_out: np.ndarray, a: float, b: float, c: float
                                           c != 0.0, p_in, loss):
         return None
     return p_in.reshape(shape), loss.reshape(shape)
+
+
+def fuel_flow(shaft_power_W: np.ndarray, sfc: np.ndarray, bleed_kg_per_s: np.ndarray,
+              ratio: np.ndarray, j_per_kwh: float) -> np.ndarray:
+    """:func:`powergraph.nodes.laws.engine.fuel_flow_kg_per_s` (validated sensitivities) over a
+    (samples × time) block in one pass, its operations in its order: bitwise numpy's."""
+    shape = np.broadcast_shapes(np.shape(shaft_power_W), np.shape(sfc), np.shape(bleed_kg_per_s),
+                                np.shape(ratio))
+    flat = (int(np.prod(shape[:-1], dtype=np.int64)), shape[-1])
+
+    def rows(a: np.ndarray) -> np.ndarray:  # a view (stride 0 where broadcast), not a copy
+        return np.broadcast_to(np.asarray(a, dtype=np.float64), shape).reshape(flat)
+
+    out = np.empty(flat)
+    _kernel("fuel_flow_rows")(rows(shaft_power_W), rows(sfc), rows(bleed_kg_per_s), rows(ratio),
+                              float(j_per_kwh), out)
+    return out.reshape(shape)
 
 
 def scaled_losses(input_W: np.ndarray, loss_W: np.ndarray,

@@ -270,3 +270,25 @@ def test_loss_polynomial_compiled_is_numpy_bitwise(switch, coefficients, backflo
     for a, b in zip(*results, strict=True):
         assert a.shape == b.shape
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("bleed", ["none", "block", "history"])
+def test_fuel_flow_compiled_is_numpy_bitwise(switch, bleed):
+    """The engine's extra fuel flow over a (samples × time) block in one pass: numpy's values,
+    with sensitivities over time (a deck at the operating point) or constant."""
+    from powergraph.nodes.laws.engine import fuel_flow_kg_per_s
+
+    rng = np.random.default_rng(14)
+    shaft = rng.uniform(-2e4, 9e4, (6, 20_000))
+    shaft[0, :2] = [0.0, -0.0]
+    sfc = rng.uniform(0.1, 0.2, 20_000)
+    flow = {"none": 0.0, "block": rng.uniform(0.0, 1.5, (6, 20_000)),
+            "history": rng.uniform(0.0, 1.5, 20_000)}[bleed]
+    for args in ((shaft, sfc, flow, 0.019), (shaft, 0.15, flow, rng.uniform(0.01, 0.02, 20_000)),
+                 (shaft, sfc), (0.0, 0.0, flow if bleed != "none" else shaft, 0.02)):
+        results = []
+        for on in (True, False):
+            switch(on)
+            results.append(fuel_flow_kg_per_s(*args))
+        assert results[0].shape == results[1].shape
+        np.testing.assert_array_equal(results[0], results[1])

@@ -188,11 +188,12 @@ def cause_flows(result: Result, engine: str) -> dict[str, Array]:
     if r.type != "engine":
         out["apu"] = total
         return out
-    rest = total
     for cause, name in CAUSE_VARIABLES.items():
         if name in r.variables:
             out[cause] = np.asarray(r.variables[name])
-            rest = rest - out[cause]
     if "shaft" not in out:  # an engine without the split: all of it for its offtakes
+        rest = total
+        for cause in list(out):
+            rest = rest - out[cause]
         out["shaft"] = rest
     return out

@@ -22,6 +22,9 @@ FloatArray = NDArray[np.float64]
 J_PER_KWH = 3.6e6
 """Joules in one kilowatt-hour."""
 
+#: (samples × time) blocks from this many elements take the compiled one-pass law.
+_COMPILED_SIZE = 1 << 16
+
 
 def fuel_flow_kg_per_s(
     shaft_power_W: ArrayLike,
@@ -69,6 +72,14 @@ def fuel_flow_kg_per_s(
         raise ValueError("shaft_sfc_kg_per_kWh must be finite and >= 0")
     if not np.all(np.isfinite(ratio)) or not np.all(ratio >= 0.0):
         raise ValueError("bleed_fuel_ratio must be finite and >= 0")
+    shape = np.broadcast_shapes(np.shape(shaft_power_W), sfc.shape, np.shape(bleed_kg_per_s),
+                                ratio.shape)
+    if len(shape) >= 2 and shape[-1] and int(np.prod(shape)) >= _COMPILED_SIZE:
+        from powergraph import accel_mc
+
+        if accel_mc.available():  # a Monte Carlo block: one pass, the same operations (bitwise)
+            return accel_mc.fuel_flow(np.asarray(shaft_power_W, dtype=float), sfc,
+                                      np.asarray(bleed_kg_per_s, dtype=float), ratio, J_PER_KWH)
     return np.asarray(
         sfc * np.asarray(shaft_power_W, dtype=float) / J_PER_KWH
         + ratio * np.asarray(bleed_kg_per_s, dtype=float),
