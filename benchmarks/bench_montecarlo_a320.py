@@ -123,7 +123,13 @@ def _sampled_context(arch, parameters, row):  # type: ignore[no-untyped-def]
 def in_process(samples: int, loop_samples: int) -> dict[str, float]:
     import powergraph as pg
     from powergraph.analysis import montecarlo as mc
-    from powergraph.analysis.sampling import sample_values, uncertain_parameters
+    try:
+        from powergraph.analysis.sampling import sample_values, uncertain_parameters
+    except ImportError:  # an older checkout (--code)
+        from powergraph.solver.sampling import (  # type: ignore[no-redef]
+            sample_values,
+            uncertain_parameters,
+        )
 
     arch = pg.load(A320)
     parameters = uncertain_parameters(arch)

@@ -370,6 +370,23 @@ def fuel_flow_rows(shaft, sfc, bleed, ratio, j_per_kwh, out):  # pragma: no cove
 
 
 @njit(cache=True, nogil=True)
+def pneumatic_transfer_rows(p_out, w_in, w_out, flow, input_w, loss_w):  # pragma: no cover
+    # pneumatic.pneumatic_transfer elementwise: ṁ = P/w_out, P_in = ṁ·w_in, P_loss = P_in − P
+    count, n = p_out.shape
+    for s in range(count):
+        p_row, wi_row, wo_row = p_out[s], w_in[s], w_out[s]
+        f_row, in_row, loss_row = flow[s], input_w[s], loss_w[s]
+        for k in range(n):
+            p = p_row[k]
+            m = p / wo_row[k]
+            p_in = m * wi_row[k]
+            f_row[k] = m
+            in_row[k] = p_in
+            loss_row[k] = p_in - p
+    return flow
+
+
+@njit(cache=True, nogil=True)
 def scaled_losses_rows(input_w, loss_w, factor, out_input, out_loss):  # pragma: no cover
     # extra = (λ − 1)·P_loss, P_in + extra, P_loss + extra (solve._scaled_losses); row views, so
     # that every index is the loop's own

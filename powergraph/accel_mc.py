@@ -26,7 +26,7 @@ import numpy as np
 from powergraph import accel
 
 __all__ = ["ac_cable", "ac_cable_power", "available", "efficiency_map", "forward_losses",
-           "fuel_flow", "pump",
+           "fuel_flow", "pneumatic_transfer", "pump",
            "scaled_losses", "trapezoid", "window_peaks"]
 
 _KERNELS: dict[str, Any] = {}
@@ -48,7 +48,8 @@ def _compile() -> dict[str, Any]:
 
     return {name: getattr(k, name) for name in (
         "trapezoid_rows", "window_peaks", "pump_rows", "efficiency_map_rows", "ac_cable_rows",
-        "ac_cable_power_rows", "scaled_losses_rows", "forward_losses_rows", "fuel_flow_rows")}
+        "ac_cable_power_rows", "scaled_losses_rows", "forward_losses_rows", "fuel_flow_rows",
+        "pneumatic_transfer_rows")}
 
 
 def window_peaks(rows: np.ndarray, width: int, step_s: float
@@ -157,6 +158,22 @@ def fuel_flow(shaft_power_W: np.ndarray, sfc: np.ndarray, bleed_kg_per_s: np.nda
     _kernel("fuel_flow_rows")(rows(shaft_power_W), rows(sfc), rows(bleed_kg_per_s), rows(ratio),
                               float(j_per_kwh), out)
     return out.reshape(shape)
+
+
+def pneumatic_transfer(p_out: np.ndarray, w_in: np.ndarray, w_out: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(ṁ, P_in, P_loss) of :func:`powergraph.nodes.laws.pneumatic.pneumatic_transfer` (checked
+    specific works) over a (samples × time) block in one pass, its operations: bitwise."""
+    shape = np.broadcast_shapes(np.shape(p_out), np.shape(w_in), np.shape(w_out))
+    flat = (int(np.prod(shape[:-1], dtype=np.int64)), shape[-1])
+
+    def rows(a: np.ndarray) -> np.ndarray:  # a view (stride 0 where broadcast), not a copy
+        return np.broadcast_to(np.asarray(a, dtype=np.float64), shape).reshape(flat)
+
+    out = [np.empty(flat) for _ in range(3)]
+    _kernel("pneumatic_transfer_rows")(rows(p_out), rows(w_in), rows(w_out), *out)
+    flow, p_in, loss = (a.reshape(shape) for a in out)
+    return flow, p_in, loss
 
 
 def scaled_losses(input_W: np.ndarray, loss_W: np.ndarray,

@@ -292,3 +292,25 @@ def test_fuel_flow_compiled_is_numpy_bitwise(switch, bleed):
             results.append(fuel_flow_kg_per_s(*args))
         assert results[0].shape == results[1].shape
         np.testing.assert_array_equal(results[0], results[1])
+
+
+@pytest.mark.parametrize("works", ["histories", "blocks", "constant"])
+def test_pneumatic_transfer_compiled_is_numpy_bitwise(switch, works):
+    """A pneumatic converter's inverse law over a (samples × time) block in one pass: numpy's
+    mass flow, input and loss; a specific work <= 0 is refused as numpy refuses it."""
+    from powergraph.nodes.laws.pneumatic import pneumatic_transfer
+
+    rng = np.random.default_rng(15)
+    p = rng.uniform(-1e3, 8e4, (5, 20_000))
+    shape = {"histories": (20_000,), "blocks": (5, 20_000), "constant": ()}[works]
+    w_in = 2.2e5 + rng.uniform(0, 1e4, shape)
+    w_out = 1.1e5 + rng.uniform(0, 1e4, shape)
+    results = []
+    for on in (True, False):
+        switch(on)
+        results.append(pneumatic_transfer(p, w_in, w_out))
+        with pytest.raises(ValueError, match="must be > 0"):
+            pneumatic_transfer(p, w_in, np.zeros(shape))
+    for a, b in zip(*results, strict=True):
+        assert a.shape == b.shape
+        np.testing.assert_array_equal(a, b)

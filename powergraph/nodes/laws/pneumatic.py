@@ -40,6 +40,10 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 
 
+#: (samples × time) blocks from this many elements take the compiled one-pass laws.
+_COMPILED_SIZE = 1 << 16
+
+
 def specific_work_J_per_kg(temperature_K: ArrayLike, ambient_K: ArrayLike) -> FloatArray:
     """Specific enthalpy of bleed air above ambient, J/kg.
 
@@ -284,8 +288,17 @@ def pneumatic_transfer(output_W: ArrayLike, inlet_work: ArrayLike,
     PneumaticTransfer
         ṁ [kg/s], P_in [W], P_loss [W]; P_in = P_out + P_loss to round-off.
     """
-    flow = mass_flow_kg_per_s(output_W, outlet_work)
     w_in = np.asarray(inlet_work, dtype=float)
+    w_out = np.asarray(outlet_work, dtype=float)
+    shape = np.broadcast_shapes(np.shape(output_W), w_in.shape, w_out.shape)
+    if len(shape) >= 2 and int(np.prod(shape)) >= _COMPILED_SIZE \
+            and np.all(w_out > 0) and np.all(w_in > 0):
+        from powergraph import accel_mc
+
+        if accel_mc.available():  # a Monte Carlo block: one pass, the same operations (bitwise)
+            return PneumaticTransfer(*accel_mc.pneumatic_transfer(
+                np.asarray(output_W, dtype=float), w_in, w_out))
+    flow = mass_flow_kg_per_s(output_W, outlet_work)
     if not np.all(w_in > 0):
         raise ValueError("specific_work_J_per_kg must be > 0")
     input_W = np.asarray(flow * w_in)
