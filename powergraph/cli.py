@@ -830,7 +830,9 @@ def montecarlo(file: str, samples: int, seed: int, workers: int, scheduler: str 
     check_nodes("--band-node", arch, band_nodes)
     if uncertain:
         _check_uncertain_model(arch)
-    if not (arch.uncertain if uncertain is None else uncertain):
+    from powergraph.analysis.montecarlo import uncertain_in_force
+
+    if not uncertain_in_force(arch, uncertain):
         from powergraph.errors import Problem, warn
 
         where = arch.source.problem("", ("uncertain",)) if arch.source else Problem("")

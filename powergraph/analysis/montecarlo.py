@@ -423,9 +423,7 @@ def _affine_chunk(plan: Plan, prep: _Prepared, ctx: SolveContext, index: int,
         if not all_finite(burnt):
             raise ModelError("the fuel burnt by this engine overflows: check its fuel "
                              "sensitivities", ("nodes", name))
-        reducer.fuel[name] = burnt
-        view = SimpleNamespace(nodes={name: SimpleNamespace(type=kept.type,
-                                                            variables=kept.variables)})
+        reducer.fuel[name] = burnt  # and by cause, as Result.fuel_penalty_by_engine
         reducer.causes[name] = reductions.fuel_by_cause_kg(
             t, cause_flows(view, name), shape[:-1])  # type: ignore[arg-type]
     fuel: dict[str, np.ndarray] = {}
@@ -714,6 +712,12 @@ def band_selection(nominal: Result, bands: Any) -> list[str]:
     return band_nodes
 
 
+def uncertain_in_force(arch: ArchitectureBase, uncertain: bool | None) -> bool:
+    """Whether a run draws the uncertain parameters: ``uncertain``, or without it (None) the
+    architecture's ``uncertain:`` switch."""
+    return arch.uncertain if uncertain is None else uncertain
+
+
 def saltelli_samples(arch: ArchitectureBase, samples: int, sampler: str,
                      uncertain: bool | None) -> tuple[int, int]:
     """``(runs, d)``: the sample count a run of ``sampler`` with ``samples`` asked for makes, and
@@ -723,8 +727,7 @@ def saltelli_samples(arch: ArchitectureBase, samples: int, sampler: str,
     differ."""
     if sampler != "saltelli":
         return samples, 0
-    d = len(uncertain_parameters(arch)) if (arch.uncertain if uncertain is None else uncertain) \
-        else 0
+    d = len(uncertain_parameters(arch)) if uncertain_in_force(arch, uncertain) else 0
     return (saltelli_base(samples, d) * (d + 2) if d else samples), d
 
 
@@ -762,7 +765,7 @@ def monte_carlo(arch: ArchitectureBase, nominal: Result, samples: int, seed: int
     plan = Plan(samples=used, seed=seed, sampler=sampler, window_s=window_s,
                 chunk_size=chunk_size or default_chunk_size(arch.time.points),
                 band_nodes=tuple(band_nodes),
-                uncertain=arch.uncertain if uncertain is None else uncertain)
+                uncertain=uncertain_in_force(arch, uncertain))
     try:
         result = run(arch, plan, workers=workers, scheduler=scheduler,
                      checkpoint=Path(checkpoint) if checkpoint else None, resume=resume,
