@@ -393,10 +393,10 @@ def keep_chunk_memory() -> bool:
 
 def own_process() -> bool:
     """Tune the allocator of a process that runs Monte Carlo chunks for powergraph alone (a
-    worker process of the pool, the ``powergraph montecarlo`` command): keep freed memory for
-    the next chunk (:func:`keep_chunk_memory`), unless
-    :func:`powergraph.solver.memory.declined`. The library leaves a
-    caller's process alone (the tuning is opt-in there); whether it is now on.
+    worker process of the pool; a local Dask cluster's workers get it through their
+    environment, the command line tunes its own process): keep freed memory for the next chunk
+    (:func:`keep_chunk_memory`), unless :func:`powergraph.solver.memory.declined`. The library
+    leaves a caller's process alone (the tuning is opt-in there); whether it is now on.
 
     Without it every chunk faulted its (samples × time) arrays in afresh: about 12 000 page
     faults per 13-sample A320 chunk, ~8 % of a worker's CPU (system time)."""
