@@ -146,6 +146,26 @@ def tree_bound(top, width):  # pragma: no cover (compiled)
 
 
 @njit(cache=True, nogil=True)
+def highest_first(values, order):  # pragma: no cover
+    # order = the indices of values, largest value first (NaN anywhere): a Shell sort, since
+    # numba's np.argsort costs seconds of compilation for a few dozen blocks per row; the
+    # order only chooses which blocks window_peaks forms first, never the peak itself
+    n = values.size
+    for i in range(n):
+        order[i] = i
+    gap = n // 2
+    while gap > 0:
+        for i in range(gap, n):
+            index = order[i]
+            j = i
+            while j >= gap and values[order[j - gap]] < values[index]:
+                order[j] = order[j - gap]
+                j -= gap
+            order[j] = index
+        gap //= 2
+
+
+@njit(cache=True, nogil=True)
 def window_peaks(rows, width, half_step, peak, high, low, total, finite):  # pragma: no cover
     # per row, h/2 times the largest sliding sum of `width` pair sums P_k + P_(k+1) by the
     # doubling of criteria._sliding_sums, on blocks of _BLOCK window starts whose three
@@ -164,6 +184,7 @@ def window_peaks(rows, width, half_step, peak, high, low, total, finite):  # pra
     span = _BLOCK + width
     c0, c1, result = np.empty(span), np.empty(span), np.empty(span)
     tops = np.empty(blocks)  # per block of window starts: the highest point its windows reach
+    order = np.empty(blocks, dtype=np.intp)
     los, counts = pairwise_leaves(n)
     leaves = np.empty(los.size)
     for r in range(count):
@@ -203,7 +224,8 @@ def window_peaks(rows, width, half_step, peak, high, low, total, finite):  # pra
         else:
             tops[:] = math.inf
         m0 = m1 = m2 = m3 = -math.inf
-        for block in np.argsort(-tops):
+        highest_first(tops, order)
+        for block in order:
             if tree_bound(tops[block], width) <= max(max(m0, m1), max(m2, m3)):
                 break  # no sum of this block or the lower ones can be larger
             start = block * _BLOCK

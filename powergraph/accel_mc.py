@@ -52,6 +52,17 @@ def _compile() -> dict[str, Any]:
         "pneumatic_transfer_rows")}
 
 
+def read_only(a: np.ndarray) -> np.ndarray:
+    """A read-only view of ``a`` (no copy): numba compiles a loop once per argument type, and a
+    writable array is another type than a read-only one (a broadcast view): an input passed
+    read-only always compiles once (window_peaks: 2.7 s of a cold cache's compilation)."""
+    if not a.flags.writeable:
+        return a
+    view = a.view()
+    view.flags.writeable = False
+    return view
+
+
 def window_peaks(rows: np.ndarray, width: int, step_s: float
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per row of ``rows`` (R, n) on a uniform grid of step h, in one pass: the largest energy
@@ -62,7 +73,7 @@ def window_peaks(rows: np.ndarray, width: int, step_s: float
     ``np.add.reduce``; extremes are exact in any order); for another, the caller takes numpy's
     (NaN and inf rules). Blocks whose windows cannot hold the largest energy (a bound from
     their highest point) are not summed."""
-    rows = np.ascontiguousarray(rows, dtype=np.float64)
+    rows = read_only(np.ascontiguousarray(rows, dtype=np.float64))
     count = rows.shape[0]
     peak, high, low, total = (np.empty(count) for _ in range(4))
     finite = np.empty(count, dtype=np.bool_)
