@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from powergraph import accel
 from powergraph.nodes.base import Flow
@@ -314,3 +316,29 @@ def test_pneumatic_transfer_compiled_is_numpy_bitwise(switch, works):
     for a, b in zip(*results, strict=True):
         assert a.shape == b.shape
         np.testing.assert_array_equal(a, b)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.one_of(st.floats(-1e6, 1e6), st.just(0.0), st.just(3.0)), max_size=80))
+def test_blocks_ordered_highest_first(values):
+    from powergraph._mc_kernels import highest_first
+
+    tops = np.array(values, dtype=float)
+    order = np.empty(tops.size, dtype=np.intp)
+    highest_first(tops, order)
+    assert sorted(order.tolist()) == list(range(tops.size))  # a permutation
+    assert np.all(np.diff(tops[order]) <= 0)
+
+
+def test_window_peaks_compiles_once_for_writable_and_read_only_rows():
+    # numba compiles a loop per argument type; a writable and a read-only (broadcast) block
+    # are different types: the wrapper passes them read-only, so one compilation serves both
+    from powergraph import _mc_kernels, accel_mc
+
+    rows = np.random.default_rng(5).standard_normal((3, 5000))
+    readonly = np.broadcast_to(rows[0], (2, 5000))
+    accel_mc.window_peaks(rows, 10, 0.1)
+    accel_mc.window_peaks(readonly, 10, 0.1)
+    read_only_signatures = [s for s in _mc_kernels.window_peaks.signatures if not s[0].mutable]
+    assert len(_mc_kernels.window_peaks.signatures) == len(read_only_signatures) >= 1
+    assert rows.flags.writeable  # the caller's array is left as it was
