@@ -29,7 +29,7 @@ def _rank(a: np.ndarray) -> np.ndarray:
 
 def spreads(name: str, samples: int, workers: int) -> dict:
     import powergraph as pg
-    from powergraph.analysis.criteria import node_criteria
+    from powergraph.solver.criteria import node_criteria
 
     arch = pg.load(ROOT / "architectures" / f"{name}.yaml")
     from powergraph.solver.solve import Network

@@ -30,9 +30,9 @@ from pathlib import Path
 import numpy as np
 
 import powergraph as pg
-from powergraph.analysis.criteria import average, peak
 from powergraph.nodes.laws.electromechanical import ema_inverse
 from powergraph.signals import evaluate
+from powergraph.solver.criteria import average, peak
 from powergraph.validation.direct_ema import DirectEmaParams, simulate_direct_ema
 
 ROOT = Path(__file__).resolve().parents[1]

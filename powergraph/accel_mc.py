@@ -67,7 +67,7 @@ def window_peaks(rows: np.ndarray, width: int, step_s: float
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per row of ``rows`` (R, n) on a uniform grid of step h, in one pass: the largest energy
     of a window of ``width`` steps (h/2 times the largest sliding sum of the pair sums
-    P_k + P_(k+1) by the doubling of :func:`powergraph.analysis.criteria._sliding_sums`), the
+    P_k + P_(k+1) by the doubling of :func:`powergraph.solver.criteria._sliding_sums`), the
     maximum, the minimum, the sum Σ_k P_k and whether the row is finite. For a finite row the
     four are bitwise those of the numpy path (the same additions in the same trees: the sum as
     ``np.add.reduce``; extremes are exact in any order); for another, the caller takes numpy's

@@ -116,7 +116,7 @@ def test_pump_law_compiled_is_numpy_bitwise(switch, shape, pressure):
                           (3, 1.0, 1.0), (9, 1.0, 2.0), (129, 1.0, 3.0), (137, 1.0, 1.0),
                           (2_049, 1.0, 1.0), (2_062, 1.0, 13.0)])
 def test_criteria_compiled_are_numpy_bitwise(switch, points, step, window):
-    from powergraph.analysis.criteria import node_criteria
+    from powergraph.solver.criteria import node_criteria
 
     rng = np.random.default_rng(points)
     t = np.arange(points) * step
@@ -135,7 +135,7 @@ def test_criteria_compiled_are_numpy_bitwise(switch, points, step, window):
 
 
 def test_criteria_compiled_keep_numpy_rules_for_nan_and_inf(switch):
-    from powergraph.analysis.criteria import node_criteria
+    from powergraph.solver.criteria import node_criteria
 
     t = np.arange(10_000) * 0.1
     p = np.random.default_rng(8).standard_normal((4, 10_000))
@@ -168,7 +168,7 @@ def test_criteria_compiled_prune_blocks_bitwise(switch, window):
     """The compiled peak forms the sliding sums of the blocks that can hold the largest one only
     (a bound from each block's highest point): profiles whose peak is late, at a block's edge,
     tied with a plateau, negative or a spike shorter than the window give numpy's values."""
-    from powergraph.analysis.criteria import node_criteria
+    from powergraph.solver.criteria import node_criteria
 
     points = 40_001
     t = np.arange(points) * 0.1

@@ -30,9 +30,9 @@ from typing import Any
 
 import numpy as np
 
-from powergraph.analysis.criteria import average, peak
 from powergraph.errors import ModelError
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.criteria import average, peak
 from powergraph.solver.ratings import CONTINUOUS_WINDOW_S
 from powergraph.solver.result import Result
 

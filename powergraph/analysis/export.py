@@ -25,8 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from powergraph.analysis.criteria import CRITERIA
 from powergraph.errors import InputError, Problem
+from powergraph.solver.criteria import CRITERIA
 from powergraph.solver.result import Result
 
 FORMATS = (".csv", ".parquet", ".nc")

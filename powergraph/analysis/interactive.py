@@ -132,7 +132,7 @@ def node_powers(result: Result, nodes: Sequence[str], window_s: float = 1.0,
     its peak of the moving average over ``window_s`` marked; min/max-decimated for display."""
     import plotly.graph_objects as go
 
-    from powergraph.analysis.criteria import filtered_power
+    from powergraph.solver.criteria import filtered_power
 
     t = np.asarray(result.time, dtype=float)
     tunit, tscale = _time(t)

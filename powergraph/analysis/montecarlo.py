@@ -29,7 +29,6 @@ from typing import Any
 
 import numpy as np
 
-from powergraph.analysis.criteria import CRITERIA, node_criteria
 from powergraph.analysis.sampling import (
     Parameter,
     saltelli_base,
@@ -40,6 +39,7 @@ from powergraph.errors import ModelError, PowergraphError, SolverError
 from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver import reductions
+from powergraph.solver.criteria import CRITERIA, basis_criteria, closed_form_criteria
 from powergraph.solver.memory import declined, keep_freed_memory
 from powergraph.solver.result import Result
 from powergraph.solver.solve import NOT_FINITE, RATIO_TOLERANCE, Network, solve_network
@@ -256,31 +256,6 @@ def _reference_chunk(arch: ArchitectureBase, plan: Plan, prep: _Prepared, ctx: S
     bands = {name: np.broadcast_to(result.power(name), shape).astype(np.float32)
              for name in plan.band_nodes}
     return Chunk(index, start, stop, values, criteria, fuel, exceeded, bands)
-
-
-def basis_criteria(time_s: np.ndarray, basis: np.ndarray, window_s: float) -> dict[str, Any]:
-    """The criteria of a basis history b (T,) and the peak of −b (``negated_peak_W``): what
-    :func:`closed_form_criteria` needs, once per run."""
-    base = node_criteria(time_s, basis, window_s)
-    base["negated_peak_W"] = node_criteria(time_s, np.negative(basis), window_s)["peak_W"]
-    return base
-
-
-def closed_form_criteria(base: dict[str, Any], c: np.ndarray, offset: np.ndarray,
-                         duration_s: float) -> dict[str, np.ndarray]:
-    """The criteria of c[s]·b(t) + o[s] (an affine consumer with one term varying in time) from
-    those of b (:func:`basis_criteria`): average, energy, max, min and peak are c times b's
-    plus o for c ≥ 0; for c < 0 max and min swap and the peak is |c| times that of −b. Equal
-    to the criteria of the formed histories to round-off (tested)."""
-    positive = c >= 0
-    return {
-        "average_W": c * base["average_W"] + offset,
-        "peak_W": np.where(positive, c * base["peak_W"],
-                           np.negative(c) * base["negated_peak_W"]) + offset,
-        "max_W": np.where(positive, c * base["max_W"], c * base["min_W"]) + offset,
-        "min_W": np.where(positive, c * base["min_W"], c * base["max_W"]) + offset,
-        "energy_J": c * base["energy_J"] + offset * duration_s,
-    }
 
 
 class _Reducer:

@@ -7,9 +7,9 @@ from collections.abc import Iterable
 from typing import Any
 
 from powergraph.analysis.breakdown import domain_criteria, phase_criteria, source_criteria
-from powergraph.analysis.criteria import CRITERIA as CRITERIA_KEYS
 from powergraph.errors import ModelError
 from powergraph.schema.architecture import ArchitectureBase
+from powergraph.solver.criteria import CRITERIA as CRITERIA_KEYS
 from powergraph.solver.penalties import CAUSES as PENALTY_CAUSES
 from powergraph.solver.result import Result
 

@@ -168,7 +168,7 @@ class MonteCarloResult:
              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Lower, median and upper quantiles of a node's power at every time, W: the quantiles
         ``(1 ∓ level)/2`` and ½ of the samples; with ``window_s``, of the samples' moving
-        averages P̄_T (:func:`powergraph.analysis.criteria.filtered_power`)."""
+        averages P̄_T (:func:`powergraph.solver.criteria.filtered_power`)."""
         level = self.level if level is None else level
         if node not in self.run.bands:
             raise ModelError(f"no band was collected for '{node}' (collected: "
@@ -176,7 +176,7 @@ class MonteCarloResult:
         q = [(1 - level) / 2, 0.5, (1 + level) / 2]
         trajectories = self.run.bands[node]
         if window_s is not None:
-            from powergraph.analysis.criteria import filtered_power
+            from powergraph.solver.criteria import filtered_power
 
             trajectories = filtered_power(self.time, np.asarray(trajectories, dtype=float),
                                           window_s)

@@ -23,13 +23,13 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from powergraph.analysis.criteria import CRITERIA
 from powergraph.errors import InputError, Problem
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.schema.checks import check_architecture
 from powergraph.schema.hints import did_you_mean
 from powergraph.schema.load import Source, validate_source
 from powergraph.schema.yamlload import SourceMap
+from powergraph.solver.criteria import CRITERIA
 from powergraph.solver.graph import check_graph
 from powergraph.solver.solve import solve
 

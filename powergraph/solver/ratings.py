@@ -5,7 +5,7 @@ moving average of the rated quantity over the rating's duration,
 
 .. math:: \\bar X_T(t) = \\frac{1}{T}\\int_{t-T}^{t} X\\,d\\tau,
 
-where the window is complete (:func:`powergraph.analysis.criteria.moving_average`); a
+where the window is complete (:func:`powergraph.solver.criteria.moving_average`); a
 continuous rating with the moving average over the longest duration the node names (300 s
 when it names none); a window longer than the run is the run. The rated quantity: the active
 output power (``power_W``), the apparent output power √(P² + Q²) (``power_VA``) or the node's
@@ -25,6 +25,8 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
+
+from powergraph.solver.criteria import moving_average
 
 if TYPE_CHECKING:
     from powergraph.schema.ratings import Rating
@@ -67,7 +69,7 @@ def rated_average(time_s: Array, series: Array, window_s: float | None) -> tuple
 
     .. math:: \\bar X_T(t) = \\frac{1}{T}\\int_{t-T}^{t} X\\,d\\tau
 
-    over complete windows (:func:`powergraph.analysis.criteria.moving_average`); a window
+    over complete windows (:func:`powergraph.solver.criteria.moving_average`); a window
     longer than the run is the run; ``window_s=None`` is the series itself (an instantaneous
     rating: ``rating_W``, ``rating_VA`` without ``ratings``).
 
@@ -85,8 +87,6 @@ def rated_average(time_s: Array, series: Array, window_s: float | None) -> tuple
     span = float(t[-1] - t[0])
     if window_s is None or span <= 0:
         return t, x
-    from powergraph.analysis.criteria import moving_average
-
     return moving_average(t, x, min(float(window_s), span))
 
 

@@ -11,7 +11,7 @@ same quantity is the same number wherever it is shown:
 - :func:`fuel_burnt_kg`, :func:`fuel_by_cause_kg` and :func:`total` (the sums over engines and
   causes, in one order);
 - :func:`criteria` (average, moving-average peak, extremes and energy of a power, the entry
-  point to the kernels of :mod:`powergraph.analysis.criteria`) and :func:`per_sample`;
+  point to the kernels of :mod:`powergraph.solver.criteria`) and :func:`per_sample`;
 - :func:`exceeds` (a rating exceeded anywhere in the flight).
 
 All are pure and vectorised over the leading axes (no Python loop over time steps or samples).
@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from powergraph.schema.architecture import FUEL_CAUSES
+from powergraph.solver.criteria import node_criteria
 
 __all__ = ["COMPILED_MIN_SIZE", "criteria", "cumulative_integral", "exceeds", "fuel_burnt_kg",
            "fuel_by_cause_kg", "integral", "integral_between", "per_sample", "scalar", "total"]
@@ -237,7 +238,7 @@ def criteria(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> dict[str
     -------
     dict
         ``average_W``, ``peak_W``, ``max_W``, ``min_W`` [W] and ``energy_J`` [J]
-        (:data:`powergraph.analysis.criteria.CRITERIA`), floats for a single history, arrays of
+        (:data:`powergraph.solver.criteria.CRITERIA`), floats for a single history, arrays of
         shape ``power_W.shape[:-1]`` otherwise.
 
     Raises
@@ -247,11 +248,9 @@ def criteria(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> dict[str
 
     Notes
     -----
-    The kernels are :func:`powergraph.analysis.criteria.node_criteria` (with their compiled
-    twins); the import is local so that importing the solver does not pull the analysis stage in.
+    The kernels are :func:`powergraph.solver.criteria.node_criteria` (with their compiled
+    twins).
     """
-    from powergraph.analysis.criteria import node_criteria
-
     return {key: scalar(v) for key, v in node_criteria(time_s, power_W, window_s).items()}
 
 

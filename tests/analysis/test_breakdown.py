@@ -109,7 +109,7 @@ nodes:
 def test_phase_criteria_are_the_criteria_of_each_phase_selected_by_time(write):
     """Each phase's figures are node_criteria of the points inside it (start - 1e-9 <= t <=
     stop + 1e-9), bitwise: the phase is taken as a slice of the grid, not a copy by mask."""
-    from powergraph.analysis.criteria import node_criteria
+    from powergraph.solver.criteria import node_criteria
 
     text = """\
 format: powergraph/1

@@ -15,7 +15,7 @@ pytest.importorskip("matplotlib")
 
 import powergraph as pg
 from powergraph.analysis import plots
-from powergraph.analysis.criteria import filtered_power
+from powergraph.solver.criteria import filtered_power
 
 ROOT = Path(__file__).resolve().parents[2]
 EMA_DEMO = ROOT / "architectures" / "ema_demo.yaml"

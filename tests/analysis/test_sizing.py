@@ -11,10 +11,10 @@ import pytest
 from click.testing import CliRunner
 
 import powergraph as pg
-from powergraph.analysis.criteria import peak
 from powergraph.analysis.sizing import load_mass_models
 from powergraph.cli import main
 from powergraph.errors import InputError
+from powergraph.solver.criteria import peak
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from powergraph.analysis.criteria import energy
 from powergraph.errors import GridError, ModelError
 from powergraph.nodes.laws.electromechanical import ema_input_power
 from powergraph.nodes.laws.thermal import winding_temperature
 from powergraph.signals import checked_grid, evaluate
+from powergraph.solver.criteria import energy
 
 PLANT = dict(resistance_ohm=0.3, inductance_H=1e-3, torque_constant_Nm_per_A=0.31,
              inertia_kgm2=3.1e-4, gear_ratio=150.0, gear_efficiency=0.9,

@@ -78,8 +78,7 @@ def test_single_term_for_closed_form_criteria():
        st.integers(0, 2**32 - 1))
 def test_closed_form_criteria_equal_those_of_the_formed_histories(samples, size, window, seed):
     """Signs mixed (a ΔI drawn about 0): max and min swap, the peak is that of −b."""
-    from powergraph.analysis.criteria import node_criteria
-    from powergraph.analysis.montecarlo import basis_criteria, closed_form_criteria
+    from powergraph.solver.criteria import basis_criteria, closed_form_criteria, node_criteria
 
     rng = np.random.default_rng(seed)
     t = np.arange(size) * 0.1

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from powergraph.analysis.criteria import peak
+from powergraph.solver.criteria import peak
 from powergraph.solver.ratings import CONTINUOUS_WINDOW_S, rated_peak, rating_windows
 
 

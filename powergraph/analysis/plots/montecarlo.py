@@ -8,7 +8,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from powergraph.analysis.criteria import filtered_power
 from powergraph.analysis.palette import (
     OVERLAY_COLOURS,
 )
@@ -23,6 +22,7 @@ from powergraph.analysis.plots.common import (
     power_unit,
 )
 from powergraph.errors import ModelError
+from powergraph.solver.criteria import filtered_power
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

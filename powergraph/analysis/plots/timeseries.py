@@ -15,7 +15,6 @@ from powergraph.analysis.breakdown import (
     group_members,
     group_power,
 )
-from powergraph.analysis.criteria import filtered_power
 from powergraph.analysis.palette import (
     LOSS_COLOUR,
     OVERLAY_COLOURS,
@@ -36,6 +35,7 @@ from powergraph.analysis.plots.common import (
     power_unit,
 )
 from powergraph.errors import ModelError
+from powergraph.solver.criteria import filtered_power
 from powergraph.solver.reductions import integral
 from powergraph.solver.result import Result
 

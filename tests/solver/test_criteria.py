@@ -1,4 +1,4 @@
-"""Tests of powergraph.analysis.criteria against hand-computed and brute-force references.
+"""Tests of powergraph.solver.criteria against hand-computed and brute-force references.
 
 Tolerances are stated where they are used. The moving-average kernel differences a cumulative
 energy, so its round-off is about ``eps · |E|max / T``: property tests use that bound
@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.integrate import quad
 
-from powergraph.analysis import criteria
-from powergraph.analysis.criteria import (
+from powergraph.errors import ModelError
+from powergraph.solver import criteria
+from powergraph.solver.criteria import (
     average,
     cumulative_energy,
     energy,
@@ -25,7 +26,6 @@ from powergraph.analysis.criteria import (
     node_criteria,
     peak,
 )
-from powergraph.errors import ModelError
 
 EPS = float(np.finfo(np.float64).eps)
 KEYS = {"average_W", "peak_W", "max_W", "min_W", "energy_J"}

@@ -24,7 +24,7 @@ with results bitwise independent of the blocking.
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -35,6 +35,8 @@ from powergraph.signals.grid import checked_grid, grid_info, per_grid
 
 __all__ = [
     "average",
+    "basis_criteria",
+    "closed_form_criteria",
     "cumulative_energy",
     "energy",
     "energy_at",
@@ -719,4 +721,29 @@ def node_criteria(time_s: ArrayLike, power_W: ArrayLike, window_s: float) -> dic
         "max_W": r.max_W,
         "min_W": r.min_W,
         "energy_J": r.energy_J,
+    }
+
+
+def basis_criteria(time_s: np.ndarray, basis: np.ndarray, window_s: float) -> dict[str, Any]:
+    """The criteria of a basis history b (T,) and the peak of −b (``negated_peak_W``): what
+    :func:`closed_form_criteria` needs, once per run."""
+    base = node_criteria(time_s, basis, window_s)
+    base["negated_peak_W"] = node_criteria(time_s, np.negative(basis), window_s)["peak_W"]
+    return base
+
+
+def closed_form_criteria(base: dict[str, Any], c: np.ndarray, offset: np.ndarray,
+                         duration_s: float) -> dict[str, np.ndarray]:
+    """The criteria of c[s]·b(t) + o[s] (an affine consumer with one term varying in time) from
+    those of b (:func:`basis_criteria`): average, energy, max, min and peak are c times b's
+    plus o for c ≥ 0; for c < 0 max and min swap and the peak is |c| times that of −b. Equal
+    to the criteria of the formed histories to round-off (tested)."""
+    positive = c >= 0
+    return {
+        "average_W": c * base["average_W"] + offset,
+        "peak_W": np.where(positive, c * base["peak_W"],
+                           np.negative(c) * base["negated_peak_W"]) + offset,
+        "max_W": np.where(positive, c * base["max_W"], c * base["min_W"]) + offset,
+        "min_W": np.where(positive, c * base["min_W"], c * base["max_W"]) + offset,
+        "energy_J": c * base["energy_J"] + offset * duration_s,
     }
