@@ -1,6 +1,6 @@
 """``python -m powergraph``: the ``powergraph`` command line."""
 
-from powergraph.cli import main
+from powergraph.cli import run
 
 if __name__ == "__main__":  # pragma: no cover
-    main(prog_name="powergraph")
+    run()

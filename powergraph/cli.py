@@ -915,5 +915,29 @@ def ela(file: str, failures: tuple[str, ...], shed: str | None, as_json: bool,
         click.echo(report.table())
 
 
+def run() -> None:
+    """The ``powergraph`` command: :func:`main`, then the exit handlers, the streams flushed and
+    the process ended at once (``os._exit``). A one-shot command's interpreter would otherwise
+    spend ~0.25 s tearing down what it imported and freeing what it computed (the A320
+    ``solve``: 1.67 -> 1.40 s median), all of which the end of the process returns anyway."""
+    import atexit
+
+    try:
+        main(prog_name="powergraph")
+        code: int | str | None = 0
+    except SystemExit as exc:
+        code = exc.code
+    if isinstance(code, str):  # sys.exit("message"): printed, status 1, as Python does
+        print(code, file=sys.stderr)
+        code = 1
+    atexit._run_exitfuncs()  # what the interpreter would run (Dask clients, coverage...)
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (BrokenPipeError, ValueError):  # a reader gone (| head), a closed stream
+        code = code or 120  # Python's own status when it cannot flush at exit
+    os._exit(int(code or 0))
+
+
 if __name__ == "__main__":  # pragma: no cover
-    main()
+    run()

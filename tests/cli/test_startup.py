@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -50,3 +51,31 @@ def test_prefer_numpy_is_scoped(monkeypatch):
     monkeypatch.setenv("POWERGRAPH_NUMBA", "1")
     with accel.prefer_numpy():
         assert accel.available() == before  # the environment asks for the loops
+
+
+def _run(code: str, *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True,
+                          cwd=ROOT, check=False)
+
+
+def test_the_command_exits_at_once_with_its_status_its_output_and_exit_handlers():
+    # run() ends the process with os._exit after the exit handlers and a flush: nothing the
+    # interpreter's own exit would have done is lost
+    ok = _run("import atexit, sys; from powergraph.cli import run\n"
+              "atexit.register(lambda: print('handler ran', file=sys.stderr))\n"
+              "sys.argv = ['powergraph', 'solve', sys.argv[1], '--json']\nrun()", A320)
+    assert ok.returncode == 0
+    assert json.loads(ok.stdout)["architecture"]
+    assert ok.stderr.strip().endswith("handler ran")
+    missing = _run("import sys; from powergraph.cli import run\n"
+                   "sys.argv = ['powergraph', 'validate', 'no/such/file.yaml']\nrun()")
+    assert missing.returncode == 1 and "no such file" in missing.stderr
+    usage = _run("import sys; from powergraph.cli import run\n"
+                 "sys.argv = ['powergraph', 'no-such-command']\nrun()")
+    assert usage.returncode == 2 and "No such command" in usage.stderr
+
+
+def test_the_command_module_runs_the_same_entry_point():
+    proc = subprocess.run([sys.executable, "-m", "powergraph", "--version"], capture_output=True,
+                          text=True, cwd=ROOT, check=False)
+    assert proc.returncode == 0 and proc.stdout.startswith("powergraph, version")
