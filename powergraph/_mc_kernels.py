@@ -93,7 +93,7 @@ def pairwise_leaf(a, lo, n):  # pragma: no cover (compiled)
 @njit(cache=True, nogil=True)
 def pairwise_combine(values, n):  # pragma: no cover (compiled)
     # numpy's pairwise sum of n terms from its leaves' sums (pairwise_leaves' order): the
-    # recursion sum(lo, n) = sum(lo, h) + sum(lo + h, n − h) of trapezoid_sum
+    # recursion sum(lo, n) = sum(lo, h) + sum(lo + h, n − h), h = n/2 rounded down to a multiple of 8
     ns = np.empty(64, np.int64)
     waiting = np.zeros(64, np.bool_)
     lefts = np.empty(64)
@@ -537,44 +537,15 @@ def trapezoid_leaf(y, d, lo, n):  # pragma: no cover (compiled)
 
 
 @njit(cache=True, nogil=True)
-def trapezoid_sum(y, d, total):  # pragma: no cover (compiled)
-    # numpy's pairwise recursion, sum(lo, n) = sum(lo, h) + sum(lo + h, n − h) with h = n/2
-    # rounded down to a multiple of 8 down to leaves of at most 128 terms, on an explicit stack
-    los = np.empty(64, np.int64)
-    ns = np.empty(64, np.int64)
-    waiting = np.zeros(64, np.bool_)  # the left part is summed, the right one is being summed
-    lefts = np.empty(64)
-    top = 0
-    los[0], ns[0], waiting[0] = 0, total, False
-    result = 0.0
-    while top >= 0:
-        lo, n = los[top], ns[top]
-        if n > 128 and not waiting[top]:  # open the left part
-            half = n // 2
-            half -= half % 8
-            top += 1
-            los[top], ns[top], waiting[top] = lo, half, False
-            continue
-        value = trapezoid_leaf(y, d, lo, n)
-        top -= 1
-        while top >= 0:  # hand the value to the frames it completes
-            if not waiting[top]:  # it was a left part: keep it, sum the right one
-                lefts[top] = value
-                waiting[top] = True
-                half = ns[top] // 2
-                half -= half % 8
-                top += 1
-                los[top], ns[top], waiting[top] = los[top - 1] + half, ns[top - 1] - half, False
-                break
-            value = lefts[top] + value  # a right part: the frame is complete
-            top -= 1
-        if top < 0:
-            result = value
-    return result
-
-
-@njit(cache=True, nogil=True)
 def trapezoid_rows(rows, d, out):  # pragma: no cover (compiled)
+    # per row, numpy's pairwise sum of the trapezoid terms: its leaves (pairwise_leaves, the
+    # same for every row) summed by trapezoid_leaf, combined in its tree (pairwise_combine)
+    total = d.size
+    los, counts = pairwise_leaves(total)
+    leaves = np.empty(los.size)
     for r in range(rows.shape[0]):
-        out[r] = trapezoid_sum(rows[r], d, d.size)
+        row = rows[r]
+        for k in range(los.size):
+            leaves[k] = trapezoid_leaf(row, d, los[k], counts[k])
+        out[r] = pairwise_combine(leaves, total)
     return out
