@@ -325,7 +325,9 @@ def ac_cable_power_rows(p_out, q_out, vs, r, x, phases, input_w, loss_w, input_v
     # p = P/m, q = Q/m, V_L = √max(u, 0) in a first loop (no libm call: it vectorises) over a
     # block of points whose p, q and V_L stay in the first-level cache, then |I| = hypot(p, q)/V_L
     # (0 where V_L = 0) and the powers; neither |I| nor the drop is written (formed on demand by
-    # the whole law)
+    # the whole law). The load-end voltage is written out as in ac_cable_rows on purpose: shared
+    # through an inlined helper returning a tuple, the first loop no longer vectorised (the
+    # acceptance run took 28 s instead of 18.5 s)
     count, n = p_out.shape
     ps, qs, vls = np.empty(_BLOCK), np.empty(_BLOCK), np.empty(_BLOCK)
     for s in range(count):
