@@ -40,7 +40,7 @@ from powergraph.nodes.base import Flow, SolveContext, all_finite
 from powergraph.schema.architecture import ArchitectureBase
 from powergraph.solver import reductions
 from powergraph.solver.criteria import CRITERIA, basis_criteria, closed_form_criteria
-from powergraph.solver.memory import declined, keep_freed_memory
+from powergraph.solver.memory import declined, keep_freed_memory, never_trim
 from powergraph.solver.result import Result
 from powergraph.solver.solve import NOT_FINITE, RATIO_TOLERANCE, Network, solve_network
 
@@ -336,7 +336,6 @@ def _nominal_efforts(network: Any, ctx: SolveContext, prep: _Prepared) -> dict[s
     return received
 
 
-_M_TRIM_THRESHOLD, _M_TOP_PAD = -1, -2  # glibc's malloc.h
 _CHUNK_MEMORY: list[bool] = []
 
 
@@ -353,15 +352,7 @@ def keep_chunk_memory() -> bool:
     chunk and stays there: it never trims."""
     if _CHUNK_MEMORY:
         return _CHUNK_MEMORY[0]
-    done = keep_freed_memory()
-    if done:
-        import ctypes
-
-        mallopt = ctypes.CDLL("libc.so.6").mallopt
-        mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
-        mallopt.restype = ctypes.c_int
-        done = (mallopt(_M_TRIM_THRESHOLD, 2**31 - 1) == 1
-                and mallopt(_M_TOP_PAD, 64 * 1024 * 1024) == 1)
+    done = keep_freed_memory() and never_trim()
     _CHUNK_MEMORY.append(done)
     return done
 

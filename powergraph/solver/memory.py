@@ -27,7 +27,7 @@ import os
 import sys
 
 __all__ = ["MMAP_THRESHOLD_BYTES", "TRIM_THRESHOLD_BYTES", "declined", "keep_freed_memory",
-           "requested"]
+           "never_trim", "requested"]
 
 #: Blocks below this come from the heap (reusable), not from their own mapping: glibc's own
 #: upper bound for its adaptive threshold.
@@ -35,8 +35,7 @@ MMAP_THRESHOLD_BYTES = 32 * 1024 * 1024
 #: Free memory at the top of the heap kept for reuse rather than returned to the system.
 TRIM_THRESHOLD_BYTES = 256 * 1024 * 1024
 
-_M_TRIM_THRESHOLD = -1  # from glibc's malloc.h
-_M_MMAP_THRESHOLD = -3
+_M_TRIM_THRESHOLD, _M_TOP_PAD, _M_MMAP_THRESHOLD = -1, -2, -3  # from glibc's malloc.h
 
 _state: list[bool] = []  # the outcome, once tried
 
@@ -65,6 +64,25 @@ def keep_freed_memory(enable: bool | None = None) -> bool:
     if not (enable or (enable is None and requested())):
         return False
     _state.append(False)
+    done = _mallopt((_M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES),
+                    (_M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES))
+    _state[0] = done
+    return done
+
+
+def never_trim() -> bool:
+    """Keep every freed block for reuse (no trim threshold, a 64 MiB top pad); whether set.
+
+    For a process that reaches its peak memory early and stays there, as a Monte Carlo process
+    does in its first chunk: above :data:`TRIM_THRESHOLD_BYTES` of free memory glibc would give
+    the top of the heap back at the end of each chunk, and the next chunk would fault it in
+    again page by page. The caller decides when (after :func:`keep_freed_memory`)."""
+    return _mallopt((_M_TRIM_THRESHOLD, 2**31 - 1), (_M_TOP_PAD, 64 * 1024 * 1024))
+
+
+def _mallopt(*settings: tuple[int, int]) -> bool:
+    """glibc's ``mallopt(option, value)`` for each setting in order, until one fails; whether all
+    took (False elsewhere than glibc on Linux)."""
     if sys.platform != "linux":
         return False
     try:
@@ -73,7 +91,4 @@ def keep_freed_memory(enable: bool | None = None) -> bool:
         return False
     mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
     mallopt.restype = ctypes.c_int
-    done = (mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES) == 1
-            and mallopt(_M_TRIM_THRESHOLD, TRIM_THRESHOLD_BYTES) == 1)
-    _state[0] = done
-    return done
+    return all(mallopt(option, value) == 1 for option, value in settings)

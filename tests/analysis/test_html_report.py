@@ -11,6 +11,8 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
+import shared_architectures
+
 import powergraph as pg
 from powergraph.analysis.html_report import render_report, write_report
 from powergraph.analysis.report import column_unit
@@ -18,23 +20,17 @@ from powergraph.analysis.report import column_unit
 ROOT = Path(__file__).resolve().parents[2]
 EMA_DEMO = ROOT / "architectures" / "ema_demo.yaml"
 
-TWO_FEEDERS = """\
-format: powergraph/1
-name: two feeders <&>
-time: {start_s: 0, stop_s: 20, step_s: 0.05}
-nodes:
-  eng_1: {type: engine, shaft_sfc_kg_per_kWh: 0.14}
-  eng_2: {type: engine, shaft_sfc_kg_per_kWh: 0.17, speed_rad_per_s: 1000}
-  gbx: {type: gearbox, from: eng_2, ratio: 0.5, losses: {fixed_W: 50, quadratic_per_W: 1.0e-6}}
-  gen_1: {type: generator, from: eng_1, voltage_V: 115, efficiency: 0.8}
-  gen_2: {type: generator, from: gbx, voltage_V: 115, rating_W: 3000, efficiency: 0.9}
-  ac_bus: {type: bus, from: {gen_1: 0.25, gen_2: 0.75}}
-  tru: {type: converter, from: ac_bus, voltage_V: 28, losses: {fixed_W: 100, proportional: 0.1}}
-  dc_bus: {type: bus, from: tru}
-  galley: {type: load, from: ac_bus, profile: {power_W: {table: {time_s: [0, 10, 20], value: [1000, 5000, 2000]}, interpolation: linear}}}
-  avionics: {type: load, from: dc_bus, profile: {current_A: 40}}
-  lights: {type: load, from: dc_bus, profile: {power_W: {sine: {amplitude: 200, frequency_Hz: 0.5, offset: 500}}}}
-"""
+# the shared two-feeder network with a name to escape and a generator rated low enough to
+# report a limit
+TWO_FEEDERS = shared_architectures.TWO_FEEDERS.replace(
+    "name: two feeders", "name: two feeders <&>").replace(
+    """  gen_2:
+    type: generator
+    from: gbx
+    voltage_V: 115
+    rating_W: 6000
+    efficiency: {map: {load_fraction: [0.0, 0.5, 1.0], efficiency: [0.6, 0.8, 0.9]}}
+""", "  gen_2: {type: generator, from: gbx, voltage_V: 115, rating_W: 3000, efficiency: 0.9}\n")
 
 
 class Page(HTMLParser):
