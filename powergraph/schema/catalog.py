@@ -13,6 +13,7 @@ import inspect
 import re
 import types
 import typing
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, get_args, get_origin
@@ -488,12 +489,20 @@ def _field_table(fields: list[dict[str, Any]]) -> list[str]:
         rows.append((f["path"], "" if f["allowed"] else f["kind"], f["unit"],
                      "required" if f["required"] else _value_text(f["default"]), allowed,
                      f["description"]))
-    widths = [min(max(len(r[i]) for r in rows), 44) for i in range(5)]
+    return _aligned(rows, max_width=44)
+
+
+def _aligned(rows: Sequence[Sequence[str]], max_width: int | None = None) -> list[str]:
+    """Rows as text lines: every column but the last padded to its widest cell (cut to
+    ``max_width`` with an ellipsis), a rule under the header row; the last column runs free."""
+    n = len(rows[0]) - 1
+    widths = [max(len(r[i]) for r in rows) for i in range(n)]
+    if max_width is not None:
+        widths = [min(w, max_width) for w in widths]
     out = []
     for i, r in enumerate(rows):
-        cells = [r[j][:widths[j]] if len(r[j]) <= widths[j] else r[j][:widths[j] - 1] + "…"
-                 for j in range(5)]
-        out.append("  ".join(c.ljust(widths[j]) for j, c in enumerate(cells)) + "  " + r[5])
+        cells = [c if len(c) <= w else c[:w - 1] + "…" for c, w in zip(r[:n], widths, strict=True)]
+        out.append("  ".join(c.ljust(w) for c, w in zip(cells, widths, strict=True)) + "  " + r[n])
         if i == 0:
             out.append("  ".join("-" * w for w in widths) + "  " + "-" * 11)
     return [line.rstrip() for line in out]
@@ -503,13 +512,7 @@ def _output_table(outputs: list[dict[str, str]]) -> list[str]:
     rows = [("output", "unit", "description")]
     rows += [(o["name"], o["unit"] or "-", o["description"] + (f" ({o['when']})" if o["when"] else ""))
              for o in outputs]
-    widths = [max(len(r[i]) for r in rows) for i in range(2)]
-    out = []
-    for i, r in enumerate(rows):
-        out.append("  ".join(c.ljust(widths[j]) for j, c in enumerate(r[:2])) + "  " + r[2])
-        if i == 0:
-            out.append("  ".join("-" * w for w in widths) + "  " + "-" * 11)
-    return [line.rstrip() for line in out]
+    return _aligned(rows)
 
 
 def describe_text(info: dict[str, Any]) -> str:
@@ -573,13 +576,7 @@ def listing_text(found: list[Entry]) -> str:
     """``powergraph presets`` as an aligned table: name, kind, type, description."""
     rows = [("name", "kind", "type", "description")]
     rows += [(e.name, e.kind, e.type, e.description) for e in found]
-    widths = [max(len(r[i]) for r in rows) for i in range(3)]
-    out = []
-    for i, r in enumerate(rows):
-        out.append("  ".join(c.ljust(widths[j]) for j, c in enumerate(r[:3])) + "  " + r[3])
-        if i == 0:
-            out.append("  ".join("-" * w for w in widths) + "  " + "-" * 11)
-    return "\n".join(line.rstrip() for line in out) + "\n"
+    return "\n".join(_aligned(rows)) + "\n"
 
 
 # ----------------------------------------------------------------------------- README table
